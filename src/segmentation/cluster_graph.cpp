@@ -1,25 +1,37 @@
 #include "quadgrasp/segmentation/cluster_graph.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 namespace quadgrasp::segmentation {
 namespace {
 
-void sorted_insert(std::vector<int>& list, int value) {
-  const auto it = std::lower_bound(list.begin(), list.end(), value);
-  if (it == list.end() || *it != value) list.insert(it, value);
-}
+using NeighborList = ClusterGraph::NeighborList;
 
-void sorted_erase(std::vector<int>& list, int value) {
-  const auto it = std::lower_bound(list.begin(), list.end(), value);
-  if (it != list.end() && *it == value) list.erase(it);
+// In a sorted list naming `from`, names `to` instead (once), keeping it sorted: one shift.
+void rename_neighbor(NeighborList& list, int from, int to) {
+  const auto at = std::lower_bound(list.begin(), list.end(), from);
+  if (at == list.end() || *at != from) return;
+  if (std::binary_search(list.begin(), list.end(), to)) {
+    list.erase(at);
+    return;
+  }
+  *at = to;
+  // Move `to` to its place: rotate it left or right past the neighbours it now precedes.
+  if (to < from) {
+    const auto place = std::lower_bound(list.begin(), at, to);
+    std::rotate(place, at, at + 1);
+  } else {
+    const auto place = std::lower_bound(at + 1, list.end(), to);
+    std::rotate(at, at + 1, place);
+  }
 }
 
 }  // namespace
 
 ClusterGraph::ClusterGraph(const Topology& topology) : neighbors_(topology.face_neighbors.size()) {
   for (size_t f = 0; f < topology.face_neighbors.size(); ++f) {
-    std::vector<int>& list = neighbors_[f];
+    NeighborList& list = neighbors_[f];
     for (int g : topology.face_neighbors[f])
       if (g != kNoNeighbor && g != static_cast<int>(f)) list.push_back(g);
     std::sort(list.begin(), list.end());
@@ -30,24 +42,18 @@ ClusterGraph::ClusterGraph(const Topology& topology) : neighbors_(topology.face_
 }
 
 void ClusterGraph::contract(int kept, int absorbed) {
-  std::vector<int>& k = neighbors_[static_cast<size_t>(kept)];
-  const long before =
-      static_cast<long>(k.size() + neighbors_[static_cast<size_t>(absorbed)].size()) - 1;
-  std::vector<int> a = std::move(neighbors_[static_cast<size_t>(absorbed)]);
-  neighbors_[static_cast<size_t>(absorbed)].clear();
-  for (int n : a) {
-    if (n == kept) continue;
-    std::vector<int>& other = neighbors_[static_cast<size_t>(n)];
-    sorted_erase(other, absorbed);
-    sorted_insert(other, kept);
-  }
-  std::vector<int> merged;
-  merged.reserve(k.size() + a.size());
-  std::set_union(k.begin(), k.end(), a.begin(), a.end(), std::back_inserter(merged));
-  merged.erase(std::remove_if(merged.begin(), merged.end(),
-                              [&](int n) { return n == kept || n == absorbed; }),
-               merged.end());
-  k = std::move(merged);
+  NeighborList& k = neighbors_[static_cast<size_t>(kept)];
+  NeighborList& a = neighbors_[static_cast<size_t>(absorbed)];
+  const long before = static_cast<long>(k.size() + a.size()) - 1;
+  for (int n : a)
+    if (n != kept) rename_neighbor(neighbors_[static_cast<size_t>(n)], absorbed, kept);
+  scratch_.clear();
+  std::set_union(k.begin(), k.end(), a.begin(), a.end(), std::back_inserter(scratch_));
+  scratch_.erase(std::remove_if(scratch_.begin(), scratch_.end(),
+                                [&](int n) { return n == kept || n == absorbed; }),
+                 scratch_.end());
+  k.assign(scratch_.begin(), scratch_.end());
+  a.clear();
   edge_count_ += static_cast<long>(k.size()) - before;
 }
 

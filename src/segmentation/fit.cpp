@@ -25,9 +25,46 @@ constexpr std::array<std::array<int, 3>, 10> kQuadricExponents{{{0, 0, 0},
 // null space of M + lambda G; the ridge picks the minimum-norm solution instead.
 constexpr double kRidge = 1e-12;
 
-double moment(const QuadricMoments& m, const std::array<int, 3>& e) {
-  return m.monomial[monomial_index(e[0], e[1], e[2])];
-}
+// Where each entry of the fitting system comes from, worked out at compile time (the system
+// is assembled ~10^5 times per segmentation): M(p, q) is the moment of monomial p times q;
+// G(p, q) = sum over axes of e_p[axis] e_q[axis] times a moment (at most three terms); g_p =
+// sum over axes of e_p[axis] times a normal moment (moments.hpp).
+struct SystemLayout {
+  struct Term {
+    double factor = 0.0;
+    int index = 0;
+  };
+  std::array<std::array<int, 10>, 10> m_index{};
+  std::array<std::array<std::array<Term, 3>, 10>, 10> g_terms{};
+  std::array<std::array<Term, 3>, 10> rhs_terms{};
+  constexpr SystemLayout() {
+    for (int p = 0; p < 10; ++p) {
+      const auto& ep = kQuadricExponents[p];
+      for (int q = 0; q < 10; ++q) {
+        const auto& eq = kQuadricExponents[q];
+        m_index[p][q] = monomial_index(ep[0] + eq[0], ep[1] + eq[1], ep[2] + eq[2]);
+        for (int axis = 0; axis < 3; ++axis) {
+          if (ep[axis] == 0 || eq[axis] == 0) continue;
+          std::array<int, 3> e{ep[0] + eq[0], ep[1] + eq[1], ep[2] + eq[2]};
+          e[axis] -= 2;
+          g_terms[p][q][axis] = {static_cast<double>(ep[axis] * eq[axis]),
+                                 monomial_index(e[0], e[1], e[2])};
+        }
+      }
+      // d/dx_axis of monomial p is e_p[axis] x^(e_p - 1_axis), a monomial of degree 0 or 1,
+      // integrated against n_axis: int n_axis dA at [axis], int n_axis x_j dA at [3 + 3 axis + j].
+      for (int axis = 0; axis < 3; ++axis) {
+        if (ep[axis] == 0) continue;
+        std::array<int, 3> e = ep;
+        e[axis] -= 1;
+        const int degree = e[0] + e[1] + e[2];
+        const int j = e[0] == 1 ? 0 : (e[1] == 1 ? 1 : 2);
+        rhs_terms[p][axis] = {static_cast<double>(ep[axis]), degree == 0 ? axis : 3 + 3 * axis + j};
+      }
+    }
+  }
+};
+constexpr SystemLayout kLayout;
 
 }  // namespace
 
@@ -35,34 +72,15 @@ QuadricSystem assemble_system(const QuadricMoments& m) {
   QuadricSystem s;
   s.area = m.area();
   for (int p = 0; p < 10; ++p) {
-    const auto& ep = kQuadricExponents[p];
     for (int q = p; q < 10; ++q) {
-      const auto& eq = kQuadricExponents[q];
-      s.M(p, q) = s.M(q, p) = moment(m, {ep[0] + eq[0], ep[1] + eq[1], ep[2] + eq[2]});
+      s.M(p, q) = s.M(q, p) = m.monomial[kLayout.m_index[p][q]];
       double gpq = 0.0;
-      for (int axis = 0; axis < 3; ++axis) {
-        if (ep[axis] == 0 || eq[axis] == 0) continue;
-        std::array<int, 3> e{ep[0] + eq[0], ep[1] + eq[1], ep[2] + eq[2]};
-        e[axis] -= 2;
-        gpq += ep[axis] * eq[axis] * moment(m, e);
-      }
+      for (const SystemLayout::Term& t : kLayout.g_terms[p][q])
+        gpq += t.factor * m.monomial[t.index];
       s.G(p, q) = s.G(q, p) = gpq;
     }
-    // g_p = sum_axis e_p[axis] int n_axis x^(e_p - 1_axis) dA; the remaining monomial has
-    // degree 0 or 1.
     double gp = 0.0;
-    for (int axis = 0; axis < 3; ++axis) {
-      if (ep[axis] == 0) continue;
-      std::array<int, 3> e = ep;
-      e[axis] -= 1;
-      const int degree = e[0] + e[1] + e[2];
-      if (degree == 0) {
-        gp += ep[axis] * m.normal[axis];
-      } else {
-        const int j = e[0] == 1 ? 0 : (e[1] == 1 ? 1 : 2);
-        gp += ep[axis] * m.normal[3 + 3 * axis + j];
-      }
-    }
+    for (const SystemLayout::Term& t : kLayout.rhs_terms[p]) gp += t.factor * m.normal[t.index];
     s.g[p] = gp;
   }
   return s;

@@ -3,27 +3,34 @@
 namespace quadgrasp::segmentation {
 namespace {
 
-// Exponents of the 35 monomials, in index order: degree by degree, lexicographic within.
-struct MonomialTable {
-  std::array<std::array<int, 3>, kMonomialCount> exponents{};
-  std::array<int, 125> index{};  // [i][j][k] flattened with stride 5
-  constexpr MonomialTable() {
-    for (int& v : index) v = -1;
-    int n = 0;
-    for (int degree = 0; degree <= 4; ++degree)
+// Each monomial of degree >= 1 as a lower one times a coordinate: monomial k at a point is
+// value[parent[k]] * x[axis[k]], so all 35 cost 34 products.
+struct MonomialRecurrence {
+  std::array<int, kMonomialCount> parent{};
+  std::array<int, kMonomialCount> axis{};
+  constexpr MonomialRecurrence() {
+    for (int degree = 1; degree <= 4; ++degree)
       for (int i = degree; i >= 0; --i)
         for (int j = degree - i; j >= 0; --j) {
           const int k = degree - i - j;
-          exponents[n] = {i, j, k};
-          index[25 * i + 5 * j + k] = n++;
+          const int n = monomial_index(i, j, k);
+          if (i > 0) {
+            parent[n] = monomial_index(i - 1, j, k);
+            axis[n] = 0;
+          } else if (j > 0) {
+            parent[n] = monomial_index(i, j - 1, k);
+            axis[n] = 1;
+          } else {
+            parent[n] = monomial_index(i, j, k - 1);
+            axis[n] = 2;
+          }
         }
   }
 };
-constexpr MonomialTable kTable;
+constexpr MonomialRecurrence kRecurrence;
+static_assert(monomial_index(0, 0, 4) == kMonomialCount - 1);
 
 }  // namespace
-
-int monomial_index(int i, int j, int k) { return kTable.index[25 * i + 5 * j + k]; }
 
 const TriangleRule& dunavant_degree4() {
   // Dunavant 1985, rule 4 (degree 4, 6 points).
@@ -66,15 +73,12 @@ QuadricMoments triangle_moments(const Eigen::Vector3d& a, const Eigen::Vector3d&
     const Eigen::Vector3d x =
         rule.barycentric[p][0] * a + rule.barycentric[p][1] * b + rule.barycentric[p][2] * c;
     const double w = rule.weight[p] * area;
-    std::array<double, 5> px{1.0, x.x(), 0, 0, 0}, py{1.0, x.y(), 0, 0, 0}, pz{1.0, x.z(), 0, 0, 0};
-    for (int e = 2; e <= 4; ++e) {
-      px[e] = px[e - 1] * x.x();
-      py[e] = py[e - 1] * x.y();
-      pz[e] = pz[e - 1] * x.z();
-    }
-    for (int k = 0; k < kMonomialCount; ++k) {
-      const auto& e = kTable.exponents[k];
-      m.monomial[k] += w * px[e[0]] * py[e[1]] * pz[e[2]];
+    std::array<double, kMonomialCount> value;
+    value[0] = 1.0;
+    m.monomial[0] += w;
+    for (int k = 1; k < kMonomialCount; ++k) {
+      value[k] = value[kRecurrence.parent[k]] * x[kRecurrence.axis[k]];
+      m.monomial[k] += w * value[k];
     }
   }
   const Eigen::Vector3d centroid_integral(m.monomial[1], m.monomial[2], m.monomial[3]);

@@ -24,7 +24,7 @@ constexpr long kHeapCompactionFactor = 2;
 constexpr long kHeapCompactionFloor = 4096;
 
 struct ClusterState {
-  std::vector<QuadricMoments> moments;
+  MomentsBuffer moments;
   std::vector<double> error;  // normalised RMS error of the cluster's own fit (0 for a face)
   std::vector<int> size;
   std::vector<std::uint32_t> version;
@@ -103,19 +103,19 @@ FitFrame fit_frame(const TriangleMesh& mesh) {
   return frame;
 }
 
-std::vector<QuadricMoments> face_moments(const TriangleMesh& mesh, const FitFrame& frame) {
-  std::vector<QuadricMoments> moments(static_cast<size_t>(mesh.face_count()));
+MomentsBuffer face_moments(const TriangleMesh& mesh, const FitFrame& frame) {
+  MomentsBuffer moments;
+  moments.reserve(static_cast<size_t>(mesh.face_count()));  // written once, never zeroed first
   for (int f = 0; f < mesh.face_count(); ++f) {
     const auto [a, b, c] = mesh.corners(f);
-    moments[static_cast<size_t>(f)] =
-        triangle_moments(frame.to_normalised(a), frame.to_normalised(b), frame.to_normalised(c),
-                         face_normal(mesh, f));
+    moments.push_back(triangle_moments(frame.to_normalised(a), frame.to_normalised(b),
+                                       frame.to_normalised(c), face_normal(mesh, f)));
   }
   return moments;
 }
 
-MergeTree cluster_faces(std::vector<QuadricMoments> moments, const Topology& topology,
-                        const FitFrame& frame, const SegmentationOptions& options) {
+MergeTree cluster_faces(MomentsBuffer moments, const Topology& topology, const FitFrame& frame,
+                        const SegmentationOptions& options) {
   const int face_count = static_cast<int>(moments.size());
   ClusterState state;
   state.moments = std::move(moments);

@@ -3,6 +3,7 @@
 // Clusters are named by a slot: the index of one of their faces.
 #pragma once
 
+#include <boost/container/small_vector.hpp>
 #include <vector>
 
 #include "quadgrasp/mesh/topology.hpp"
@@ -11,14 +12,17 @@ namespace quadgrasp::segmentation {
 
 class ClusterGraph {
  public:
+  /// Most clusters are single triangles with at most three neighbours, and clusters seldom
+  /// touch more than a handful: that many live inline, without a heap allocation each.
+  static constexpr int kInlineNeighbors = 6;
+  using NeighborList = boost::container::small_vector<int, kInlineNeighbors>;
+
   /// One cluster per face; neighbours from the topology (boundary and non-manifold edges
   /// link nothing).
   explicit ClusterGraph(const Topology& topology);
 
   /// Neighbour slots of a live cluster, ascending.
-  const std::vector<int>& neighbors(int slot) const {
-    return neighbors_[static_cast<size_t>(slot)];
-  }
+  const NeighborList& neighbors(int slot) const { return neighbors_[static_cast<size_t>(slot)]; }
 
   /// Contracts the edge (kept, absorbed): kept inherits absorbed's neighbours, absorbed
   /// becomes isolated. O(degree) plus the neighbours' degrees.
@@ -29,7 +33,8 @@ class ClusterGraph {
 
  private:
   long edge_count_ = 0;
-  std::vector<std::vector<int>> neighbors_;
+  std::vector<NeighborList> neighbors_;
+  NeighborList scratch_;  // the union being built by contract(), reused
 };
 
 }  // namespace quadgrasp::segmentation

@@ -23,8 +23,13 @@ inline constexpr int kNormalMomentCount = 12;
 /// Monomials of degree <= 2: the leading entries, all a plane fit reads.
 inline constexpr int kPlaneMomentCount = 10;
 
-/// Index of monomial x^i y^j z^k (i + j + k <= 4) in QuadricMoments::monomial.
-int monomial_index(int i, int j, int k);
+/// Index of monomial x^i y^j z^k (i + j + k <= 4) in QuadricMoments::monomial: degree by
+/// degree (the C(d + 2, 3) monomials of lower degree d come first), then by decreasing i,
+/// then by decreasing j.
+constexpr int monomial_index(int i, int j, int k) {
+  const int d = i + j + k;
+  return d * (d + 1) * (d + 2) / 6 + (d - i) * (d - i + 1) / 2 + (d - i - j);
+}
 
 struct alignas(64) QuadricMoments {  // cache-line aligned: the plane test reads the first line
   /// int x^i y^j z^k dA, at monomial_index(i, j, k), by increasing degree: entry 0 is the
