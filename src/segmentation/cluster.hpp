@@ -12,14 +12,29 @@ namespace quadgrasp::segmentation {
 /// The normalised frame of a mesh: bounding-box centre, half diagonal.
 FitFrame fit_frame(const TriangleMesh& mesh);
 
-/// Per-face moments: 376 bytes a face, the largest array of the segmentation.
-using MomentsBuffer = std::vector<QuadricMoments, LargeBufferAllocator<QuadricMoments>>;
+/// Moments of every face (and, during clustering, of every cluster, at the slot of one of its
+/// faces), in two arrays: the degree <= 2 part that every candidate merge's plane test reads
+/// (80 bytes a face) apart from the rest (296 bytes), so the merge loop's most frequent reads
+/// stay within a fifth of the memory. Both are the largest arrays of the segmentation.
+struct SplitMoments {
+  std::vector<PlaneMoments, LargeBufferAllocator<PlaneMoments>> plane;
+  std::vector<HigherMoments, LargeBufferAllocator<HigherMoments>> higher;
+
+  std::size_t size() const { return plane.size(); }
+  void push_back(const QuadricMoments& m) {
+    plane.push_back(plane_part(m));
+    higher.push_back(higher_part(m));
+  }
+  QuadricMoments at(std::size_t slot) const { return join_moments(plane[slot], higher[slot]); }
+  /// Slot `into` takes the sum of both (a merge is `a += b`).
+  void absorb(std::size_t into, std::size_t from);
+};
 
 /// Moments of every face in the frame.
-MomentsBuffer face_moments(const TriangleMesh& mesh, const FitFrame& frame);
+SplitMoments face_moments(const TriangleMesh& mesh, const FitFrame& frame);
 
 /// Runs the greedy merging to the end and returns the merge tree.
-MergeTree cluster_faces(MomentsBuffer moments, const Topology& topology, const FitFrame& frame,
+MergeTree cluster_faces(SplitMoments moments, const Topology& topology, const FitFrame& frame,
                         const SegmentationOptions& options);
 
 /// Builds the segmentation after `merge_count` merges of tree.

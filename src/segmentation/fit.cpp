@@ -149,15 +149,13 @@ double smallest_covariance_eigenvalue(const std::array<double, kPlaneMomentCount
 }  // namespace
 
 double plane_mean_squared_distance(const QuadricMoments& m) {
-  std::array<double, kPlaneMomentCount> low;
-  std::copy_n(m.monomial.begin(), kPlaneMomentCount, low.begin());
-  return smallest_covariance_eigenvalue(low);
+  return smallest_covariance_eigenvalue(plane_part(m));
 }
 
-double plane_mean_squared_distance(const QuadricMoments& a, const QuadricMoments& b) {
-  std::array<double, kPlaneMomentCount> low;
-  for (int k = 0; k < kPlaneMomentCount; ++k) low[k] = a.monomial[k] + b.monomial[k];
-  return smallest_covariance_eigenvalue(low);
+double plane_mean_squared_distance(const PlaneMoments& a, const PlaneMoments& b) {
+  PlaneMoments sum;
+  for (int k = 0; k < kPlaneMomentCount; ++k) sum[k] = a[k] + b[k];
+  return smallest_covariance_eigenvalue(sum);
 }
 
 namespace {}  // namespace

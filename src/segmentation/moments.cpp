@@ -1,5 +1,7 @@
 #include "quadgrasp/segmentation/moments.hpp"
 
+#include <algorithm>
+
 namespace quadgrasp::segmentation {
 namespace {
 
@@ -61,6 +63,27 @@ Eigen::Matrix3d QuadricMoments::second() const {
   s(0, 2) = s(2, 0) = monomial[monomial_index(1, 0, 1)];
   s(1, 2) = s(2, 1) = monomial[monomial_index(0, 1, 1)];
   return s;
+}
+
+PlaneMoments plane_part(const QuadricMoments& m) {
+  PlaneMoments p;
+  std::copy_n(m.monomial.begin(), kPlaneMomentCount, p.begin());
+  return p;
+}
+
+HigherMoments higher_part(const QuadricMoments& m) {
+  HigherMoments h;
+  std::copy(m.monomial.begin() + kPlaneMomentCount, m.monomial.end(), h.monomial.begin());
+  h.normal = m.normal;
+  return h;
+}
+
+QuadricMoments join_moments(const PlaneMoments& plane, const HigherMoments& higher) {
+  QuadricMoments m;
+  std::copy(plane.begin(), plane.end(), m.monomial.begin());
+  std::copy(higher.monomial.begin(), higher.monomial.end(), m.monomial.begin() + kPlaneMomentCount);
+  m.normal = higher.normal;
+  return m;
 }
 
 QuadricMoments triangle_moments(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

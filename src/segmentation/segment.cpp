@@ -23,12 +23,21 @@ constexpr double kTieQuantumFraction = 1e-3;
 constexpr long kHeapCompactionFactor = 2;
 constexpr long kHeapCompactionFloor = 4096;
 
+// The small per-slot fields together: a candidate's validity check reads one cache line.
+struct Slot {
+  double error = 0.0;  // normalised RMS error of the cluster's own fit (0 for a face)
+  int size = 1;        // faces
+  std::uint32_t version = 0;
+  int node = 0;  // merge tree node
+};
+
 struct ClusterState {
-  MomentsBuffer moments;
-  std::vector<double> error;  // normalised RMS error of the cluster's own fit (0 for a face)
-  std::vector<int> size;
-  std::vector<std::uint32_t> version;
-  std::vector<int> node;
+  SplitMoments moments;
+  std::vector<Slot> slots;
+  bool current(const MergeCandidate& c) const {
+    return slots[static_cast<size_t>(c.a)].version == c.version_a &&
+           slots[static_cast<size_t>(c.b)].version == c.version_b;
+  }
 };
 
 class PairEvaluator {
@@ -46,16 +55,18 @@ class PairEvaluator {
     MergeCandidate c;
     c.a = std::min(a, b);
     c.b = std::max(a, b);
-    c.version_a = state_.version[static_cast<size_t>(c.a)];
-    c.version_b = state_.version[static_cast<size_t>(c.b)];
-    const QuadricMoments& ma = state_.moments[static_cast<size_t>(a)];
-    const QuadricMoments& mb = state_.moments[static_cast<size_t>(b)];
-    const double plane_rms = std::sqrt(plane_mean_squared_distance(ma, mb));
+    c.version_a = state_.slots[static_cast<size_t>(c.a)].version;
+    c.version_b = state_.slots[static_cast<size_t>(c.b)].version;
+    const double plane_rms =
+        std::sqrt(plane_mean_squared_distance(state_.moments.plane[static_cast<size_t>(a)],
+                                              state_.moments.plane[static_cast<size_t>(b)]));
     c.model = ClusterModel::kPlane;
     c.cost = static_cast<float>(plane_rms * scale_);
     if (plane_rms <= tolerance_) return c;  // Occam: the plane wins, no quadric solve
+    const QuadricMoments ma = state_.moments.at(static_cast<size_t>(a));
+    const QuadricMoments mb = state_.moments.at(static_cast<size_t>(b));
     const QuadricFit quadric = fit_quadric(assemble_system(ma + mb), lambda_);
-    if (!acceptable(quadric, plane_rms, a, b)) return c;
+    if (!acceptable(quadric, plane_rms, ma, mb, a, b)) return c;
     c.model = ClusterModel::kQuadric;
     c.cost = static_cast<float>(quadric.rms() * scale_);
     return c;
@@ -63,15 +74,14 @@ class PairEvaluator {
 
  private:
   // The degenerate-quadric gates.
-  bool acceptable(const QuadricFit& quadric, double plane_rms, int a, int b) const {
-    const QuadricMoments& ma = state_.moments[static_cast<size_t>(a)];
-    const QuadricMoments& mb = state_.moments[static_cast<size_t>(b)];
+  bool acceptable(const QuadricFit& quadric, double plane_rms, const QuadricMoments& ma,
+                  const QuadricMoments& mb, int a, int b) const {
     if (!quadric.solved || quadric.rms() >= plane_rms) return false;
     if (quadric.normal_misfit > options_.max_normal_misfit) return false;
     const double part_limit = options_.part_error_ratio * std::max(tolerance_, quadric.rms());
     const std::array<const QuadricMoments*, 2> parts{&ma, &mb};
-    const std::array<double, 2> own{state_.error[static_cast<size_t>(a)],
-                                    state_.error[static_cast<size_t>(b)]};
+    const std::array<double, 2> own{state_.slots[static_cast<size_t>(a)].error,
+                                    state_.slots[static_cast<size_t>(b)].error};
     for (size_t i = 0; i < parts.size(); ++i) {
       const QuadricFit on_part = evaluate_quadric(assemble_system(*parts[i]), quadric.coefficients);
       if (on_part.rms() > part_limit) return false;
@@ -103,9 +113,18 @@ FitFrame fit_frame(const TriangleMesh& mesh) {
   return frame;
 }
 
-MomentsBuffer face_moments(const TriangleMesh& mesh, const FitFrame& frame) {
-  MomentsBuffer moments;
-  moments.reserve(static_cast<size_t>(mesh.face_count()));  // written once, never zeroed first
+void SplitMoments::absorb(std::size_t into, std::size_t from) {
+  for (int k = 0; k < kPlaneMomentCount; ++k) plane[into][k] += plane[from][k];
+  HigherMoments& h = higher[into];
+  const HigherMoments& g = higher[from];
+  for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += g.monomial[k];
+  for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
+}
+
+SplitMoments face_moments(const TriangleMesh& mesh, const FitFrame& frame) {
+  SplitMoments moments;
+  moments.plane.reserve(static_cast<size_t>(mesh.face_count()));  // written once, never zeroed
+  moments.higher.reserve(static_cast<size_t>(mesh.face_count()));
   for (int f = 0; f < mesh.face_count(); ++f) {
     const auto [a, b, c] = mesh.corners(f);
     moments.push_back(triangle_moments(frame.to_normalised(a), frame.to_normalised(b),
@@ -114,17 +133,13 @@ MomentsBuffer face_moments(const TriangleMesh& mesh, const FitFrame& frame) {
   return moments;
 }
 
-MergeTree cluster_faces(MomentsBuffer moments, const Topology& topology, const FitFrame& frame,
+MergeTree cluster_faces(SplitMoments moments, const Topology& topology, const FitFrame& frame,
                         const SegmentationOptions& options) {
   const int face_count = static_cast<int>(moments.size());
   ClusterState state;
   state.moments = std::move(moments);
-  const size_t n = static_cast<size_t>(face_count);
-  state.error.assign(n, 0.0);
-  state.size.assign(n, 1);
-  state.version.assign(n, 0);
-  state.node.resize(n);
-  for (int f = 0; f < face_count; ++f) state.node[static_cast<size_t>(f)] = f;
+  state.slots.resize(static_cast<size_t>(face_count));
+  for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 
   ClusterGraph graph(topology);
   const PairEvaluator evaluate(state, frame, options);
@@ -139,26 +154,23 @@ MergeTree cluster_faces(MomentsBuffer moments, const Topology& topology, const F
   tree.merges.reserve(static_cast<size_t>(face_count));
   while (!heap.empty()) {
     const MergeCandidate c = heap.pop();
-    const auto a = static_cast<size_t>(c.a), b = static_cast<size_t>(c.b);
-    if (state.version[a] != c.version_a || state.version[b] != c.version_b) continue;
-    tree.merges.push_back(
-        {state.node[a], state.node[b], c.cost, c.model == ClusterModel::kQuadric});
-    state.node[a] = face_count + static_cast<int>(tree.merges.size()) - 1;
-    state.moments[a] += state.moments[b];
-    state.error[a] = c.cost / frame.scale;
-    state.size[a] += state.size[b];
-    ++state.version[a];
-    ++state.version[b];  // b is absorbed: every entry naming it is stale
+    if (!state.current(c)) continue;
+    Slot& a = state.slots[static_cast<size_t>(c.a)];
+    Slot& b = state.slots[static_cast<size_t>(c.b)];
+    tree.merges.push_back({a.node, b.node, c.cost, c.model == ClusterModel::kQuadric});
+    a.node = face_count + static_cast<int>(tree.merges.size()) - 1;
+    state.moments.absorb(static_cast<size_t>(c.a), static_cast<size_t>(c.b));
+    a.error = c.cost / frame.scale;
+    a.size += b.size;
+    ++a.version;
+    ++b.version;  // b is absorbed: every entry naming it is stale
     graph.contract(c.a, c.b);
     if (static_cast<long>(heap.size()) >
         kHeapCompactionFactor * graph.edge_count() + kHeapCompactionFloor) {
-      heap.compact([&state](const MergeCandidate& e) {
-        return state.version[static_cast<size_t>(e.a)] != e.version_a ||
-               state.version[static_cast<size_t>(e.b)] != e.version_b;
-      });
+      heap.compact([&state](const MergeCandidate& e) { return !state.current(e); });
     }
     for (int n : graph.neighbors(c.a))
-      heap.push(evaluate(c.a, n), state.size[a] + state.size[static_cast<size_t>(n)]);
+      heap.push(evaluate(c.a, n), a.size + state.slots[static_cast<size_t>(n)].size);
   }
   return tree;
 }

@@ -56,8 +56,8 @@ PlaneFit fit_plane(const QuadricMoments& moments);
 /// real roots started below the smallest; a few steps for a near-planar cluster): the cost
 /// test of every candidate merge, without the eigenvectors.
 double plane_mean_squared_distance(const QuadricMoments& moments);
-/// The same for the union of two clusters, reading only their degree <= 2 moments.
-double plane_mean_squared_distance(const QuadricMoments& a, const QuadricMoments& b);
+/// The same for the union of two clusters, from their degree <= 2 moments.
+double plane_mean_squared_distance(const PlaneMoments& a, const PlaneMoments& b);
 
 struct QuadricFit {
   Vector10d coefficients = Vector10d::Zero();

@@ -54,6 +54,21 @@ struct alignas(64) QuadricMoments {  // cache-line aligned: the plane test reads
   Eigen::Vector3d normal_integral() const { return {normal[0], normal[1], normal[2]}; }
 };
 
+/// The degree <= 2 moments (the first kPlaneMomentCount entries of QuadricMoments::monomial):
+/// all a plane fit reads.
+using PlaneMoments = std::array<double, kPlaneMomentCount>;
+
+/// The rest of a QuadricMoments: the degree 3 and 4 monomial moments and the normal moments.
+/// Stored apart from PlaneMoments where the plane part is read far more often.
+struct HigherMoments {
+  std::array<double, kMonomialCount - kPlaneMomentCount> monomial{};
+  std::array<double, kNormalMomentCount> normal{};
+};
+
+PlaneMoments plane_part(const QuadricMoments& m);
+HigherMoments higher_part(const QuadricMoments& m);
+QuadricMoments join_moments(const PlaneMoments& plane, const HigherMoments& higher);
+
 /// Exact moments of the triangle (a, b, c) with unit normal n (zero for a degenerate face),
 /// by the degree-4 symmetric Gauss rule of Dunavant ("High degree efficient symmetrical
 /// Gaussian quadrature rules for the triangle", IJNME 21, 1985), exact for degree <= 4.
