@@ -20,12 +20,18 @@ void add_mesh_options(CLI::App& command, MeshOptions& options, bool mesh_optiona
       ->check(CLI::PositiveNumber);
   command.add_option("--density", options.density, "Object density, kg/m^3 (default 1000)")
       ->check(CLI::PositiveNumber);
+  command
+      .add_option("--max-faces", options.max_faces,
+                  "Refuse meshes with more triangles (exit 3); 0: no limit (default 5000000, "
+                  "about 4 GB of peak memory)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 LoadedMesh load_mesh_from_options(const MeshOptions& options) {
   LoadOptions load;
   if (!options.unit.empty()) load.unit = parse_length_unit(options.unit);
   load.scale = options.scale;
+  load.max_faces = options.max_faces;
   return load_mesh(options.path, load);
 }
 

@@ -20,9 +20,11 @@ struct MeshOptions {
   std::string unit;  ///< empty: metres, with a warning if the size is implausible
   double scale = 1.0;
   double density = kDefaultDensity;
+  long max_faces = kDefaultMaxFaces;
 };
 
-/// Adds MESH (positional; required unless mesh_optional), --unit, --scale, --density.
+/// Adds MESH (positional; required unless mesh_optional), --unit, --scale, --density,
+/// --max-faces.
 void add_mesh_options(CLI::App& command, MeshOptions& options, bool mesh_optional = false);
 
 /// Reads the mesh as the options say; throws InputError or a usage CLI::ValidationError.

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -36,6 +38,37 @@ std::string format_size(double metres) {
   out.precision(3);
   out << metres << " m";
   return out.str();
+}
+
+std::string over_limit(long faces, long limit) {
+  return std::to_string(faces) + " faces, more than the limit of " + std::to_string(limit) +
+         " (raise it with --max-faces, or simplify the mesh)";
+}
+
+// The scene's faces, triangulated (points and lines count too: a bound on the triangles).
+void check_face_limit(const aiScene& scene, const std::string& name, long limit) {
+  if (limit <= 0) return;
+  long faces = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+    if (scene.mMeshes[m] != nullptr) faces += scene.mMeshes[m]->mNumFaces;
+  if (faces > limit) throw InputError(name, over_limit(faces, limit));
+}
+
+// A binary STL states its triangle count at byte 80: refuse a huge one before reading it.
+// (An ASCII STL starts with "solid"; some binary ones do too, so the count must also match
+// the file size, 84 + 50 n bytes, to be believed.)
+void check_binary_stl_header(const std::string& path, long limit) {
+  constexpr std::uintmax_t kHeaderBytes = 84, kTriangleBytes = 50;
+  if (limit <= 0) return;
+  std::ifstream in(path, std::ios::binary);
+  char header[kHeaderBytes];
+  if (!in.read(header, sizeof header)) return;
+  std::uint32_t count = 0;
+  std::memcpy(&count, header + 80, sizeof count);  // little-endian, as the format defines
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size != kHeaderBytes + kTriangleBytes * count) return;
+  if (static_cast<long>(count) > limit) throw InputError(path, over_limit(count, limit));
 }
 
 // Collects every triangle of every mesh in the (pre-transformed) scene.
@@ -87,6 +120,7 @@ LoadedMesh finish(const aiScene* scene, Assimp::Importer& importer, const std::s
     throw InputError(name, "scale must be a positive finite number");
   }
   report.scale_to_metres = metres_per(report.unit) * options.scale;
+  check_face_limit(*scene, name, options.max_faces);
 
   std::vector<Eigen::Vector3d> positions;
   std::vector<Eigen::Vector3i> faces;
@@ -196,6 +230,7 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (const auto problem = detail::ply_body_shortfall(bytes)) throw InputError(path, *problem);
   }
+  if (ext == "stl") check_binary_stl_header(path, options.max_faces);
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFile(path, kImportFlags);

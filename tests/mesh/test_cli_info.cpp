@@ -112,3 +112,16 @@ TEST(CliInfo, FormatsListsTheCommonMeshFormats) {
     EXPECT_NE(r.out.find(std::string(ext) + "\n"), std::string::npos) << ext;
   }
 }
+
+TEST(CliInfo, MaxFacesRefusesABiggerMeshWithTheInputStatus) {
+  const std::string can = quadgrasp::testing::test_data("ycb/005_tomato_soup_can.stl");
+  const auto refused = quadgrasp::testing::run_cli("info --max-faces 1000 " + can);
+  EXPECT_EQ(refused.exit_status, static_cast<int>(quadgrasp::kExitInputError));
+  EXPECT_NE(refused.err.find("16384 faces, more than the limit of 1000 (raise it with --max-faces"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_TRUE(refused.out.empty());
+  EXPECT_EQ(quadgrasp::testing::run_cli("info --max-faces 0 " + can).exit_status, 0);
+  EXPECT_EQ(quadgrasp::testing::run_cli("info --max-faces -1 " + can).exit_status,
+            static_cast<int>(quadgrasp::kExitUsage));
+}

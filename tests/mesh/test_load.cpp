@@ -213,3 +213,27 @@ TEST(LoadMesh, BadInputsThrowInputErrorNamingTheProblem) {
              "end_header\n0 0 0\n1 0 0\n");
   expect_error(dir + "/lying.ply", "PLY header promises 100 vertex, 50 face");
 }
+
+TEST(LoadMesh, FaceLimitRefusesBigMeshesBeforeConverting) {
+  auto limit_error = [](const std::string& path, long limit) -> std::string {
+    LoadOptions options;
+    options.max_faces = limit;
+    try {
+      load_mesh(path, options);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      return e.what();
+    }
+    return "";
+  };
+  // The soup can STL is binary with 16 384 triangles (16 380 after cleaning; the limit is on
+  // the file's): refused from its header.
+  const std::string can = test_data("ycb/005_tomato_soup_can.stl");
+  EXPECT_NE(limit_error(can, 16383).find("16384 faces, more than the limit of 16383"),
+            std::string::npos);
+  EXPECT_EQ(limit_error(can, 16384), "");  // at the limit: loads
+  EXPECT_EQ(limit_error(can, 0), "");      // 0: no limit
+  // The mug OBJ is refused from the imported scene.
+  const std::string mug = test_data("ycb/025_mug.obj");
+  EXPECT_NE(limit_error(mug, 1000).find("more than the limit of 1000"), std::string::npos);
+}

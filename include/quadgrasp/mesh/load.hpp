@@ -5,7 +5,8 @@
 // Input: a file path (or bytes with a format hint) and LoadOptions. Output: a LoadedMesh
 // (the mesh and a LoadReport of what was done to it). Throws InputError, naming the file and
 // the problem, for a missing/unreadable file, an unknown or corrupt format, an empty mesh,
-// non-finite coordinates or faces that index missing vertices. Never prints: warnings are in
+// more faces than LoadOptions::max_faces, non-finite coordinates or faces that index missing
+// vertices. Never prints: warnings are in
 // the report for the caller to show.
 #pragma once
 
@@ -22,6 +23,11 @@ namespace quadgrasp {
 /// Vertices closer than this fraction of the bounding-box diagonal are welded into one.
 inline constexpr double kWeldRelativeTolerance = 1e-7;
 
+/// Default cap on the triangles of an input mesh. Peak memory of `quadgrasp plan` grows by
+/// about 0.8 KB a face (README, "Limits": 31 MB at 16k faces, 100 MB at 100k, 790 MB at 1M),
+/// so the cap keeps a run within about 4 GB; raise it for bigger machines.
+inline constexpr long kDefaultMaxFaces = 5'000'000;
+
 struct LoadOptions {
   /// The file's length unit; nullopt: assume metres and warn if the size is implausible.
   std::optional<LengthUnit> unit;
@@ -29,6 +35,9 @@ struct LoadOptions {
   double scale = 1.0;
   /// Make winding consistent and closed components outward (see orient_outward()).
   bool orient = true;
+  /// A file with more triangles than this is refused (InputError) before it is converted;
+  /// a binary STL whose header claims more is refused before it is read. 0: no limit.
+  long max_faces = kDefaultMaxFaces;
 };
 
 struct LoadReport {
