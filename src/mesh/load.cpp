@@ -228,7 +228,7 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
   if (ext == "ply") {
     std::ifstream in(path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (const auto problem = detail::ply_body_shortfall(bytes)) throw InputError(path, *problem);
+    if (const auto problem = detail::ply_problem(bytes)) throw InputError(path, *problem);
   }
   if (ext == "stl") check_binary_stl_header(path, options.max_faces);
   const aiScene* scene = nullptr;
@@ -245,7 +245,7 @@ LoadedMesh load_mesh_from_memory(const void* data, std::size_t size, const std::
   if (data == nullptr || size == 0) throw InputError(name, "file is empty");
   if (format_hint == "ply") {
     const std::string_view bytes(static_cast<const char*>(data), size);
-    if (const auto problem = detail::ply_body_shortfall(bytes)) throw InputError(name, *problem);
+    if (const auto problem = detail::ply_problem(bytes)) throw InputError(name, *problem);
   }
   Assimp::Importer importer;
   const aiScene* scene = nullptr;

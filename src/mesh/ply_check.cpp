@@ -24,9 +24,31 @@ struct Element {
   std::uint64_t min_tokens = 0;  // ascii: numbers per element, lists counted as empty
 };
 
-}  // namespace
+bool is_header_keyword(const std::string& word) {
+  return word == "ply" || word == "format" || word == "comment" || word == "obj_info" ||
+         word == "element" || word == "property";
+}
 
-std::optional<std::string> ply_body_shortfall(std::string_view bytes) {
+// The header's lines, up to end_header, each begin with a keyword.
+std::optional<std::string> header_problem(std::string_view bytes) {
+  std::size_t start = 0;
+  for (int number = 1; start < bytes.size(); ++number) {
+    std::size_t stop = bytes.find('\n', start);
+    if (stop == std::string_view::npos) stop = bytes.size();
+    std::istringstream words{std::string(bytes.substr(start, stop - start))};
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "end_header") return std::nullopt;
+    if (!keyword.empty() && !is_header_keyword(keyword)) {
+      return "PLY header line " + std::to_string(number) + " starts with '" +
+             keyword.substr(0, 32) + "', which is not a header keyword";
+    }
+    start = stop + 1;
+  }
+  return "PLY header has no end_header line";
+}
+
+std::optional<std::string> body_shortfall(std::string_view bytes) {
   constexpr std::string_view kEnd = "end_header";
   const std::size_t end = bytes.find(kEnd);
   if (bytes.substr(0, 3) != "ply" || end == std::string_view::npos) return std::nullopt;
@@ -87,6 +109,14 @@ std::optional<std::string> ply_body_shortfall(std::string_view bytes) {
   }
   if (!short_body) return std::nullopt;
   return "PLY header promises " + promised.str() + " but the file is too short to hold them";
+}
+
+}  // namespace
+
+std::optional<std::string> ply_problem(std::string_view bytes) {
+  if (bytes.substr(0, 3) != "ply") return std::nullopt;
+  if (auto problem = header_problem(bytes)) return problem;
+  return body_shortfall(bytes);
 }
 
 }  // namespace quadgrasp::detail
