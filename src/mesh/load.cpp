@@ -22,8 +22,12 @@
 namespace quadgrasp {
 namespace {
 
-constexpr unsigned kImportFlags =
-    aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_ValidateDataStructure;
+// Reading is split in two: the importer's own pass with validation only, then, after
+// check_faces() has looked at the raw faces, triangulation and node transforms. Assimp 5.2's
+// triangulation aborts the process (an ai_assert, enabled in Debian's build) on a face
+// without indices, which its validation lets through (found by fuzz_load_mesh on a PLY).
+constexpr unsigned kReadFlags = aiProcess_ValidateDataStructure;
+constexpr unsigned kPostProcessFlags = aiProcess_Triangulate | aiProcess_PreTransformVertices;
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -72,9 +76,8 @@ void check_binary_stl_header(const std::string& path, long limit) {
 }
 
 // Collects every triangle of every mesh in the (pre-transformed) scene.
-void collect_triangles(const aiScene& scene, const std::string& name,
-                       std::vector<Eigen::Vector3d>& positions, std::vector<Eigen::Vector3i>& faces,
-                       LoadReport& report) {
+void collect_triangles(const aiScene& scene, std::vector<Eigen::Vector3d>& positions,
+                       std::vector<Eigen::Vector3i>& faces, LoadReport& report) {
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh* mesh = scene.mMeshes[m];
     if (mesh == nullptr) continue;
@@ -89,13 +92,7 @@ void collect_triangles(const aiScene& scene, const std::string& name,
         ++report.skipped_primitives;
         continue;
       }
-      for (unsigned k = 0; k < 3; ++k) {
-        if (face.mIndices[k] >= mesh->mNumVertices) {
-          throw InputError(name, "face " + std::to_string(f) + " of mesh " + std::to_string(m) +
-                                     " indexes vertex " + std::to_string(face.mIndices[k]) +
-                                     ", which does not exist");
-        }
-      }
+      // In range: check_faces() ran before triangulation.
       faces.emplace_back(base + static_cast<int>(face.mIndices[0]),
                          base + static_cast<int>(face.mIndices[1]),
                          base + static_cast<int>(face.mIndices[2]));
@@ -103,13 +100,44 @@ void collect_triangles(const aiScene& scene, const std::string& name,
   }
 }
 
+// Faces the post-processing steps cannot take: no indices, or indices past the vertices.
+void check_faces(const aiScene& scene, const std::string& name) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    if (mesh == nullptr) continue;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || face.mIndices == nullptr) {
+        throw InputError(name, "face " + std::to_string(f) + " of mesh " + std::to_string(m) +
+                                   " has no vertex indices");
+      }
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          throw InputError(name, "face " + std::to_string(f) + " of mesh " + std::to_string(m) +
+                                     " indexes vertex " + std::to_string(face.mIndices[k]) +
+                                     ", which does not exist (index out of range)");
+        }
+      }
+    }
+  }
+}
+
+[[noreturn]] void throw_read_error(const Assimp::Importer& importer, const std::string& name) {
+  std::string why = importer.GetErrorString();
+  if (why.empty()) why = "unknown error";
+  throw InputError(name, "cannot read mesh (" + why + ")");
+}
+
 LoadedMesh finish(const aiScene* scene, Assimp::Importer& importer, const std::string& name,
                   const std::string& format, const LoadOptions& options) {
-  if (scene == nullptr) {
-    std::string why = importer.GetErrorString();
-    if (why.empty()) why = "unknown error";
-    throw InputError(name, "cannot read mesh (" + why + ")");
+  if (scene == nullptr) throw_read_error(importer, name);
+  check_faces(*scene, name);
+  try {
+    scene = importer.ApplyPostProcessing(kPostProcessFlags);
+  } catch (const std::exception& e) {
+    throw InputError(name, std::string("cannot read mesh (") + e.what() + ")");
   }
+  if (scene == nullptr) throw_read_error(importer, name);
   LoadedMesh out;
   LoadReport& report = out.report;
   report.file = name;
@@ -124,7 +152,7 @@ LoadedMesh finish(const aiScene* scene, Assimp::Importer& importer, const std::s
 
   std::vector<Eigen::Vector3d> positions;
   std::vector<Eigen::Vector3i> faces;
-  collect_triangles(*scene, name, positions, faces, report);
+  collect_triangles(*scene, positions, faces, report);
   report.input_vertices = static_cast<int>(positions.size());
   report.input_faces = static_cast<int>(faces.size());
   if (faces.empty()) {
@@ -233,7 +261,7 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
   if (ext == "stl") check_binary_stl_header(path, options.max_faces);
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFile(path, kImportFlags);
+    scene = importer.ReadFile(path, kReadFlags);
   } catch (const std::exception& e) {
     throw InputError(path, std::string("cannot read mesh (") + e.what() + ")");
   }
@@ -250,7 +278,7 @@ LoadedMesh load_mesh_from_memory(const void* data, std::size_t size, const std::
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str());
+    scene = importer.ReadFileFromMemory(data, size, kReadFlags, format_hint.c_str());
   } catch (const std::exception& e) {
     throw InputError(name, std::string("cannot read mesh (") + e.what() + ")");
   }
