@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "cluster.hpp"
+#include "quadgrasp/segmentation/refine.hpp"
 #include "quadgrasp/surfaces/boundary.hpp"
 
 namespace quadgrasp::segmentation {
@@ -115,6 +116,62 @@ void describe_quadric(const Cluster& cluster, const FitFrame& frame,
   if (cylinder_form.type == SurfaceType::kEllipticCylinder) apply_form(cylinder_form, qc, s);
 }
 
+// A quadric patch that is nearly flat (SegmentationOptions::flat_*): its plane fits within a
+// small multiple of the tolerance, its normal turns little across its extent, and its faces'
+// normals agree with the plane's.
+bool nearly_flat(const TriangleMesh& mesh, const Cluster& cluster, const FitFrame& frame,
+                 const SegmentationOptions& options, const Surface& s) {
+  // A uniform segment of length L has variance L^2 / 12.
+  constexpr double kExtentPerDeviation2 = 12.0;
+  const double area = cluster.moments.area();
+  if (!(area > 0.0)) return false;
+  const double plane_rms = std::sqrt(plane_mean_squared_distance(cluster.moments)) * frame.scale;
+  if (!(plane_rms <= options.flat_plane_error_ratio * options.tolerance)) return false;
+  const PlaneFit plane = fit_plane(cluster.moments);
+  if (!(plane.normal_misfit <= options.flat_max_normal_misfit)) return false;
+  const Eigen::Vector3d mean = cluster.moments.first() / area;
+  const Eigen::Matrix3d covariance = cluster.moments.second() / area - mean * mean.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance, Eigen::EigenvaluesOnly);
+  const double extent =
+      std::sqrt(kExtentPerDeviation2 * std::max(eigen.eigenvalues()[2], 0.0)) * frame.scale;
+  double curvature = 0.0;
+  for (int f : cluster.faces)
+    for (const Eigen::Vector3d& x : mesh.corners(f))
+      curvature = std::max(curvature, std::abs(principal_curvatures(s.quadric, x).curvature1));
+  return extent * curvature <= options.flat_max_bending;
+}
+
+// The orthogonal-distance refinement of an ellipsoid or elliptic cylinder (refine.hpp), kept
+// when it fits the surface's vertices better; the type and the side (convex) stay.
+void refine_surface(const TriangleMesh& mesh, const SegmentationOptions& options,
+                    std::vector<int>& slot_of_vertex, Surface& s) {
+  const bool cylinder = s.type == SurfaceType::kEllipticCylinder;
+  if (options.refinement_iterations <= 0 || (!cylinder && s.type != SurfaceType::kEllipsoid))
+    return;
+  const WeightedPoints samples = vertex_samples(mesh, s.faces, slot_of_vertex);
+  CanonicalShape initial;
+  initial.cylinder = cylinder;
+  initial.center = s.center;
+  initial.rotation = s.rotation;
+  initial.radii = s.radii;
+  if (cylinder) initial.radii[2] = 1.0;  // unused
+  if (!initial.radii.allFinite()) return;
+  RefinementOptions refinement;
+  refinement.max_iterations = options.refinement_iterations;
+  const Refinement r = refine_shape(samples, initial, refinement);
+  if (!(r.rms_after < r.rms_before)) return;
+  s.center = r.shape.center;
+  s.rotation = r.shape.rotation;
+  s.radii = r.shape.radii;
+  s.canonical_coefficients = r.shape.radii.cwiseProduct(r.shape.radii).cwiseInverse();
+  if (cylinder) {
+    s.radii[2] = std::numeric_limits<double>::infinity();
+    s.canonical_coefficients[2] = 0.0;
+  }
+  s.axis = s.rotation.col(2);
+  s.quadric = shape_quadric(r.shape, s.convex, samples);
+}
+
 }  // namespace
 
 Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topology,
@@ -166,6 +223,7 @@ Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topolog
         id_of_cluster[static_cast<size_t>(cluster_of_face[static_cast<size_t>(f)])];
 
   result.surfaces.resize(clusters.size());
+  std::vector<int> slot_of_vertex(static_cast<size_t>(mesh.vertex_count()), -1);  // scratch
   for (size_t i = 0; i < order.size(); ++i) {
     const Cluster& cluster = clusters[static_cast<size_t>(order[i])];
     Surface& s = result.surfaces[i];
@@ -178,6 +236,12 @@ Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topolog
         std::sqrt(plane_mean_squared_distance(cluster.moments)) * frame.scale <= options.tolerance;
     if (cluster.quadric && !plane_fits && cluster.moments.area() > 0.0) {
       describe_quadric(cluster, frame, options, s);
+      if (nearly_flat(mesh, cluster, frame, options, s)) {
+        describe_plane(cluster, frame, s);
+        s.axis = Eigen::Vector3d::UnitZ();
+      } else {
+        refine_surface(mesh, options, slot_of_vertex, s);
+      }
     } else {
       describe_plane(cluster, frame, s);
     }

@@ -13,7 +13,9 @@
 // The merging runs on past the tolerance until every edge-connected component is one cluster,
 // so the merge tree can be cut at any looser tolerance or any surface count without
 // refitting the clustering. Final surfaces: a quadric cluster whose cylinder fit along its
-// flattest axis is nearly as good is reported as an elliptic cylinder.
+// flattest axis is nearly as good is reported as an elliptic cylinder; a nearly flat quadric
+// cluster (flat_* options) as its least-squares plane; each ellipsoid and elliptic cylinder
+// is then refined by an orthogonal-distance fit to its vertices (segmentation/refine.hpp).
 //
 // Input: a TriangleMesh (metres) and its Topology (compute_topology). Output: a Segmentation
 // value: the surfaces (surface.hpp, all fields filled), each face's surface id and the tree.
@@ -63,6 +65,25 @@ struct SegmentationOptions {
   double cylinder_error_ratio = 1.25;
   /// ...or within this fraction of the tolerance.
   double cylinder_tolerance_fraction = 0.5;
+  /// Each reported ellipsoid and elliptic cylinder is refined by an orthogonal-distance
+  /// least-squares fit to its own vertices (segmentation/refine.hpp), started from the
+  /// algebraic fit, which is biased (a scanned can's radius ~0.1 mm): at most this many
+  /// Levenberg-Marquardt trials; 0 reports the algebraic fit unrefined.
+  int refinement_iterations = 20;
+  /// A quadric surface that is nearly flat is reported as a plane (its least-squares plane,
+  /// with that plane's errors): a scanned box face bent by a few mm is a face to a person and
+  /// to plane-plane grasps. Nearly flat means all three of: the plane's RMS distance is within
+  /// this factor times the tolerance (the YCB cracker box's bent broad face: 1.56)...
+  double flat_plane_error_ratio = 2.0;
+  /// ...the surface's normal turns by at most this angle across the patch, rad: the patch's
+  /// extent (sqrt(12 variance) along its major in-plane axis) times the largest |principal
+  /// curvature| of the quadric at its vertices (cracker box face 0.34; every curved YCB patch
+  /// with a plane RMS under 4 mm turns by 1.5 or more)...
+  double flat_max_bending = 0.5;
+  /// ...and the faces' normals agree with the plane's: scale-free normal misfit
+  /// 1 - (mean face normal . n)^2 at most this (cracker box face 0.022, curved YCB patches
+  /// 0.11 or more; 0.05 is a mean tilt of about 13 degrees).
+  double flat_max_normal_misfit = 0.05;
   ClassificationTolerances classification;
 };
 
