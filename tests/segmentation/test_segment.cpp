@@ -250,3 +250,50 @@ TEST(HalfEllipsoid, CoarseBaseIsAPlane) {
   EXPECT_EQ(counts.count(SurfaceType::kHyperboloidTwoSheets), 0u) << describe(s);
   EXPECT_EQ(counts.count(SurfaceType::kEllipsoid), 1u) << describe(s);
 }
+
+namespace {
+
+// An open sheet bent to a circular arc of the given radius about the y axis (centre of
+// curvature below it), width along the arc, depth along y; outward normal ~ +z.
+TriangleMesh bent_sheet(double radius, double width, double depth, int nu, int nv) {
+  TriangleMesh mesh;
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j <= nv; ++j) {
+      const double angle = (static_cast<double>(i) / nu - 0.5) * width / radius;
+      mesh.vertices.emplace_back(radius * std::sin(angle),
+                                 (static_cast<double>(j) / nv - 0.5) * depth,
+                                 radius * std::cos(angle) - radius);
+    }
+  auto index = [&](int i, int j) { return i * (nv + 1) + j; };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      mesh.faces.emplace_back(index(i, j), index(i + 1, j), index(i + 1, j + 1));
+      mesh.faces.emplace_back(index(i, j), index(i + 1, j + 1), index(i, j + 1));
+    }
+  return mesh;
+}
+
+}  // namespace
+
+// A 200 x 150 mm sheet bent to R = 0.8 m (a bent box face: plane RMS 1.9 mm, just above the
+// tolerance; its normal turns 0.25 rad) is a plane; a 40 mm wide arc of R = 30 mm (plane RMS
+// 2.0 mm too, but turning 1.33 rad) stays a cylinder.
+TEST(NearlyFlat, BentSheetIsAPlaneButANarrowArcStaysACylinder) {
+  const SegmentationOptions options;
+  const Segmentation sheet = run(bent_sheet(0.8, 0.2, 0.15, 40, 30));
+  ASSERT_EQ(sheet.surfaces.size(), 1u) << describe(sheet);
+  const Surface& plane = sheet.surfaces[0];
+  EXPECT_EQ(plane.type, SurfaceType::kPlane) << describe(sheet);
+  EXPECT_NEAR(plane.normal.z(), 1.0, 1e-6);
+  // The plane's own errors, honestly: above the tolerance, within the rule's bound.
+  EXPECT_GT(plane.rms_error, options.tolerance);
+  EXPECT_LE(plane.rms_error, options.flat_plane_error_ratio * options.tolerance);
+  EXPECT_NEAR(plane.max_error, 0.5 * 0.1 * 0.1 / 0.8 * 2.0 / 3.0, 1e-3);  // ~ 2/3 of the sagitta
+
+  const Segmentation arc = run(bent_sheet(0.03, 0.04, 0.1, 24, 20));
+  ASSERT_EQ(arc.surfaces.size(), 1u) << describe(arc);
+  const Surface& cylinder = arc.surfaces[0];
+  EXPECT_EQ(cylinder.type, SurfaceType::kEllipticCylinder) << describe(arc);
+  EXPECT_NEAR(cylinder.radii[0], 0.03, 0.02 * 0.03);
+  EXPECT_NEAR(cylinder.radii[1], 0.03, 0.02 * 0.03);
+}

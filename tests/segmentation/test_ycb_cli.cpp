@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/mesh/load.hpp"
@@ -35,12 +38,28 @@ TEST(Ycb, SoupCanSideIsOneCylinderAlongTheLongAxis) {
   ASSERT_FALSE(s.surfaces.empty());
   const Surface& side = s.surfaces[0];
   ASSERT_EQ(side.type, SurfaceType::kEllipticCylinder) << describe(s);
-  // The can is 66 mm across (r = 33 mm): the scan gives 32.9 and 33.1 mm.
-  EXPECT_GT(side.radii[1], 0.0325);
-  EXPECT_LT(side.radii[0], 0.034);
+  // The can is 66 mm across (r = 33 mm). The orthogonal-distance fit of the side's vertices
+  // gives 33.17 and 32.88 mm (mean 33.02; the algebraic fit before it 33.14 and 32.88): the
+  // scan is ~0.3 mm out of round, and its side vertices are a median 32.98 mm from the axis.
+  // Bounds: the measured values +-0.2 mm (the scan's lumps are +-0.4 mm around the axis).
+  EXPECT_GT(side.radii[0], 0.0330);
+  EXPECT_LT(side.radii[0], 0.0334);
+  EXPECT_GT(side.radii[1], 0.0327);
+  EXPECT_LT(side.radii[1], 0.0331);
   const double mean_radius = 0.5 * (side.radii[0] + side.radii[1]);
-  EXPECT_GT(mean_radius, 0.0328);
-  EXPECT_LT(mean_radius, 0.034);
+  EXPECT_GT(mean_radius, 0.0329);
+  EXPECT_LT(mean_radius, 0.0332);
+  // The fit agrees with the scan itself: the median distance of the side's vertices from the
+  // fitted axis is within 0.1 mm of the mean radius (measured 0.04 mm).
+  const LoadedMesh can = load_mesh(quadgrasp::testing::test_data("ycb/005_tomato_soup_can.stl"));
+  std::vector<double> distance;
+  for (int f : side.faces)
+    for (const Eigen::Vector3d& x : can.mesh.corners(f)) {
+      const Eigen::Vector3d d = x - side.center;
+      distance.push_back((d - d.dot(side.axis) * side.axis).norm());
+    }
+  std::nth_element(distance.begin(), distance.begin() + distance.size() / 2, distance.end());
+  EXPECT_NEAR(distance[distance.size() / 2], mean_radius, 1e-4);
   EXPECT_NEAR(std::abs(side.axis.z()), 1.0, 0.01);  // the can stands along z
   EXPECT_GT(side.axis_max - side.axis_min, 0.09);   // 101 mm tall, minus the rims
   EXPECT_TRUE(side.convex);
@@ -78,6 +97,35 @@ TEST(Ycb, CrackerBoxHasFourLargeOrthogonalPlanes) {
       const double c = std::abs(normals[i].dot(normals[j]));
       EXPECT_TRUE(c > kParallel || c < kPerpendicular) << i << " " << j << " cos " << c;
     }
+}
+
+TEST(Ycb, CrackerBoxBroadFacesAreParallelPlanesAboutSixtyMillimetresApart) {
+  const std::string path = quadgrasp::testing::shared_mesh("ycb/003_cracker_box/nontextured.stl");
+  QUADGRASP_REQUIRE_SHARED(path);
+  const Segmentation s = segment_file(path);
+  // The two largest surfaces are the broad faces (158 x 210 mm = 332 cm^2 each; the scan
+  // gives 335 and 289 cm^2). One is bent by a few mm in the scan (plane RMS 2.3 mm, max
+  // 5.3 mm): a nearly flat quadric patch, reported as its least-squares plane.
+  ASSERT_GE(s.surfaces.size(), 2u);
+  const Surface& a = s.surfaces[0];
+  const Surface& b = s.surfaces[1];
+  ASSERT_EQ(a.type, SurfaceType::kPlane) << describe(s);
+  ASSERT_EQ(b.type, SurfaceType::kPlane) << describe(s);
+  EXPECT_GT(a.area, 0.025);
+  EXPECT_GT(b.area, 0.025);
+  // Opposite outward normals within 3 degrees (measured 1.65).
+  EXPECT_LT(a.normal.dot(b.normal), -std::cos(3.0 * M_PI / 180.0));
+  // The box is 60 mm thick; the scanned cardboard bulges out (71.8 mm at its widest): the
+  // planes are 64.3 mm apart at their centroids. Bounds: 60 mm, -2/+10 mm.
+  for (const auto& [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+    const double gap = from->offset - from->normal.dot(to->center);
+    EXPECT_GT(gap, 0.058);
+    EXPECT_LT(gap, 0.070);
+  }
+  // The plane's errors are reported as they are, within the flatness rule's bound.
+  const SegmentationOptions defaults;
+  for (const Surface* f : {&a, &b})
+    EXPECT_LE(f->rms_error, defaults.flat_plane_error_ratio * defaults.tolerance);
 }
 
 TEST(SegmentCommand, WritesDeterministicJsonAndAColouredMesh) {
