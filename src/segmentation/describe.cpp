@@ -117,8 +117,8 @@ void describe_quadric(const Cluster& cluster, const FitFrame& frame,
 }
 
 // A quadric patch that is nearly flat (SegmentationOptions::flat_*): its plane fits within a
-// small multiple of the tolerance, its normal turns little across its extent, and its faces'
-// normals agree with the plane's.
+// small multiple of the tolerance, its normal turns little across its extent and bends it by
+// only a few tolerances (sagitta), and its faces' normals agree with the plane's.
 bool nearly_flat(const TriangleMesh& mesh, const Cluster& cluster, const FitFrame& frame,
                  const SegmentationOptions& options, const Surface& s) {
   // A uniform segment of length L has variance L^2 / 12.
@@ -138,7 +138,11 @@ bool nearly_flat(const TriangleMesh& mesh, const Cluster& cluster, const FitFram
   for (int f : cluster.faces)
     for (const Eigen::Vector3d& x : mesh.corners(f))
       curvature = std::max(curvature, std::abs(principal_curvatures(s.quadric, x).curvature1));
-  return extent * curvature <= options.flat_max_bending;
+  // Sagitta of a circular arc of chord L and curvature k: L^2 k / 8.
+  constexpr double kSagittaPerChord2Curvature = 1.0 / 8.0;
+  return extent * curvature <= options.flat_max_bending &&
+         kSagittaPerChord2Curvature * extent * extent * curvature <=
+             options.flat_max_sagitta_ratio * options.tolerance;
 }
 
 // The orthogonal-distance refinement of an ellipsoid or elliptic cylinder (refine.hpp), kept

@@ -276,8 +276,8 @@ TriangleMesh bent_sheet(double radius, double width, double depth, int nu, int n
 }  // namespace
 
 // A 200 x 150 mm sheet bent to R = 0.8 m (a bent box face: plane RMS 1.9 mm, just above the
-// tolerance; its normal turns 0.25 rad) is a plane; a 40 mm wide arc of R = 30 mm (plane RMS
-// 2.0 mm too, but turning 1.33 rad) stays a cylinder.
+// tolerance; its normal turns 0.25 rad, sagitta 6.25 mm) is a plane; a 40 mm wide arc of
+// R = 30 mm (plane RMS 2.0 mm too, but turning 1.33 rad) stays a cylinder.
 TEST(NearlyFlat, BentSheetIsAPlaneButANarrowArcStaysACylinder) {
   const SegmentationOptions options;
   const Segmentation sheet = run(bent_sheet(0.8, 0.2, 0.15, 40, 30));

@@ -1,8 +1,9 @@
 // Geometric refinement of a fitted ellipsoid or elliptic cylinder: the orthogonal distance
 // least-squares fit to the surface's own points, started from the algebraic (moment) fit.
 //
-// The normal-constrained algebraic fit (fit.hpp) minimises |f|, not the distance, and so is
-// biased (a scanned can's radius comes out ~0.1 mm off). This minimises
+// The normal-constrained algebraic fit (fit.hpp) minimises |f| over the faces, not the
+// distance to the vertices (an analytic 60/45/30 mm ellipsoid comes out 59.84/44.89/30.03 mm).
+// This minimises
 //     sum_i w_i d_i^2,   d_i = signed orthogonal distance of point i to the surface,
 // over the canonical parameters (centre, rotation, semi-axes) by Levenberg-Marquardt
 // iterations (Ahn, Rauh and Warnecke, "Least-squares orthogonal distances fitting of circle,
@@ -48,7 +49,10 @@ struct CanonicalShape {
 };
 
 struct RefinementOptions {
-  int max_iterations = 20;  ///< Levenberg-Marquardt trials (each one pass over the points)
+  /// Levenberg-Marquardt trials, each one pass over the points. Well-determined shapes (a can,
+  /// a ball, a bowl) converge in 1-3; shallow patches of long ellipsoids creep along a valley
+  /// of nearly equal cost (20 trials: another ~0.3 % of RMS for twice the time).
+  int max_iterations = 8;
   /// Stop when a step lowers the weighted mean squared distance by less than this fraction.
   /// (1e-6 of a 0.5 mm RMS moves the parameters by well under a micrometre.)
   double relative_decrease = 1e-6;

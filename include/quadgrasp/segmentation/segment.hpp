@@ -67,9 +67,10 @@ struct SegmentationOptions {
   double cylinder_tolerance_fraction = 0.5;
   /// Each reported ellipsoid and elliptic cylinder is refined by an orthogonal-distance
   /// least-squares fit to its own vertices (segmentation/refine.hpp), started from the
-  /// algebraic fit, which is biased (a scanned can's radius ~0.1 mm): at most this many
-  /// Levenberg-Marquardt trials; 0 reports the algebraic fit unrefined.
-  int refinement_iterations = 20;
+  /// algebraic fit, which minimises |f|, not the distance (an analytic 60/45/30 mm ellipsoid
+  /// comes out 59.84/44.89/30.03 mm before, exact after; the YCB soup can's side moves by
+  /// 0.03 mm): at most this many Levenberg-Marquardt trials; <= 0 reports the algebraic fit.
+  int refinement_iterations = 8;
   /// A quadric surface that is nearly flat is reported as a plane (its least-squares plane,
   /// with that plane's errors): a scanned box face bent by a few mm is a face to a person and
   /// to plane-plane grasps. Nearly flat means all three of: the plane's RMS distance is within
@@ -80,6 +81,11 @@ struct SegmentationOptions {
   /// curvature| of the quadric at its vertices (cracker box face 0.34; every curved YCB patch
   /// with a plane RMS under 4 mm turns by 1.5 or more)...
   double flat_max_bending = 0.5;
+  /// ...its sagitta extent^2 curvature / 8 (the same extent and curvature) is at most this
+  /// factor times the tolerance: the bend is a few mm, not a large gentle curve (cracker box
+  /// face 8.1 mm = 5.4 tolerances; the curved faces of the 1 m CAD fandisk, which turn by
+  /// only 0.36 and 0.42 rad, 25.8 and 22.5 mm)...
+  double flat_max_sagitta_ratio = 8.0;
   /// ...and the faces' normals agree with the plane's: scale-free normal misfit
   /// 1 - (mean face normal . n)^2 at most this (cracker box face 0.022, curved YCB patches
   /// 0.11 or more; 0.05 is a mean tilt of about 13 degrees).
