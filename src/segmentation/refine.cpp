@@ -260,10 +260,12 @@ Refinement refine_shape(const WeightedPoints& samples, const CanonicalShape& ini
     const Eigen::VectorXd x = A.ldlt().solve(b);
     Jacobian step = Jacobian::Zero();
     for (int i = 0; i < n; ++i) step[used[static_cast<size_t>(i)]] = x[i];
-    // The Gauss-Newton model mean (d + J step)^2 predicts the decrease; converged when it is
-    // negligible (saves the pass that would confirm it).
+    // The Gauss-Newton model mean (d + J step)^2 predicts the decrease of a nearly undamped
+    // step; converged when it is negligible (saves the pass that would confirm it). A heavily
+    // damped step after a rejection predicts little by construction: no stop then.
     const double predicted = -(2.0 * current.g.dot(step) + step.dot(current.H * step));
-    if (predicted < options.relative_decrease * current.mean_square) break;
+    if (damping <= kInitialDamping && predicted < options.relative_decrease * current.mean_square)
+      break;
     const CanonicalShape next = apply_step(result.shape, step);
     const int radii_used = initial.cylinder ? 2 : 3;
     const bool valid = x.allFinite() && (next.radii.head(radii_used).array() > 0.0).all();
