@@ -253,7 +253,11 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
     throw InputError(path,
                      "unknown mesh format '." + ext + "' (supported: see `quadgrasp formats`)");
   }
-  if (ext == "ply") {
+  // Assimp recognises a PLY by its content whatever the extension, so any file starting
+  // "ply" gets the PLY checks.
+  char magic[3] = {};
+  probe.read(magic, sizeof magic);
+  if (std::string_view(magic, static_cast<std::size_t>(probe.gcount())) == "ply") {
     std::ifstream in(path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (const auto problem = detail::ply_problem(bytes)) throw InputError(path, *problem);
@@ -271,10 +275,9 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
 LoadedMesh load_mesh_from_memory(const void* data, std::size_t size, const std::string& format_hint,
                                  const LoadOptions& options, const std::string& name) {
   if (data == nullptr || size == 0) throw InputError(name, "file is empty");
-  if (format_hint == "ply") {
-    const std::string_view bytes(static_cast<const char*>(data), size);
-    if (const auto problem = detail::ply_problem(bytes)) throw InputError(name, *problem);
-  }
+  // Checked whatever the hint: Assimp recognises a PLY by its content.
+  if (const auto problem = detail::ply_problem({static_cast<const char*>(data), size}))
+    throw InputError(name, *problem);
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {
