@@ -254,10 +254,10 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
                      "unknown mesh format '." + ext + "' (supported: see `quadgrasp formats`)");
   }
   // Assimp recognises a PLY by its content whatever the extension, so any file starting
-  // "ply" gets the PLY checks.
+  // "ply" (in any case) gets the PLY checks.
   char magic[3] = {};
   probe.read(magic, sizeof magic);
-  if (std::string_view(magic, static_cast<std::size_t>(probe.gcount())) == "ply") {
+  if (detail::looks_like_ply({magic, static_cast<std::size_t>(probe.gcount())})) {
     std::ifstream in(path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (const auto problem = detail::ply_problem(bytes)) throw InputError(path, *problem);

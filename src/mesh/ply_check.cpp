@@ -1,5 +1,6 @@
 #include "ply_check.hpp"
 
+#include <cctype>
 #include <cstdint>
 #include <sstream>
 #include <vector>
@@ -24,26 +25,62 @@ struct Element {
   std::uint64_t min_tokens = 0;  // ascii: numbers per element, lists counted as empty
 };
 
-bool is_header_keyword(const std::string& word) {
-  return word == "ply" || word == "format" || word == "comment" || word == "obj_info" ||
-         word == "element" || word == "property";
+std::vector<std::string> words_of(std::string_view line) {
+  std::istringstream in{std::string(line)};
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
 }
 
-// The header's lines, up to end_header, each begin with a keyword.
+bool is_count(const std::string& word) {
+  return !word.empty() && word.size() <= 19 &&
+         word.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// What is wrong with one header line (its words), by the PLY grammar (Turk, "The PLY
+// polygon file format"): nullopt when it is well formed.
+std::optional<std::string> line_problem(const std::vector<std::string>& w, bool first) {
+  if (first) {
+    if (w.size() == 1 && w[0] == "ply") return std::nullopt;
+    return std::string("the first line must be 'ply'");
+  }
+  const std::string& keyword = w[0];
+  if (keyword == "comment" || keyword == "obj_info") return std::nullopt;
+  if (keyword == "format") {
+    const bool known = w.size() == 3 && (w[1] == "ascii" || w[1] == "binary_little_endian" ||
+                                         w[1] == "binary_big_endian");
+    if (known) return std::nullopt;
+    return std::string("the format must be ascii, binary_little_endian or binary_big_endian");
+  }
+  if (keyword == "element") {
+    if (w.size() == 3 && is_count(w[2])) return std::nullopt;
+    return std::string("an element needs a name and a count");
+  }
+  if (keyword == "property") {
+    if (w.size() == 3 && type_size(w[1]) > 0) return std::nullopt;
+    if (w.size() == 5 && w[1] == "list" && type_size(w[2]) > 0 && type_size(w[3]) > 0)
+      return std::nullopt;
+    return std::string("a property needs a known type and a name");
+  }
+  std::string problem(1, '\'');  // built by appending: GCC 12 warns (-Wrestrict) on "'" + s
+  problem.append(keyword, 0, 32).append("' is not a header keyword");
+  return problem;
+}
+
+// Every header line up to end_header is well formed.
 std::optional<std::string> header_problem(std::string_view bytes) {
   std::size_t start = 0;
+  bool first = true;
   for (int number = 1; start < bytes.size(); ++number) {
     std::size_t stop = bytes.find('\n', start);
     if (stop == std::string_view::npos) stop = bytes.size();
-    std::istringstream words{std::string(bytes.substr(start, stop - start))};
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "end_header") return std::nullopt;
-    if (!keyword.empty() && !is_header_keyword(keyword)) {
-      return "PLY header line " + std::to_string(number) + " starts with '" +
-             keyword.substr(0, 32) + "', which is not a header keyword";
-    }
+    const std::vector<std::string> words = words_of(bytes.substr(start, stop - start));
     start = stop + 1;
+    if (words.empty()) continue;
+    if (words[0] == "end_header") return std::nullopt;
+    if (const auto problem = line_problem(words, first))
+      return "PLY header line " + std::to_string(number) + ": " + *problem;
+    first = false;
   }
   return "PLY header has no end_header line";
 }
@@ -113,8 +150,16 @@ std::optional<std::string> body_shortfall(std::string_view bytes) {
 
 }  // namespace
 
+bool looks_like_ply(std::string_view bytes) {
+  // Assimp takes "ply" in any case as PLY.
+  if (bytes.size() < 3) return false;
+  for (std::size_t i = 0; i < 3; ++i)
+    if (std::tolower(static_cast<unsigned char>(bytes[i])) != "ply"[i]) return false;
+  return true;
+}
+
 std::optional<std::string> ply_problem(std::string_view bytes) {
-  if (bytes.substr(0, 3) != "ply") return std::nullopt;
+  if (!looks_like_ply(bytes)) return std::nullopt;
   if (auto problem = header_problem(bytes)) return problem;
   return body_shortfall(bytes);
 }
