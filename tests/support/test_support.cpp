@@ -54,8 +54,9 @@ CommandResult run_cli(const std::string& arguments) {
   const std::string dir = temp_dir("cli" + std::to_string(counter++));
   const std::string out_path = dir + "/stdout";
   const std::string err_path = dir + "/stderr";
-  const std::string command = std::string("'") + QUADGRASP_CLI_PATH + "' " + arguments + " >'" +
-                              out_path + "' 2>'" + err_path + "' </dev/null";
+  const std::string command = "timeout -k 10 " + std::to_string(kCliTimeoutSeconds) + " '" +
+                              QUADGRASP_CLI_PATH + "' " + arguments + " >'" + out_path + "' 2>'" +
+                              err_path + "' </dev/null";
   const int raw = std::system(command.c_str());
   CommandResult result;
   result.exit_status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);

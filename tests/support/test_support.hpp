@@ -19,8 +19,12 @@ struct CommandResult {
   std::string err;
 };
 
+/// A CLI run taking longer than this is killed (exit status 124, coreutils timeout(1)): a hang
+/// fails its test instead of stalling the suite. Generous for the sanitizer build.
+inline constexpr int kCliTimeoutSeconds = 300;
+
 /// Runs the quadgrasp CLI with the given argument string (shell syntax), capturing stdout
-/// and stderr.
+/// and stderr; killed after kCliTimeoutSeconds.
 CommandResult run_cli(const std::string& arguments);
 
 /// A fresh temporary directory for one test.
