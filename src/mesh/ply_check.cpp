@@ -1,5 +1,6 @@
 #include "ply_check.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <sstream>
@@ -47,10 +48,13 @@ std::optional<std::string> line_problem(const std::vector<std::string>& w, bool 
   const std::string& keyword = w[0];
   if (keyword == "comment" || keyword == "obj_info") return std::nullopt;
   if (keyword == "format") {
-    const bool known = w.size() == 3 && (w[1] == "ascii" || w[1] == "binary_little_endian" ||
-                                         w[1] == "binary_big_endian");
+    const bool known =
+        w.size() == 3 &&
+        (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian") &&
+        w[2] == "1.0";
     if (known) return std::nullopt;
-    return std::string("the format must be ascii, binary_little_endian or binary_big_endian");
+    return std::string(
+        "the format must be ascii, binary_little_endian or binary_big_endian, version 1.0");
   }
   if (keyword == "element") {
     if (w.size() == 3 && is_count(w[2])) return std::nullopt;
@@ -74,8 +78,16 @@ std::optional<std::string> header_problem(std::string_view bytes) {
   for (int number = 1; start < bytes.size(); ++number) {
     std::size_t stop = bytes.find('\n', start);
     if (stop == std::string_view::npos) stop = bytes.size();
-    const std::vector<std::string> words = words_of(bytes.substr(start, stop - start));
+    const std::string_view line = bytes.substr(start, stop - start);
     start = stop + 1;
+    // Assimp splits header lines at spaces only: a vertical tab before end_header hid it
+    // (found by fuzz_load_mesh), so control characters are refused outright.
+    const auto control = std::find_if(line.begin(), line.end(), [](char c) {
+      return static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r';
+    });
+    if (control != line.end())
+      return "PLY header line " + std::to_string(number) + ": a control character";
+    const std::vector<std::string> words = words_of(line);
     if (words.empty()) continue;
     if (words[0] == "end_header") return std::nullopt;
     if (const auto problem = line_problem(words, first))

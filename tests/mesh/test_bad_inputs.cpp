@@ -31,5 +31,5 @@ TEST(BadInputs, EveryCorpusFileGetsItsDocumentedOutcome) {
           }
         }
       });
-  EXPECT_EQ(checked, 24);
+  EXPECT_EQ(checked, 25);
 }

@@ -34,5 +34,5 @@ TEST(PlanBadMeshes, NeverCrashesAndExitsAsDocumented) {
           EXPECT_TRUE(plan.contains("grasps"));
         }
       });
-  EXPECT_EQ(checked, 24);
+  EXPECT_EQ(checked, 25);
 }
