@@ -22,7 +22,7 @@ for name in $targets; do
   mkdir -p "$corpus"
   if [ -d "$root/fuzz/seeds/$name" ]; then cp -n "$root/fuzz/seeds/$name"/* "$corpus"/ 2>/dev/null || true; fi
   echo "fuzz: $name for ${seconds}s" >&2
-  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$root/fuzz/lsan.supp" "$build/fuzz/$name" "$corpus" -max_total_time="$seconds" -max_len=65536 \
+  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" "$build/fuzz/$name" "$corpus" -max_total_time="$seconds" -max_len=65536 \
     -rss_limit_mb=4096 -timeout=10 -artifact_prefix="$build/findings/$name-" -print_final_stats=1 \
     2>"$build/$name.log" || { echo "fuzz: $name found a problem: see $build/$name.log" >&2; status=1; }
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$name.log" >&2 || true

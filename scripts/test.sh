@@ -11,6 +11,8 @@ if [ "${1:-}" = "--sanitize" ]; then
   build_dir="$root/build-sanitize"
   build_args=(--sanitize)
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+  # Leaks inside Assimp on its own error paths (a corpus file triggers one): see the file.
+  export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 fi
 "$root/scripts/build.sh" "${build_args[@]}"
