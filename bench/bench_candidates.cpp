@@ -24,7 +24,7 @@ void BM_PlanePlanePair(benchmark::State& state) {
   for (auto _ : state) {
     // The 30 mm pair: every posture passes the opening test and reaches the collision test.
     std::vector<Candidate> c =
-        screen_candidates(plane_plane_candidates(box, s[2], s[3]), object, franka);
+        screen_candidates(plane_plane_candidates(box, s[2], s[3]), object, franka, {}, s);
     benchmark::DoNotOptimize(c.data());
   }
   state.counters["faces"] = box.face_count();
@@ -41,7 +41,7 @@ void BM_EllipsoidPlanePair(benchmark::State& state) {
   const Gripper franka = load_gripper("franka");
   for (auto _ : state) {
     std::vector<Candidate> c =
-        screen_candidates(quadric_plane_candidates(mesh, s[0], s[1]), object, franka);
+        screen_candidates(quadric_plane_candidates(mesh, s[0], s[1]), object, franka, {}, s);
     benchmark::DoNotOptimize(c.data());
   }
   state.counters["faces"] = mesh.face_count();
@@ -56,7 +56,7 @@ void BM_CylinderPlanePair(benchmark::State& state) {
   const Gripper franka = load_gripper("franka");
   for (auto _ : state) {
     std::vector<Candidate> c =
-        screen_candidates(quadric_plane_candidates(mesh, s[0], s[3]), object, franka);
+        screen_candidates(quadric_plane_candidates(mesh, s[0], s[3]), object, franka, {}, s);
     benchmark::DoNotOptimize(c.data());
   }
   state.counters["faces"] = mesh.face_count();

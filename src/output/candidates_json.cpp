@@ -41,6 +41,7 @@ nlohmann::json to_json(const Candidate& c, const Gripper& gripper) {
   j["tcp"] = pose_to_json(c.tcp);
   j["base"] = pose_to_json(base_from_tcp(gripper, c.tcp));
   j["width"] = c.width;
+  j["closing_width"] = c.screened ? nlohmann::json(c.closing_width) : nlohmann::json(nullptr);
   nlohmann::json contacts = nlohmann::json::array();
   for (const Contact& k : c.contacts) {
     contacts.push_back(

@@ -102,6 +102,12 @@ std::vector<PlanEntry> read_planned_grasps(const std::string& text, const std::s
     if (!g.contains("width") || !g["width"].is_number()) fail("missing number \"width\"");
     p.pose.width = g["width"].get<double>();
     if (!std::isfinite(p.pose.width) || p.pose.width < 0.0) fail("\"width\" must be >= 0");
+    if (g.contains("closing_width") && !g["closing_width"].is_null()) {
+      if (!g["closing_width"].is_number()) fail("\"closing_width\" must be a number or null");
+      const double closing = g["closing_width"].get<double>();
+      if (!std::isfinite(closing) || closing < 0.0) fail("\"closing_width\" must be >= 0");
+      p.pose.width = std::max(p.pose.width, closing);  // what the hand closes to
+    }
     if (g.contains("feasible")) {
       if (!g["feasible"].is_boolean()) fail("\"feasible\" must be true or false");
       p.feasible = g["feasible"].get<bool>();

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "quadgrasp/candidates/raycast.hpp"
 
@@ -153,9 +155,45 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
   return parts;
 }
 
+namespace {
+
+bool only_pads(const std::vector<std::string>& parts) {
+  return std::all_of(parts.begin(), parts.end(),
+                     [](const std::string& part) { return part.rfind("pad", 0) == 0; });
+}
+
+// The smallest opening in (width, widest] at which no gripper part meets the object, found by
+// bisection (pad collisions only shrink as the pads move apart); none when even widest collides.
+std::optional<double> touching_opening(const CollisionModel& object, const Gripper& gripper,
+                                       const Candidate& c, double widest,
+                                       const ScreeningOptions& options) {
+  if (!(widest > c.width) ||
+      !colliding_parts(object, gripper, c.tcp, widest, options.contact_allowance).empty())
+    return std::nullopt;
+  double colliding = c.width, free = widest;
+  while (free - colliding > options.touch_resolution) {
+    const double mid = 0.5 * (colliding + free);
+    (colliding_parts(object, gripper, c.tcp, mid, options.contact_allowance).empty() ? free
+                                                                                      : colliding) =
+        mid;
+  }
+  return free;
+}
+
+double surface_deviation(const Candidate& c, const std::vector<Surface>& surfaces) {
+  double deviation = 0.0;
+  for (int id : c.surfaces)
+    if (id >= 0 && static_cast<size_t>(id) < surfaces.size())
+      deviation = std::max(deviation, surfaces[static_cast<size_t>(id)].max_error);
+  return deviation;
+}
+
+}  // namespace
+
 Candidate screen_candidate(Candidate c, const CollisionModel& object, const Gripper& gripper,
-                           const ScreeningOptions& options) {
+                           const ScreeningOptions& options, double surface_deviation) {
   c.screened = true;
+  c.closing_width = c.width;
   if (c.rejection != Rejection::kNone) return c;
   if (c.width < gripper.min_width) {
     c.rejection = Rejection::kTooNarrow;
@@ -166,14 +204,26 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
     return c;
   }
   c.colliding_parts = colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance);
+  if (!c.colliding_parts.empty() && only_pads(c.colliding_parts)) {
+    const double per_side = std::min(surface_deviation, gripper.pad_thickness);
+    const double widest = std::min(c.width + 2.0 * per_side, gripper.max_width - options.width_margin);
+    if (const std::optional<double> touch = touching_opening(object, gripper, c, widest, options)) {
+      c.closing_width = *touch;
+      c.colliding_parts.clear();
+    }
+  }
   if (!c.colliding_parts.empty()) c.rejection = Rejection::kCollision;
   return c;
 }
 
 std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
                                          const CollisionModel& object, const Gripper& gripper,
-                                         const ScreeningOptions& options) {
-  for (Candidate& c : candidates) c = screen_candidate(std::move(c), object, gripper, options);
+                                         const ScreeningOptions& options,
+                                         const std::vector<Surface>& surfaces) {
+  for (Candidate& c : candidates) {
+    const double deviation = surface_deviation(c, surfaces);
+    c = screen_candidate(std::move(c), object, gripper, options, deviation);
+  }
   return candidates;
 }
 
@@ -183,7 +233,7 @@ std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
                                        const ScreeningOptions& screening_options) {
   const CollisionModel object = build_collision_model(mesh);
   return screen_candidates(generate_candidates(mesh, surfaces, candidate_options), object, gripper,
-                           screening_options);
+                           screening_options, surfaces);
 }
 
 }  // namespace quadgrasp

@@ -13,6 +13,7 @@ constexpr double kMaxBucket = static_cast<double>(std::uint64_t{1} << (64 - kSiz
 struct Later {
   bool operator()(const MergeCandidate& x, const MergeCandidate& y) const {
     if (x.key != y.key) return x.key > y.key;
+    if (x.place != y.place) return x.place > y.place;
     if (x.a != y.a) return x.a > y.a;
     return x.b > y.b;
   }

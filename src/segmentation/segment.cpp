@@ -40,6 +40,15 @@ struct ClusterState {
   }
 };
 
+// Where a merged cluster lies: its centroid along a fixed generic direction (no symmetry
+// axis of a generated mesh), so that ties go the same way whatever the face order.
+float place(const PlaneMoments& a, const PlaneMoments& b) {
+  constexpr double kX = 0.5773502691896258, kY = 0.3141592653589793, kZ = 0.7536847478;
+  const double area = a[0] + b[0];
+  if (!(area > 0.0)) return 0.0f;
+  return static_cast<float>((kX * (a[1] + b[1]) + kY * (a[2] + b[2]) + kZ * (a[3] + b[3])) / area);
+}
+
 class PairEvaluator {
  public:
   PairEvaluator(const ClusterState& state, const FitFrame& frame, const SegmentationOptions& o)
@@ -47,6 +56,7 @@ class PairEvaluator {
         options_(o),
         scale_(frame.scale),
         tolerance_(o.tolerance / frame.scale),
+        plane_first_(o.plane_first_fraction * tolerance_),
         growth_ratio_(o.part_growth_ratio),
         growth_floor_(o.part_growth_floor * tolerance_),
         lambda_(std::pow(o.normal_weight_length / frame.scale, 2)) {}
@@ -57,12 +67,14 @@ class PairEvaluator {
     c.b = std::max(a, b);
     c.version_a = state_.slots[static_cast<size_t>(c.a)].version;
     c.version_b = state_.slots[static_cast<size_t>(c.b)].version;
+    c.place = place(state_.moments.plane[static_cast<size_t>(a)],
+                    state_.moments.plane[static_cast<size_t>(b)]);
     const double plane_rms =
         std::sqrt(plane_mean_squared_distance(state_.moments.plane[static_cast<size_t>(a)],
                                               state_.moments.plane[static_cast<size_t>(b)]));
     c.model = ClusterModel::kPlane;
     c.cost = static_cast<float>(plane_rms * scale_);
-    if (plane_rms <= tolerance_) return c;  // Occam: the plane wins, no quadric solve
+    if (plane_rms <= plane_first_) return c;  // Occam: the plane wins, no quadric solve
     const QuadricMoments ma = state_.moments.at(static_cast<size_t>(a));
     const QuadricMoments mb = state_.moments.at(static_cast<size_t>(b));
     const QuadricFit quadric = fit_quadric(assemble_system(ma + mb), lambda_);
@@ -98,6 +110,7 @@ class PairEvaluator {
   const SegmentationOptions& options_;
   double scale_;
   double tolerance_;  // normalised
+  double plane_first_;  // normalised
   double growth_ratio_;
   double growth_floor_;  // normalised
   double lambda_;

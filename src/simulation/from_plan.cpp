@@ -1,5 +1,7 @@
 #include "quadgrasp/simulation/from_plan.hpp"
 
+#include <algorithm>
+
 namespace quadgrasp {
 
 std::vector<GraspPose> grasp_poses(const Plan& plan, int top) {
@@ -10,7 +12,8 @@ std::vector<GraspPose> grasp_poses(const Plan& plan, int top) {
     GraspPose pose;
     pose.rank = g.rank;
     pose.tcp = g.candidate.tcp;
-    pose.width = g.candidate.width;
+    // The pads meet the mesh at the closing width (screening), which is what the hand closes to.
+    pose.width = std::max(g.candidate.width, g.candidate.closing_width);
     if (g.rating) {
       for (const RatedContact& c : g.rating->contacts)
         pose.torsion_radius[static_cast<size_t>(pad_side(pose.tcp, c.position))] =

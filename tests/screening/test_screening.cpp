@@ -120,6 +120,43 @@ TEST(Screening, PadsClosedOnlyHalfwayIntoTheGrippedFaceCollide) {
   EXPECT_TRUE(screen_candidate(manual_candidate(tcp, 0.029), object, franka).feasible());
 }
 
+TEST(Screening, PadsCloseUntilTheyTouchWithinTheSurfaceDeviation) {
+  // The 30 mm side gripped at 27 mm: the pads sink 1.5 mm into each face, 0.5 mm beyond the
+  // 1 mm allowance. A fitted surface that the mesh may stand out of by 1 mm lets the pads stop
+  // where they touch: the collision-free opening is 30 - 2 x 1 mm = 28 mm (up to the 0.1 mm
+  // search resolution); a deviation of 0.2 mm (widest 27.4 mm) is not enough.
+  const Gripper franka = load_gripper("franka");
+  const CollisionModel object = build_collision_model(make_box(kBoxSize, 4));
+  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d r;
+  r.col(0) = Eigen::Vector3d::UnitY();
+  r.col(2) = -Eigen::Vector3d::UnitX();
+  r.col(1) = r.col(2).cross(r.col(0));
+  tcp.linear() = r;
+  const ScreeningOptions options;
+  const Candidate rigid = screen_candidate(manual_candidate(tcp, 0.027), object, franka, options);
+  EXPECT_EQ(rigid.rejection, Rejection::kCollision);
+  EXPECT_DOUBLE_EQ(rigid.closing_width, 0.027);
+  const Candidate touching =
+      screen_candidate(manual_candidate(tcp, 0.027), object, franka, options, 0.001);
+  ASSERT_TRUE(touching.feasible());
+  EXPECT_DOUBLE_EQ(touching.width, 0.027);  // the contacts stay on the fitted faces
+  EXPECT_GE(touching.closing_width, 0.028 - 1e-9);
+  EXPECT_LE(touching.closing_width, 0.028 + options.touch_resolution + 1e-9);
+  EXPECT_EQ(screen_candidate(manual_candidate(tcp, 0.027), object, franka, options, 0.0002)
+                .rejection,
+            Rejection::kCollision);
+  // A bump deeper than the 3 mm rubber is not a face contact: squeezed to 20 mm (5 mm a side),
+  // any deviation leaves it a collision.
+  EXPECT_EQ(
+      screen_candidate(manual_candidate(tcp, 0.020), object, franka, options, 0.01).rejection,
+      Rejection::kCollision);
+  // Without pad collisions the closing width is the width.
+  const Candidate free = screen_candidate(manual_candidate(tcp, 0.03), object, franka, options, 0.001);
+  ASSERT_TRUE(free.feasible());
+  EXPECT_DOUBLE_EQ(free.closing_width, 0.03);
+}
+
 TEST(Screening, OpeningRangeWithMargin) {
   Gripper g = load_gripper("generic");
   g.min_width = 0.04;

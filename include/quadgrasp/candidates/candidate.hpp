@@ -61,6 +61,10 @@ struct Candidate {
   /// m, distance between the two contacts (the opening the pads close to); when a contact is
   /// missing, between the generator's reference points.
   double width = 0.0;
+  /// m, the opening at which the pads, closing, first touch the mesh at this pose (screening):
+  /// width, or wider where the scanned surface stands out of its fit under a pad. 0 until
+  /// screened.
+  double closing_width = 0.0;
   /// The pad at -x first ("left" in gripper.hpp), then +x; empty when the closing line missed.
   std::vector<Contact> contacts;
   Rejection rejection = Rejection::kNone;

@@ -14,6 +14,12 @@
 //    is tested without its inner contact_allowance layer. Intersection is FCL
 //    (BVHModel<OBBRSS> of the mesh vs fcl::Box); a box entirely inside a closed object
 //    (no triangle crossed) is found by a point-in-mesh parity test of its centre.
+//  - the pads close until they touch: a fitted surface is an average, and a scanned face
+//    stands out of it by up to the surface's max_error (Surface::max_error), so when only
+//    pads collide at the width, the opening is widened, by at most that deviation per side
+//    (and at most the pad thickness: a bump deeper than the rubber is not a face contact),
+//    to the smallest collision-free opening (bisection to touch_resolution). That opening is
+//    Candidate::closing_width; the contacts stay on the fitted surfaces.
 // The approach path (fingers open, moving in along z) is not tested.
 #pragma once
 
@@ -49,6 +55,8 @@ struct ScreeningOptions {
   /// m: how deep the soft pads may indent the gripped surfaces without it counting as a
   /// collision (a third of the usual 3 mm pad).
   double contact_allowance = 0.001;
+  /// m: how finely the closing search locates the opening at which the pads touch.
+  double touch_resolution = 0.0001;
 };
 
 /// Names of the gripper boxes that intersect the object at this TCP pose (object frame) and
@@ -57,14 +65,19 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
                                          const Eigen::Isometry3d& tcp, double opening,
                                          double contact_allowance);
 
-/// Screens one candidate (see the top of this header).
+/// Screens one candidate (see the top of this header). surface_deviation: m, how far the mesh
+/// may stand out of the candidate's fitted contact surfaces (the largest of their max_error);
+/// 0 tests the width only.
 Candidate screen_candidate(Candidate candidate, const CollisionModel& object,
-                           const Gripper& gripper, const ScreeningOptions& options = {});
+                           const Gripper& gripper, const ScreeningOptions& options = {},
+                           double surface_deviation = 0.0);
 
-/// Screens every candidate.
+/// Screens every candidate; with the surfaces the candidates were generated on, each may
+/// close to touch (surface_deviation from its surfaces' max_error), without them not.
 std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
                                          const CollisionModel& object, const Gripper& gripper,
-                                         const ScreeningOptions& options = {});
+                                         const ScreeningOptions& options = {},
+                                         const std::vector<Surface>& surfaces = {});
 
 /// The whole stage from (mesh, surfaces, gripper): generate every posture, then screen it,
 /// building the collision model once.

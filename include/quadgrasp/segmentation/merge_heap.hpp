@@ -21,6 +21,8 @@ struct MergeCandidate {
   /// Sort key set by push: quantised cost in the high bits, merged size in the low ones.
   std::uint64_t key = 0;
   float cost = 0.0f;  ///< m, RMS distance of the merged cluster to its fit
+  /// The last tie-break, a property of the merged cluster's geometry (not of face order).
+  float place = 0.0f;
   ClusterModel model = ClusterModel::kPlane;
   int a = 0, b = 0;  ///< slots, a < b
   std::uint32_t version_a = 0, version_b = 0;

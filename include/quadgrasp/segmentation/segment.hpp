@@ -43,6 +43,7 @@ struct SegmentationOptions {
   /// > 0: cut the merge tree at this many surfaces instead of at the tolerance.
   int surface_count = 0;
   double normal_weight_length = kDefaultNormalWeightLength;  ///< m
+  double plane_first_fraction = 0.3;
   /// A quadric is degenerate when its scale-free normal misfit (fit.hpp; a plane pair at a
   /// crease has 1/4) exceeds this...
   double max_normal_misfit = 0.1;
