@@ -174,7 +174,7 @@ std::optional<double> touching_opening(const CollisionModel& object, const Gripp
   while (free - colliding > options.touch_resolution) {
     const double mid = 0.5 * (colliding + free);
     (colliding_parts(object, gripper, c.tcp, mid, options.contact_allowance).empty() ? free
-                                                                                      : colliding) =
+                                                                                     : colliding) =
         mid;
   }
   return free;
@@ -206,7 +206,8 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
   c.colliding_parts = colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance);
   if (!c.colliding_parts.empty() && only_pads(c.colliding_parts)) {
     const double per_side = std::min(surface_deviation, gripper.pad_thickness);
-    const double widest = std::min(c.width + 2.0 * per_side, gripper.max_width - options.width_margin);
+    const double widest =
+        std::min(c.width + 2.0 * per_side, gripper.max_width - options.width_margin);
     if (const std::optional<double> touch = touching_opening(object, gripper, c, widest, options)) {
       c.closing_width = *touch;
       c.colliding_parts.clear();

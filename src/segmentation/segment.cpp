@@ -109,7 +109,7 @@ class PairEvaluator {
   const ClusterState& state_;
   const SegmentationOptions& options_;
   double scale_;
-  double tolerance_;  // normalised
+  double tolerance_;    // normalised
   double plane_first_;  // normalised
   double growth_ratio_;
   double growth_floor_;  // normalised

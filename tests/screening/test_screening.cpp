@@ -143,16 +143,16 @@ TEST(Screening, PadsCloseUntilTheyTouchWithinTheSurfaceDeviation) {
   EXPECT_DOUBLE_EQ(touching.width, 0.027);  // the contacts stay on the fitted faces
   EXPECT_GE(touching.closing_width, 0.028 - 1e-9);
   EXPECT_LE(touching.closing_width, 0.028 + options.touch_resolution + 1e-9);
-  EXPECT_EQ(screen_candidate(manual_candidate(tcp, 0.027), object, franka, options, 0.0002)
-                .rejection,
-            Rejection::kCollision);
+  EXPECT_EQ(
+      screen_candidate(manual_candidate(tcp, 0.027), object, franka, options, 0.0002).rejection,
+      Rejection::kCollision);
   // A bump deeper than the 3 mm rubber is not a face contact: squeezed to 20 mm (5 mm a side),
   // any deviation leaves it a collision.
-  EXPECT_EQ(
-      screen_candidate(manual_candidate(tcp, 0.020), object, franka, options, 0.01).rejection,
-      Rejection::kCollision);
+  EXPECT_EQ(screen_candidate(manual_candidate(tcp, 0.020), object, franka, options, 0.01).rejection,
+            Rejection::kCollision);
   // Without pad collisions the closing width is the width.
-  const Candidate free = screen_candidate(manual_candidate(tcp, 0.03), object, franka, options, 0.001);
+  const Candidate free =
+      screen_candidate(manual_candidate(tcp, 0.03), object, franka, options, 0.001);
   ASSERT_TRUE(free.feasible());
   EXPECT_DOUBLE_EQ(free.closing_width, 0.03);
 }

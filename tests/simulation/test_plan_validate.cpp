@@ -115,23 +115,43 @@ TEST(PlanValidate, ReadsEachContactsTorsionRadiusFromThePlanJson) {
   EXPECT_THROW(read_planned_grasps(plan.dump(), "plan.json"), InputError);
 }
 
-TEST(PlanValidate, WithoutGraspsTheSoupCansBestPlannedGraspHolds) {
-  // validate plans first (franka, the default tolerance) and tests its best grasp.
+TEST(PlanValidate, WithoutGraspsTheSoupCansBestPlannedGraspsHold) {
+  // validate plans first (franka, the default tolerance) and tests its best grasps. The scan
+  // is out of round (radius 32.75-33.51 mm by azimuth) and its rims stand out of the side, so
+  // the convex hull MuJoCo collides with lies off the mesh along part of the side: a grasp
+  // there is reported not_validated (the hull-based simulation cannot judge it), never as
+  // dropped. Every grasp that is simulated holds in all six directions, and the best three
+  // (side grasps across x and across y, each in two mirror postures, scores within 0.3%)
+  // include a simulated one.
   const qt::CommandResult r = qt::run_cli(
-      "validate '" + qt::test_data("ycb/005_tomato_soup_can.stl") + "' --top 1 --jobs 2");
+      "validate '" + qt::test_data("ycb/005_tomato_soup_can.stl") + "' --top 3 --jobs 2");
   ASSERT_EQ(r.exit_status, kExitOk) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["grasps_source"], "plan");
-  ASSERT_EQ(j["grasps"].size(), 1u);
-  const nlohmann::json& best = j["grasps"][0];
-  EXPECT_EQ(best["rank"], 1);
-  EXPECT_EQ(best["directions"].size(), 6u);
-  EXPECT_EQ(best["held_fraction"], 1.0) << r.out;
-  // The can's curved side: a paraboloid-cylinder patch, mean radius a few millimetres.
-  for (const nlohmann::json& e : best["torsion_radius"]) {
-    EXPECT_GT(e.get<double>(), 0.002);
-    EXPECT_LT(e.get<double>(), 0.01);
+  ASSERT_EQ(j["grasps"].size(), 3u);
+  int simulated = 0;
+  for (size_t i = 0; i < 3; ++i) {
+    const nlohmann::json& g = j["grasps"][i];
+    EXPECT_EQ(g["rank"], static_cast<int>(i) + 1);
+    ASSERT_EQ(g["directions"].size(), 6u);
+    // The can's curved side: a paraboloid-cylinder patch, mean radius a few millimetres.
+    for (const nlohmann::json& e : g["torsion_radius"]) {
+      EXPECT_GT(e.get<double>(), 0.002);
+      EXPECT_LT(e.get<double>(), 0.01);
+    }
+    const std::string first = g["directions"][0]["result"];
+    if (first == "not_validated") {
+      EXPECT_EQ(g["held_fraction"], 0.0);
+      for (const nlohmann::json& d : g["directions"]) {
+        EXPECT_EQ(d["result"], "not_validated");
+        EXPECT_EQ(d["reason"].get<std::string>().rfind("concave", 0), 0u) << d["reason"];
+      }
+      continue;
+    }
+    ++simulated;
+    EXPECT_EQ(g["held_fraction"], 1.0) << r.out;
   }
+  EXPECT_GE(simulated, 1) << r.out;
   EXPECT_NE(r.err.find("validate: planned"), std::string::npos) << r.err;
 }
 
