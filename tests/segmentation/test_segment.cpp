@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
+#include <vector>
 
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
@@ -199,15 +201,22 @@ TEST(Segment, RejectsBadOptions) {
   EXPECT_THROW(segment(mesh, Topology{}, {}), std::invalid_argument);
 }
 
-// The demo object at the default tolerance with the strict part-growth gate (ratio 2): dome
-// ellipsoid 30/30/20 mm, two cylinder arcs of radius 30 mm, the flats at y = +-22 mm and the
-// base. With the default ratio (10) a flat and an arc still merge into one long ellipsoid
-// (364/195/67 mm); the strict ratio splits noisy scans, so it is not the default.
-TEST(DemoBottle, PartsAndTypesWithTheStrictPartGrowthGate) {
-  const double radius = 0.03, flat = 0.022, dome = 0.02;
-  SegmentationOptions strict;
-  strict.part_growth_ratio = 2.0;
-  const Segmentation s = run(make_flattened_bottle(radius, flat, 0.05, dome), strict);
+// The demo object at the default options, in its shipped proportions (radius 35 mm, flats at
+// +-22 mm, 40 mm side, 20 mm dome) and in other ones (radius 30 mm, 50 mm side): dome
+// ellipsoid, two cylinder arcs, the two flats and the base. Before the plane-first fraction
+// (SegmentationOptions::plane_first_fraction = 1) the 30 mm variant merged a flat and an arc
+// into one long ellipsoid (364/195/67 mm), and the shipped one's dome and arcs merged into
+// ellipsoids unless the faces came in their generated order.
+struct BottleProportions {
+  const char* name;
+  double radius, side, dome;
+};
+class DemoBottle : public ::testing::TestWithParam<BottleProportions> {};
+
+TEST_P(DemoBottle, PartsAndTypesAtTheDefaults) {
+  const double flat = 0.022;
+  const BottleProportions p = GetParam();
+  const Segmentation s = run(make_flattened_bottle(p.radius, flat, p.side, p.dome));
   const auto counts = type_counts(s);
   ASSERT_EQ(s.surfaces.size(), 6u) << describe(s);
   ASSERT_EQ(counts.count(SurfaceType::kEllipsoid), 1u) << describe(s);
@@ -217,13 +226,13 @@ TEST(DemoBottle, PartsAndTypesWithTheStrictPartGrowthGate) {
   int flats = 0, bases = 0;
   for (const Surface& f : s.surfaces) {
     if (f.type == SurfaceType::kEllipsoid) {
-      EXPECT_NEAR(f.radii[0], radius, 0.1 * radius);
-      EXPECT_NEAR(f.radii[1], radius, 0.1 * radius);
-      EXPECT_NEAR(f.radii[2], dome, 0.2 * dome);
+      EXPECT_NEAR(f.radii[0], p.radius, 0.02 * p.radius);  // refined: 35.00/34.98/20.00 mm
+      EXPECT_NEAR(f.radii[1], p.radius, 0.02 * p.radius);
+      EXPECT_NEAR(f.radii[2], p.dome, 0.05 * p.dome);
     } else if (f.type == SurfaceType::kEllipticCylinder) {
-      // The arcs span 94 degrees each: the cross-section is loosely determined.
-      EXPECT_NEAR(f.radii[0], radius, 0.15 * radius);
-      EXPECT_NEAR(f.radii[1], radius, 0.15 * radius);
+      // The arcs span 77-94 degrees each: the cross-section is loosely determined.
+      EXPECT_NEAR(f.radii[0], p.radius, 0.15 * p.radius);
+      EXPECT_NEAR(f.radii[1], p.radius, 0.15 * p.radius);
       EXPECT_NEAR(std::abs(f.axis.z()), 1.0, 0.01);
     } else if (std::abs(f.normal.y()) > 0.99) {
       ++flats;
@@ -235,6 +244,48 @@ TEST(DemoBottle, PartsAndTypesWithTheStrictPartGrowthGate) {
   }
   EXPECT_EQ(flats, 2) << describe(s);
   EXPECT_EQ(bases, 1) << describe(s);
+}
+
+INSTANTIATE_TEST_SUITE_P(Proportions, DemoBottle,
+                         ::testing::Values(BottleProportions{"Shipped", 0.035, 0.04, 0.02},
+                                           BottleProportions{"Radius30Side50", 0.03, 0.05, 0.02}),
+                         [](const ::testing::TestParamInfo<BottleProportions>& info) {
+                           return std::string(info.param.name);
+                         });
+
+// The same mesh with its faces in another order gives the same surfaces: ties between equal
+// costs go by the merged cluster's size and then its place (centroid along a fixed direction),
+// never by face index. Measured on the demo object (exact ties everywhere: a generated mesh)
+// and the YCB soup can (a scan), three shuffles each: the same partition of the faces, the
+// same types, areas equal to 1e-9 relative (only the summation order of the moments differs).
+TEST(Segment, IndependentOfTheFaceOrder) {
+  const std::vector<TriangleMesh> meshes{
+      make_flattened_bottle(),
+      load_mesh(quadgrasp::testing::test_data("ycb/005_tomato_soup_can.stl")).mesh};
+  for (const TriangleMesh& mesh : meshes) {
+    const Segmentation reference = run(mesh);
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      std::vector<int> order(mesh.faces.size());
+      for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+      std::mt19937 random(seed);
+      std::shuffle(order.begin(), order.end(), random);
+      TriangleMesh shuffled = mesh;
+      for (size_t i = 0; i < order.size(); ++i)
+        shuffled.faces[i] = mesh.faces[static_cast<size_t>(order[i])];
+      const Segmentation s = run(shuffled);
+      ASSERT_EQ(s.surfaces.size(), reference.surfaces.size()) << seed << ": " << describe(s);
+      for (size_t i = 0; i < s.surfaces.size(); ++i) {
+        EXPECT_EQ(s.surfaces[i].type, reference.surfaces[i].type) << seed << " surface " << i;
+        EXPECT_NEAR(s.surfaces[i].area, reference.surfaces[i].area,
+                    1e-9 * reference.surfaces[i].area)
+            << seed << " surface " << i;
+      }
+      for (size_t i = 0; i < order.size(); ++i) {
+        ASSERT_EQ(s.face_surface[i], reference.face_surface[static_cast<size_t>(order[i])])
+            << "seed " << seed << " face " << order[i];
+      }
+    }
+  }
 }
 
 // The screening test's half ellipsoid (48 slices, 12 stacks): its flat base is a plane, not a

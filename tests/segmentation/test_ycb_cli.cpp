@@ -102,30 +102,52 @@ TEST(Ycb, CrackerBoxHasFourLargeOrthogonalPlanes) {
 TEST(Ycb, CrackerBoxBroadFacesAreParallelPlanesAboutSixtyMillimetresApart) {
   const std::string path = quadgrasp::testing::shared_mesh("ycb/003_cracker_box/nontextured.stl");
   QUADGRASP_REQUIRE_SHARED(path);
-  const Segmentation s = segment_file(path);
-  // The two largest surfaces are the broad faces (158 x 210 mm = 332 cm^2 each; the scan
-  // gives 335 and 289 cm^2). One is bent by a few mm in the scan (plane RMS 2.3 mm, max
-  // 5.3 mm): a nearly flat quadric patch, reported as its least-squares plane.
+  const LoadedMesh loaded = load_mesh(path);
+  const Topology topology = compute_topology(loaded.mesh);
+  // One broad face (158 x 210 mm = 332 cm^2 each) is bent by several mm in the scan (plane RMS
+  // 2.2 mm, max 5 mm). At 1.7 mm both come out whole: the two largest surfaces, planes (the
+  // bent one a nearly flat quadric patch reported as its least-squares plane).
+  SegmentationOptions looser;
+  looser.tolerance = 0.0017;
+  const Segmentation s = segment(loaded.mesh, topology, looser);
   ASSERT_GE(s.surfaces.size(), 2u);
   const Surface& a = s.surfaces[0];
   const Surface& b = s.surfaces[1];
   ASSERT_EQ(a.type, SurfaceType::kPlane) << describe(s);
   ASSERT_EQ(b.type, SurfaceType::kPlane) << describe(s);
-  EXPECT_GT(a.area, 0.025);
-  EXPECT_GT(b.area, 0.025);
-  // Opposite outward normals within 3 degrees (measured 1.65).
+  EXPECT_GT(a.area, 0.030);  // measured 335.8 and 323.1 cm^2
+  EXPECT_GT(b.area, 0.030);
+  // Opposite outward normals within 3 degrees (measured 1.64).
   EXPECT_LT(a.normal.dot(b.normal), -std::cos(3.0 * M_PI / 180.0));
   // The box is 60 mm thick; the scanned cardboard bulges out (71.8 mm at its widest): the
-  // planes are 64.3 mm apart at their centroids. Bounds: 60 mm, -2/+10 mm.
+  // planes are 64.4 mm apart at their centroids. Bounds: 60 mm, -2/+10 mm.
   for (const auto& [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
     const double gap = from->offset - from->normal.dot(to->center);
     EXPECT_GT(gap, 0.058);
     EXPECT_LT(gap, 0.070);
   }
   // The plane's errors are reported as they are, within the flatness rule's bound.
-  const SegmentationOptions defaults;
   for (const Surface* f : {&a, &b})
-    EXPECT_LE(f->rms_error, defaults.flat_plane_error_ratio * defaults.tolerance);
+    EXPECT_LE(f->rms_error, looser.flat_plane_error_ratio * looser.tolerance);
+
+  // At the default 1.5 mm the bent face does not fit one quadric within the tolerance (the
+  // merge of its halves costs 1.58 mm): it is two planes, each within 4 degrees of opposite to
+  // the flat face (measured 3.5 and 3.4: the halves of a bent roof), 300 cm^2 or more together.
+  const Segmentation d = segment(loaded.mesh, topology);
+  ASSERT_FALSE(d.surfaces.empty());
+  const Surface& flat = d.surfaces[0];
+  ASSERT_EQ(flat.type, SurfaceType::kPlane) << describe(d);
+  EXPECT_GT(flat.area, 0.030);
+  double opposite_area = 0.0;
+  int opposite_planes = 0;
+  for (const Surface& f : d.surfaces) {
+    if (f.area < 0.005 || f.normal.dot(flat.normal) > -std::cos(4.0 * M_PI / 180.0)) continue;
+    EXPECT_EQ(f.type, SurfaceType::kPlane) << describe(d);
+    opposite_area += f.area;
+    ++opposite_planes;
+  }
+  EXPECT_GT(opposite_area, 0.030) << describe(d);
+  EXPECT_LE(opposite_planes, 2) << describe(d);
 }
 
 TEST(SegmentCommand, WritesDeterministicJsonAndAColouredMesh) {
