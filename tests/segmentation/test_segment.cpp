@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <ostream>
 #include <random>
 #include <vector>
 
@@ -211,6 +212,8 @@ struct BottleProportions {
   const char* name;
   double radius, side, dome;
 };
+// Printed as its name (ctest lists parameterised tests with their printed parameter).
+void PrintTo(const BottleProportions& p, std::ostream* os) { *os << p.name; }
 class DemoBottle : public ::testing::TestWithParam<BottleProportions> {};
 
 TEST_P(DemoBottle, PartsAndTypesAtTheDefaults) {
