@@ -43,7 +43,7 @@ PlanScene plan_scene(const TriangleMesh& mesh, const Plan& plan, const Gripper& 
     if (drawn >= top) break;
     if (!g.candidate.feasible()) continue;
     const float fade = top > 1 ? static_cast<float>(drawn) / static_cast<float>(top) : 0.0f;
-    for (const GripperBox& box : gripper_boxes(gripper, g.candidate.width)) {
+    for (const GripperBox& box : gripper_boxes(gripper, g.candidate.hand_opening())) {
       const bool pad = box.part.rfind("pad", 0) == 0;
       const Eigen::Vector3f c = (1.0f - fade) * (pad ? kBestPad : kBestBody) + fade * kGrey;
       append(scene, make_box(2.0 * box.half_extents, kSceneBoxSubdivisions),

@@ -16,7 +16,7 @@ namespace quadgrasp {
 namespace segmentation {
 namespace {
 
-// Costs closer than this fraction of the tolerance are ties (broken by cluster size).
+// Costs closer than this fraction of the tolerance are ties (broken by cluster size, then place).
 constexpr double kTieQuantumFraction = 1e-3;
 // The heap is compacted when its stale entries outnumber the live candidates this many times
 // over (plus a floor, so small meshes never compact).

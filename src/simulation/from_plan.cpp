@@ -1,7 +1,5 @@
 #include "quadgrasp/simulation/from_plan.hpp"
 
-#include <algorithm>
-
 namespace quadgrasp {
 
 std::vector<GraspPose> grasp_poses(const Plan& plan, int top) {
@@ -13,7 +11,7 @@ std::vector<GraspPose> grasp_poses(const Plan& plan, int top) {
     pose.rank = g.rank;
     pose.tcp = g.candidate.tcp;
     // The pads meet the mesh at the closing width (screening), which is what the hand closes to.
-    pose.width = std::max(g.candidate.width, g.candidate.closing_width);
+    pose.width = g.candidate.hand_opening();
     if (g.rating) {
       for (const RatedContact& c : g.rating->contacts)
         pose.torsion_radius[static_cast<size_t>(pad_side(pose.tcp, c.position))] =

@@ -231,9 +231,16 @@ TEST(Plan, JsonIsDeterministicApartFromTiming) {
   const nlohmann::json j = nlohmann::json::parse(a);
   ASSERT_FALSE(j["grasps"].empty());
   const nlohmann::json& best = j["grasps"][0];
-  for (const char* key : {"rank", "kind", "surfaces", "score", "epsilon", "feasible", "rejection",
-                          "width", "tcp", "contacts", "holds_weight", "max_com_offset"})
+  for (const char* key :
+       {"rank", "kind", "surfaces", "score", "epsilon", "feasible", "rejection", "width",
+        "closing_width", "tcp", "contacts", "holds_weight", "max_com_offset"})
     EXPECT_TRUE(best.contains(key)) << key;
+  // An exact box: the pads touch at the fitted width.
+  for (const nlohmann::json& grasp : j["grasps"]) {
+    if (grasp["feasible"].get<bool>()) {
+      EXPECT_DOUBLE_EQ(grasp["closing_width"].get<double>(), grasp["width"].get<double>());
+    }
+  }
   for (const char* key : {"surface", "position", "normal", "pressure", "torsion_radius", "area"})
     EXPECT_TRUE(best["contacts"][0].contains(key)) << key;
   for (const char* key : {"friction", "torque_scale", "center_of_mass", "limit_surface_samples",

@@ -111,6 +111,15 @@ TEST(PlanValidate, ReadsEachContactsTorsionRadiusFromThePlanJson) {
   ASSERT_EQ(read.size(), 1u);
   EXPECT_EQ(read[0].pose.torsion_radius[0], 0.006);  // x -0.025: the left pad
   EXPECT_EQ(read[0].pose.torsion_radius[1], 0.004);
+  EXPECT_EQ(read[0].pose.width, 0.05);
+  // The hand closes to the closing width where screening widened it.
+  plan["grasps"][0]["closing_width"] = 0.0513;
+  EXPECT_EQ(read_planned_grasps(plan.dump(), "plan.json")[0].pose.width, 0.0513);
+  plan["grasps"][0]["closing_width"] = nullptr;
+  EXPECT_EQ(read_planned_grasps(plan.dump(), "plan.json")[0].pose.width, 0.05);
+  plan["grasps"][0]["closing_width"] = "wider";
+  EXPECT_THROW(read_planned_grasps(plan.dump(), "plan.json"), InputError);
+  plan["grasps"][0].erase("closing_width");
   plan["grasps"][0]["contacts"][0]["torsion_radius"] = "wide";
   EXPECT_THROW(read_planned_grasps(plan.dump(), "plan.json"), InputError);
 }

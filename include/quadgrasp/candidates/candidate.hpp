@@ -6,6 +6,8 @@
 // direction (palm toward object), y = z x x.
 #pragma once
 
+#include <algorithm>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
@@ -75,6 +77,8 @@ struct Candidate {
 
   /// Realisable: screened and not rejected.
   bool feasible() const { return screened && rejection == Rejection::kNone; }
+  /// m, what the hand closes to: the closing width once screened, else the width.
+  double hand_opening() const { return std::max(width, closing_width); }
 };
 
 }  // namespace quadgrasp

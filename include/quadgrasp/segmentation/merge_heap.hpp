@@ -4,7 +4,9 @@
 //
 // Order: smallest cost first, with costs equal up to cost_quantum counted as ties; ties go to
 // the smaller merged cluster (so equally flat faces grow many clusters evenly instead of one
-// cluster absorbing faces one by one), then to the smaller slot pair (determinism).
+// cluster absorbing faces one by one), then to the smaller `place` (a property of the merged
+// cluster's geometry, so that the order of the faces does not decide), and only when that is
+// equal too to the smaller slot pair.
 #pragma once
 
 #include <algorithm>

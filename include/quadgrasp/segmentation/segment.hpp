@@ -3,12 +3,15 @@
 //
 // Every face starts as a cluster; the adjacent pair whose merged fit has the smallest RMS
 // distance is merged, until every adjacent pair's error exceeds the tolerance. A merged
-// cluster is a plane whenever the plane fits within the tolerance (Occam: the quadric is then
-// not even solved); otherwise the normal-constrained quadric (fit.hpp), unless that quadric is
-// degenerate or misleading (scale-free normal misfit too large, either part fitted worse than
-// the tolerance, or a homogeneous matrix of rank <= 2: plane pairs at creases), in which case
-// the pair can only merge as a plane. Costs equal within a thousandth of the tolerance are
-// ties, won by the smaller merged cluster. Merges cost O(1) in cluster size (summed moments),
+// cluster is a plane whenever the plane fits within plane_first_fraction of the tolerance
+// (Occam: the quadric is then not even solved); otherwise the better of the plane and the
+// normal-constrained quadric (fit.hpp), unless that quadric is degenerate or misleading
+// (scale-free normal misfit too large, either part fitted worse than the tolerance, or a
+// homogeneous matrix of rank <= 2: plane pairs at creases), in which case the pair can only
+// merge as a plane. Costs equal within a thousandth of the tolerance are ties, won by the
+// smaller merged cluster, then by the merged cluster's place (its centroid along a fixed
+// direction): never by face index, so the result does not depend on the order of the faces
+// (up to the rounding of the moments' sums). Merges cost O(1) in cluster size (summed moments),
 // the queue O(log n) per update (lazy invalidation, compacted when stale entries dominate).
 // The merging runs on past the tolerance until every edge-connected component is one cluster,
 // so the merge tree can be cut at any looser tolerance or any surface count without
@@ -43,6 +46,14 @@ struct SegmentationOptions {
   /// > 0: cut the merge tree at this many surfaces instead of at the tolerance.
   int surface_count = 0;
   double normal_weight_length = kDefaultNormalWeightLength;  ///< m
+  /// A merged cluster whose least-squares plane fits within this fraction of the tolerance is
+  /// a plane without a quadric solve; above it the quadric competes. At 1 (plane whenever
+  /// within the tolerance) a curved patch grows as a plane until its plane RMS reaches the
+  /// tolerance, and such plane patches straddle tangent-continuous seams (a bottle's dome and
+  /// side, a flat and the arc beside it), which then merge into one loose quadric. 0.3 keeps
+  /// those patches small (the demo bottle in any face order and in other proportions, the YCB
+  /// sugar box's six planes); 0.5 turned the sugar box's face into an ellipsoid, 0.25 the
+  /// cracker box's bent face into a hyperboloid of two sheets.
   double plane_first_fraction = 0.3;
   /// A quadric is degenerate when its scale-free normal misfit (fit.hpp; a plane pair at a
   /// crease has 1/4) exceeds this...
@@ -55,9 +66,9 @@ struct SegmentationOptions {
   /// (the cost of the merge that made it)...
   double part_growth_ratio = 10.0;
   /// ...and worse than this fraction of the tolerance: an almost exact piece (a flat, a half
-  /// ellipsoid's base) does not dissolve into a loose quadric. A ratio of 2 also keeps a
-  /// bottle's flat and cylinder arc apart at the default tolerance, but splits noisy YCB scans
-  /// (the mustard bottle's body, the lemon's tip), so the default is the looser 10.
+  /// ellipsoid's base) does not dissolve into a loose quadric. Stricter ratios (2-4) split
+  /// noisy YCB scans (the mustard bottle 12 -> 20 surfaces at 2, the screwdriver 10 -> 14),
+  /// so the default is the looser 10.
   double part_growth_floor = 1.0 / 3.0;
   /// Rank test of the 4x4 homogeneous matrix: relative eigenvalue magnitude counted as 0.
   double rank_tolerance = 1e-3;
