@@ -22,7 +22,7 @@ struct Later {
 }  // namespace
 
 void MergeHeap::push(MergeCandidate c, int merged_size) {
-  const double bucket = std::min(static_cast<double>(c.cost) * inverse_quantum_, kMaxBucket);
+  const double bucket = std::min(static_cast<double>(c.cost()) * inverse_quantum_, kMaxBucket);
   const auto size = std::min(static_cast<std::uint64_t>(merged_size), kSizeMask);
   c.key = (static_cast<std::uint64_t>(bucket) << kSizeBits) | size;
   heap_.push_back(c);

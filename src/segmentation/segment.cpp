@@ -72,15 +72,13 @@ class PairEvaluator {
     const double plane_rms =
         std::sqrt(plane_mean_squared_distance(state_.moments.plane[static_cast<size_t>(a)],
                                               state_.moments.plane[static_cast<size_t>(b)]));
-    c.model = ClusterModel::kPlane;
-    c.cost = static_cast<float>(plane_rms * scale_);
+    c.set_fit(static_cast<float>(plane_rms * scale_), ClusterModel::kPlane);
     if (plane_rms <= plane_first_) return c;  // Occam: the plane wins, no quadric solve
     const QuadricMoments ma = state_.moments.at(static_cast<size_t>(a));
     const QuadricMoments mb = state_.moments.at(static_cast<size_t>(b));
     const QuadricFit quadric = fit_quadric(assemble_system(ma + mb), lambda_);
     if (!acceptable(quadric, plane_rms, ma, mb, a, b)) return c;
-    c.model = ClusterModel::kQuadric;
-    c.cost = static_cast<float>(quadric.rms() * scale_);
+    c.set_fit(static_cast<float>(quadric.rms() * scale_), ClusterModel::kQuadric);
     return c;
   }
 
@@ -170,10 +168,10 @@ MergeTree cluster_faces(SplitMoments moments, const Topology& topology, const Fi
     if (!state.current(c)) continue;
     Slot& a = state.slots[static_cast<size_t>(c.a)];
     Slot& b = state.slots[static_cast<size_t>(c.b)];
-    tree.merges.push_back({a.node, b.node, c.cost, c.model == ClusterModel::kQuadric});
+    tree.merges.push_back({a.node, b.node, c.cost(), c.model() == ClusterModel::kQuadric});
     a.node = face_count + static_cast<int>(tree.merges.size()) - 1;
     state.moments.absorb(static_cast<size_t>(c.a), static_cast<size_t>(c.b));
-    a.error = c.cost / frame.scale;
+    a.error = c.cost() / frame.scale;
     a.size += b.size;
     ++a.version;
     ++b.version;  // b is absorbed: every entry naming it is stale

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -22,13 +23,26 @@ enum class ClusterModel : std::uint8_t { kPlane, kQuadric };
 struct MergeCandidate {
   /// Sort key set by push: quantised cost in the high bits, merged size in the low ones.
   std::uint64_t key = 0;
-  float cost = 0.0f;  ///< m, RMS distance of the merged cluster to its fit
   /// The last tie-break, a property of the merged cluster's geometry (not of face order).
   float place = 0.0f;
-  ClusterModel model = ClusterModel::kPlane;
   int a = 0, b = 0;  ///< slots, a < b
   std::uint32_t version_a = 0, version_b = 0;
+
+  /// m, RMS distance of the merged cluster to its fit.
+  float cost() const { return std::fabs(signed_cost_); }
+  ClusterModel model() const {
+    return std::signbit(signed_cost_) ? ClusterModel::kQuadric : ClusterModel::kPlane;
+  }
+  void set_fit(float cost, ClusterModel model) {
+    signed_cost_ = model == ClusterModel::kQuadric ? -std::fabs(cost) : std::fabs(cost);
+  }
+
+ private:
+  // The cost with the model in its sign bit (-0 is a quadric of cost 0): 32 bytes an entry,
+  // half a cache line, for the heap's sift loops.
+  float signed_cost_ = 0.0f;
 };
+static_assert(sizeof(MergeCandidate) == 32);
 
 class MergeHeap {
  public:
