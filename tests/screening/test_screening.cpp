@@ -20,6 +20,18 @@ bool has_part(const Candidate& c, const std::string& part) {
          c.colliding_parts.end();
 }
 
+// The TCP at the box centre closing along y (the 30 mm side), approaching along -x (from the
+// +x side): x = (0,1,0), z = (-1,0,0).
+Eigen::Isometry3d across_the_30_mm_side() {
+  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d r;
+  r.col(0) = Eigen::Vector3d::UnitY();
+  r.col(2) = -Eigen::Vector3d::UnitX();
+  r.col(1) = r.col(2).cross(r.col(0));
+  tcp.linear() = r;
+  return tcp;
+}
+
 Candidate manual_candidate(const Eigen::Isometry3d& tcp, double width) {
   Candidate c;
   c.tcp = tcp;
@@ -104,13 +116,7 @@ TEST(Screening, PadsClosedOnlyHalfwayIntoTheGrippedFaceCollide) {
   const Gripper franka = load_gripper("franka");
   const TriangleMesh box = make_box(kBoxSize, 4);
   const CollisionModel object = build_collision_model(box);
-  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
-  // closing along y, approach along -x (from the +x side): x = (0,1,0), z = (-1,0,0).
-  Eigen::Matrix3d r;
-  r.col(0) = Eigen::Vector3d::UnitY();
-  r.col(2) = -Eigen::Vector3d::UnitX();
-  r.col(1) = r.col(2).cross(r.col(0));
-  tcp.linear() = r;
+  const Eigen::Isometry3d tcp = across_the_30_mm_side();
   EXPECT_TRUE(screen_candidate(manual_candidate(tcp, 0.03), object, franka).feasible());
   const Candidate squeezed = screen_candidate(manual_candidate(tcp, 0.024), object, franka);
   EXPECT_EQ(squeezed.rejection, Rejection::kCollision);
@@ -127,12 +133,7 @@ TEST(Screening, PadsCloseUntilTheyTouchWithinTheSurfaceDeviation) {
   // search resolution); a deviation of 0.2 mm (widest 27.4 mm) is not enough.
   const Gripper franka = load_gripper("franka");
   const CollisionModel object = build_collision_model(make_box(kBoxSize, 4));
-  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
-  Eigen::Matrix3d r;
-  r.col(0) = Eigen::Vector3d::UnitY();
-  r.col(2) = -Eigen::Vector3d::UnitX();
-  r.col(1) = r.col(2).cross(r.col(0));
-  tcp.linear() = r;
+  const Eigen::Isometry3d tcp = across_the_30_mm_side();
   const ScreeningOptions options;
   const Candidate rigid = screen_candidate(manual_candidate(tcp, 0.027), object, franka, options);
   EXPECT_EQ(rigid.rejection, Rejection::kCollision);
