@@ -2,6 +2,7 @@
 // in metres, boundary, neighbours.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -107,9 +108,18 @@ void describe_quadric(const Cluster& cluster, const FitFrame& frame,
     if (std::abs(eigen.eigenvalues()[i]) < std::abs(eigen.eigenvalues()[flattest])) flattest = i;
   const QuadricFit cylinder = fit_cylinder(system, eigen.eigenvectors().col(flattest), lambda);
   if (!cylinder.solved) return;
-  const bool near_tie =
-      cylinder.rms() <= options.cylinder_error_ratio * fit.rms() ||
-      cylinder.rms() * frame.scale <= options.cylinder_tolerance_fraction * options.tolerance;
+  // Semi-axes go as 1 / sqrt|eigenvalue|: the flattest axis against the next one.
+  std::array<double, 3> magnitude{};
+  for (int i = 0; i < 3; ++i) magnitude[static_cast<size_t>(i)] = std::abs(eigen.eigenvalues()[i]);
+  std::sort(magnitude.begin(), magnitude.end());
+  const bool long_axis =
+      (form.type == SurfaceType::kEllipsoid || form.type == SurfaceType::kHyperboloidOneSheet) &&
+      magnitude[1] >= options.cylinder_min_axis_ratio * options.cylinder_min_axis_ratio *
+                          magnitude[0];
+  const double cylinder_rms = cylinder.rms() * frame.scale;
+  const bool near_tie = cylinder.rms() <= options.cylinder_error_ratio * fit.rms() ||
+                        cylinder_rms <= options.cylinder_tolerance_fraction * options.tolerance ||
+                        (long_axis && cylinder_rms <= options.tolerance);
   if (!near_tie) return;
   const Quadric qc = to_object_frame(to_quadric(cylinder.coefficients), frame);
   const CanonicalForm cylinder_form = canonical_form(qc, centroid, options.classification);

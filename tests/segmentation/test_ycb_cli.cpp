@@ -99,6 +99,28 @@ TEST(Ycb, CrackerBoxHasFourLargeOrthogonalPlanes) {
     }
 }
 
+TEST(Ycb, MugSidesAreCylinders) {
+  // YCB 025 mug: the outside is a cylinder although an ellipsoid 176/41/41 mm fits it better
+  // (RMS 0.53 against 0.77 mm: a slight barrel); a long quadric within the tolerance of a
+  // cylinder is a cylinder (SegmentationOptions::cylinder_min_axis_ratio). The inside is a
+  // concave cylinder. Radii: the orthogonal-distance fits, measured 40.73/40.55 and
+  // 39.99/39.72 mm; bounds +-0.3 mm. The two axes are parallel (within 2 degrees).
+  const Segmentation s = segment_file(quadgrasp::testing::test_data("ycb/025_mug.obj"));
+  ASSERT_GE(s.surfaces.size(), 2u);
+  const Surface& outside = s.surfaces[0];
+  const Surface& inside = s.surfaces[1];
+  ASSERT_EQ(outside.type, SurfaceType::kEllipticCylinder) << describe(s);
+  ASSERT_EQ(inside.type, SurfaceType::kEllipticCylinder) << describe(s);
+  EXPECT_TRUE(outside.convex);
+  EXPECT_FALSE(inside.convex);
+  EXPECT_NEAR(outside.radii[0], 0.04073, 0.0003);
+  EXPECT_NEAR(outside.radii[1], 0.04055, 0.0003);
+  EXPECT_NEAR(inside.radii[0], 0.03999, 0.0003);
+  EXPECT_NEAR(inside.radii[1], 0.03972, 0.0003);
+  EXPECT_GT(std::abs(outside.axis.dot(inside.axis)), std::cos(2.0 * M_PI / 180.0));
+  EXPECT_LE(outside.rms_error, kDefaultSegmentationTolerance);
+}
+
 TEST(Ycb, CrackerBoxBroadFacesAreParallelPlanesAboutSixtyMillimetresApart) {
   const std::string path = quadgrasp::testing::shared_mesh("ycb/003_cracker_box/nontextured.stl");
   QUADGRASP_REQUIRE_SHARED(path);

@@ -75,8 +75,15 @@ struct SegmentationOptions {
   /// A quadric surface is reported as a cylinder when the cylinder fit along its flattest
   /// axis has an RMS error within this factor of the quadric's...
   double cylinder_error_ratio = 1.25;
-  /// ...or within this fraction of the tolerance.
+  /// ...or within this fraction of the tolerance...
   double cylinder_tolerance_fraction = 0.5;
+  /// ...or within the tolerance when the quadric (an ellipsoid or a hyperboloid of one sheet)
+  /// has a semi-axis at least this many times the next longest: over the patch such a quadric
+  /// is a cylinder with a slight barrel or waist, and a cylinder to a person (the authors'
+  /// soup can side, an ellipsoid 33/33/227 mm, ratio 6.9; the YCB mug's outside, 176/41/41
+  /// mm, cylinder RMS 0.77 mm against the ellipsoid's 0.53). The demo bottle's dome (35/35/20,
+  /// cylinder RMS 1.40 mm) is not long.
+  double cylinder_min_axis_ratio = 3.0;
   /// Each reported ellipsoid and elliptic cylinder is refined by an orthogonal-distance
   /// least-squares fit to its own vertices (segmentation/refine.hpp), started from the
   /// algebraic fit, which minimises |f|, not the distance (an analytic 60/45/30 mm ellipsoid
