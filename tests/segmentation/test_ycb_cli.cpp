@@ -39,9 +39,9 @@ TEST(Ycb, SoupCanSideIsOneCylinderAlongTheLongAxis) {
   const Surface& side = s.surfaces[0];
   ASSERT_EQ(side.type, SurfaceType::kEllipticCylinder) << describe(s);
   // The can is 66 mm across (r = 33 mm). The orthogonal-distance fit of the side's vertices
-  // gives 33.17 and 32.88 mm (mean 33.02; the algebraic fit before it 33.14 and 32.88): the
-  // scan is ~0.3 mm out of round, and its side vertices are a median 32.98 mm from the axis.
-  // Bounds: the measured values +-0.2 mm (the scan's lumps are +-0.4 mm around the axis).
+  // gives 33.21 and 32.77 mm (mean 32.99; 33.17 and 32.88 while the rim's 5 cm^2 were a
+  // plane of their own): the scan is ~0.4 mm out of round. Bounds: 33.2/32.9 mm +-0.2 mm
+  // (the scan's lumps are +-0.4 mm around the axis).
   EXPECT_GT(side.radii[0], 0.0330);
   EXPECT_LT(side.radii[0], 0.0334);
   EXPECT_GT(side.radii[1], 0.0327);
