@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -72,17 +73,30 @@ class PairEvaluator {
     const double plane_rms =
         std::sqrt(plane_mean_squared_distance(state_.moments.plane[static_cast<size_t>(a)],
                                               state_.moments.plane[static_cast<size_t>(b)]));
-    c.set_fit(static_cast<float>(plane_rms * scale_), ClusterModel::kPlane);
-    if (plane_rms <= plane_first_) return c;  // Occam: the plane wins, no quadric solve
+    // Two parts facing away from each other on average (the faces of a thin plate) are never
+    // one plane, however close their points: they may still be one quadric (an ellipsoid's
+    // halves). A refused plane costs more than the tolerance.
+    const bool folded = options_.refuse_folded_planes && facing_away(a, b);
+    c.set_fit(static_cast<float>((folded ? tolerance_ + plane_rms : plane_rms) * scale_),
+              ClusterModel::kPlane);
+    if (!folded && plane_rms <= plane_first_) return c;  // Occam: the plane wins, no solve
     const QuadricMoments ma = state_.moments.at(static_cast<size_t>(a));
     const QuadricMoments mb = state_.moments.at(static_cast<size_t>(b));
     const QuadricFit quadric = fit_quadric(assemble_system(ma + mb), lambda_);
-    if (!acceptable(quadric, plane_rms, ma, mb, a, b)) return c;
+    const double rival = folded ? std::numeric_limits<double>::infinity() : plane_rms;
+    if (!acceptable(quadric, rival, ma, mb, a, b)) return c;
     c.set_fit(static_cast<float>(quadric.rms() * scale_), ClusterModel::kQuadric);
     return c;
   }
 
  private:
+  // The area-weighted normals of the two clusters point into opposite half-spaces.
+  bool facing_away(int a, int b) const {
+    const auto& na = state_.moments.higher[static_cast<size_t>(a)].normal;
+    const auto& nb = state_.moments.higher[static_cast<size_t>(b)].normal;
+    return na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2] < 0.0;
+  }
+
   // The degenerate-quadric gates.
   bool acceptable(const QuadricFit& quadric, double plane_rms, const QuadricMoments& ma,
                   const QuadricMoments& mb, int a, int b) const {

@@ -194,6 +194,30 @@ TEST(Segment, ZeroAreaFacesJoinANeighbour) {
   }
 }
 
+// A plate thinner than twice the tolerance: its two broad faces lie within 1.5 mm of the
+// mid-plane, but face away from each other, so they are two planes (before the folded-plane
+// rule, 1-3 mm plates were one plane, leaving no plane pair to grasp across). The thin rims
+// join the broad faces (each within the tolerance of either).
+TEST(Segment, ThinPlateFacesStayTwoPlanes) {
+  for (const double thickness : {0.001, 0.002, 0.003}) {
+    const Segmentation s = run(make_box({0.08, 0.05, thickness}, 8));
+    ASSERT_EQ(s.surfaces.size(), 2u) << thickness << ": " << describe(s);
+    const Surface& a = s.surfaces[0];
+    const Surface& b = s.surfaces[1];
+    ASSERT_EQ(a.type, SurfaceType::kPlane);
+    ASSERT_EQ(b.type, SurfaceType::kPlane);
+    // Along z within a degree (the rim strips they took tilt them slightly).
+    EXPECT_GT(std::abs(a.normal.z()), std::cos(M_PI / 180.0)) << thickness;
+    EXPECT_LT(a.normal.dot(b.normal), -std::cos(2.0 * M_PI / 180.0)) << thickness;
+    // Together the whole plate: 2 x 80 x 50 mm plus the rim, 2 x 130 mm x thickness.
+    EXPECT_NEAR(a.area + b.area, 0.008 + 0.26 * thickness, 1e-9) << thickness;
+    EXPECT_GT(std::min(a.area, b.area), 0.004) << thickness;
+  }
+  SegmentationOptions folded;
+  folded.refuse_folded_planes = false;
+  EXPECT_EQ(run(make_box({0.08, 0.05, 0.002}, 8), folded).surfaces.size(), 1u);
+}
+
 TEST(Segment, RejectsBadOptions) {
   const TriangleMesh mesh = make_box({0.05, 0.05, 0.05}, 1);
   SegmentationOptions options;

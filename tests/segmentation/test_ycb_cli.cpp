@@ -121,6 +121,27 @@ TEST(Ycb, MugSidesAreCylinders) {
   EXPECT_LE(outside.rms_error, kDefaultSegmentationTolerance);
 }
 
+TEST(Ycb, SpatulaBladeFacesStayTwoPlanesAtTwoMillimetres) {
+  // YCB 033 spatula: the blade is about 2.7 mm thick, so at 2 mm both faces are within the
+  // tolerance of its mid-plane; they face away from each other and stay two planes (one
+  // plane of 158 cm^2 before the folded-plane rule). Measured 79.1 and 78.1 cm^2, 0.39
+  // degrees from opposite, 2.73 mm apart at the centroids.
+  const std::string path = quadgrasp::testing::shared_mesh("ycb/033_spatula/nontextured.stl");
+  QUADGRASP_REQUIRE_SHARED(path);
+  const LoadedMesh loaded = load_mesh(path);
+  SegmentationOptions options;
+  options.tolerance = 0.002;
+  const Segmentation s = segment(loaded.mesh, compute_topology(loaded.mesh), options);
+  std::vector<const Surface*> planes;
+  for (const Surface& f : s.surfaces)
+    if (f.type == SurfaceType::kPlane && f.area > 0.006) planes.push_back(&f);
+  ASSERT_EQ(planes.size(), 2u) << describe(s);
+  EXPECT_LT(planes[0]->normal.dot(planes[1]->normal), -std::cos(3.0 * M_PI / 180.0));
+  const double gap = planes[0]->offset - planes[0]->normal.dot(planes[1]->center);
+  EXPECT_GT(gap, 0.0015);
+  EXPECT_LT(gap, 0.0045);
+}
+
 TEST(Ycb, CrackerBoxBroadFacesAreParallelPlanesAboutSixtyMillimetresApart) {
   const std::string path = quadgrasp::testing::shared_mesh("ycb/003_cracker_box/nontextured.stl");
   QUADGRASP_REQUIRE_SHARED(path);
