@@ -39,7 +39,7 @@ TEST(Ycb, SoupCanSideIsOneCylinderAlongTheLongAxis) {
   const Surface& side = s.surfaces[0];
   ASSERT_EQ(side.type, SurfaceType::kEllipticCylinder) << describe(s);
   // The can is 66 mm across (r = 33 mm). The orthogonal-distance fit of the side's vertices
-  // gives 33.21 and 32.77 mm (mean 32.99; 33.17 and 32.88 while the rim's 5 cm^2 were a
+  // gives 33.20 and 32.77 mm (mean 32.98; 33.17 and 32.88 while the rim's 5 cm^2 were a
   // plane of their own): the scan is ~0.4 mm out of round. Bounds: 33.2/32.9 mm +-0.2 mm
   // (the scan's lumps are +-0.4 mm around the axis).
   EXPECT_GT(side.radii[0], 0.0330);
