@@ -55,9 +55,10 @@ struct SegmentationOptions {
   /// sugar box's six planes); 0.5 turned the sugar box's face into an ellipsoid, 0.25 the
   /// cracker box's bent face into a hyperboloid of two sheets.
   double plane_first_fraction = 0.3;
-  /// Two clusters whose area-weighted normals point into opposite half-spaces never merge as
-  /// a plane (they may as a quadric): without this the two faces of a plate up to 3 mm thick
-  /// are one plane at the default tolerance (their points are within 1.5 mm of the mid-plane).
+  /// Two clusters, each of at least tolerance^2 of area, whose area-weighted normals point
+  /// into opposite half-spaces never merge as a plane (they may as a quadric): without this
+  /// the two faces of a plate up to 3 mm thick are one plane at the default tolerance (their
+  /// points are within 1.5 mm of the mid-plane).
   bool refuse_folded_planes = true;
   /// A quadric is degenerate when its scale-free normal misfit (fit.hpp; a plane pair at a
   /// crease has 1/4) exceeds this...
