@@ -114,8 +114,8 @@ void describe_quadric(const Cluster& cluster, const FitFrame& frame,
   std::sort(magnitude.begin(), magnitude.end());
   const bool long_axis =
       (form.type == SurfaceType::kEllipsoid || form.type == SurfaceType::kHyperboloidOneSheet) &&
-      magnitude[1] >= options.cylinder_min_axis_ratio * options.cylinder_min_axis_ratio *
-                          magnitude[0];
+      magnitude[1] >=
+          options.cylinder_min_axis_ratio * options.cylinder_min_axis_ratio * magnitude[0];
   const double cylinder_rms = cylinder.rms() * frame.scale;
   const bool near_tie = cylinder.rms() <= options.cylinder_error_ratio * fit.rms() ||
                         cylinder_rms <= options.cylinder_tolerance_fraction * options.tolerance ||
