@@ -94,7 +94,7 @@ class PairEvaluator {
   // The area-weighted normals of the two clusters point into opposite half-spaces, and both
   // are at least a tolerance-sized patch (tolerance^2 of area): a smaller piece has no facing
   // of its own (a sliver flipped by noise), and exempting it saves a quadric solve per such
-  // pair (the noisy 100k-face ellipsoid benchmark: 584 ms without, 387 ms with).
+  // pair (the noisy 100k-face ellipsoid benchmark: 584 ms without, 380 ms with).
   bool facing_away(int a, int b) const {
     const PlaneMoments& pa = state_.moments.plane[static_cast<size_t>(a)];
     const PlaneMoments& pb = state_.moments.plane[static_cast<size_t>(b)];
