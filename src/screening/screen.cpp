@@ -170,12 +170,15 @@ std::optional<double> touching_opening(const CollisionModel& object, const Gripp
   if (!(widest > c.width) ||
       !colliding_parts(object, gripper, c.tcp, widest, options.contact_allowance).empty())
     return std::nullopt;
+  // 60 halvings take any stroke below a nanometre: the bound holds even for a resolution of 0.
+  constexpr int kMaxBisections = 60;
   double colliding = c.width, free = widest;
-  while (free - colliding > options.touch_resolution) {
+  for (int step = 0; step < kMaxBisections && free - colliding > options.touch_resolution; ++step) {
     const double mid = 0.5 * (colliding + free);
-    (colliding_parts(object, gripper, c.tcp, mid, options.contact_allowance).empty() ? free
-                                                                                     : colliding) =
-        mid;
+    if (colliding_parts(object, gripper, c.tcp, mid, options.contact_allowance).empty())
+      free = mid;
+    else
+      colliding = mid;
   }
   return free;
 }
