@@ -278,17 +278,11 @@ bool homogeneous_rank_at_most_two(const Quadric& q, double relative_tolerance) {
   // each of the four triple products in e3 = sum of the principal 3x3 minors has a factor
   // <= t M, so |e3| <= 4 t M^3 <= 4 t |H|_F^3. A larger |e3| proves rank >= 3 (the usual case:
   // this test runs on every accepted quadric merge).
+  constexpr std::array<std::array<int, 3>, 4> kPrincipalMinors{
+      {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
   double e3 = 0.0;
-  for (int skip = 0; skip < 4; ++skip) {
-    std::array<int, 3> keep{};
-    for (int i = 0, k = 0; i < 4; ++i)
-      if (i != skip) keep[static_cast<size_t>(k++)] = i;
-    Eigen::Matrix3d minor;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        minor(r, c) = H(keep[static_cast<size_t>(r)], keep[static_cast<size_t>(c)]);
-    e3 += minor.determinant();
-  }
+  for (const std::array<int, 3>& keep : kPrincipalMinors)
+    e3 += Eigen::Matrix3d(H(keep, keep)).determinant();
   const double frobenius = H.norm();
   if (std::abs(e3) > 4.0 * relative_tolerance * frobenius * frobenius * frobenius) return false;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eigen(H, Eigen::EigenvaluesOnly);

@@ -19,9 +19,9 @@ using quadgrasp::testing::run_cli;
 
 namespace {
 
-Segmentation segment_file(const std::string& path) {
+Segmentation segment_file(const std::string& path, const SegmentationOptions& options = {}) {
   const LoadedMesh loaded = load_mesh(path);
-  return segment(loaded.mesh, compute_topology(loaded.mesh));
+  return segment(loaded.mesh, compute_topology(loaded.mesh), options);
 }
 
 std::string describe(const Segmentation& s) {
@@ -128,10 +128,9 @@ TEST(Ycb, SpatulaBladeFacesStayTwoPlanesAtTwoMillimetres) {
   // degrees from opposite, 2.73 mm apart at the centroids.
   const std::string path = quadgrasp::testing::shared_mesh("ycb/033_spatula/nontextured.stl");
   QUADGRASP_REQUIRE_SHARED(path);
-  const LoadedMesh loaded = load_mesh(path);
   SegmentationOptions options;
   options.tolerance = 0.002;
-  const Segmentation s = segment(loaded.mesh, compute_topology(loaded.mesh), options);
+  const Segmentation s = segment_file(path, options);
   std::vector<const Surface*> planes;
   for (const Surface& f : s.surfaces)
     if (f.type == SurfaceType::kPlane && f.area > 0.006) planes.push_back(&f);
@@ -145,14 +144,12 @@ TEST(Ycb, SpatulaBladeFacesStayTwoPlanesAtTwoMillimetres) {
 TEST(Ycb, CrackerBoxBroadFacesAreParallelPlanesAboutSixtyMillimetresApart) {
   const std::string path = quadgrasp::testing::shared_mesh("ycb/003_cracker_box/nontextured.stl");
   QUADGRASP_REQUIRE_SHARED(path);
-  const LoadedMesh loaded = load_mesh(path);
-  const Topology topology = compute_topology(loaded.mesh);
   // One broad face (158 x 210 mm = 332 cm^2 each) is bent by several mm in the scan (plane RMS
   // 2.2 mm, max 5 mm). At 1.7 mm both come out whole: the two largest surfaces, planes (the
   // bent one a nearly flat quadric patch reported as its least-squares plane).
   SegmentationOptions looser;
   looser.tolerance = 0.0017;
-  const Segmentation s = segment(loaded.mesh, topology, looser);
+  const Segmentation s = segment_file(path, looser);
   ASSERT_GE(s.surfaces.size(), 2u);
   const Surface& a = s.surfaces[0];
   const Surface& b = s.surfaces[1];
@@ -176,7 +173,7 @@ TEST(Ycb, CrackerBoxBroadFacesAreParallelPlanesAboutSixtyMillimetresApart) {
   // At the default 1.5 mm the bent face does not fit one quadric within the tolerance (the
   // merge of its halves costs 1.58 mm): it is two planes, each within 4 degrees of opposite to
   // the flat face (measured 3.5 and 3.4: the halves of a bent roof), 300 cm^2 or more together.
-  const Segmentation d = segment(loaded.mesh, topology);
+  const Segmentation d = segment_file(path);
   ASSERT_FALSE(d.surfaces.empty());
   const Surface& flat = d.surfaces[0];
   ASSERT_EQ(flat.type, SurfaceType::kPlane) << describe(d);
