@@ -24,6 +24,12 @@ Segmentation segment_file(const std::string& path, const SegmentationOptions& op
   return segment(loaded.mesh, compute_topology(loaded.mesh), options);
 }
 
+SegmentationOptions at_tolerance(double tolerance) {
+  SegmentationOptions options;
+  options.tolerance = tolerance;
+  return options;
+}
+
 std::string describe(const Segmentation& s) {
   std::string text;
   for (const Surface& f : s.surfaces)
@@ -128,9 +134,7 @@ TEST(Ycb, SpatulaBladeFacesStayTwoPlanesAtTwoMillimetres) {
   // degrees from opposite, 2.73 mm apart at the centroids.
   const std::string path = quadgrasp::testing::shared_mesh("ycb/033_spatula/nontextured.stl");
   QUADGRASP_REQUIRE_SHARED(path);
-  SegmentationOptions options;
-  options.tolerance = 0.002;
-  const Segmentation s = segment_file(path, options);
+  const Segmentation s = segment_file(path, at_tolerance(0.002));
   std::vector<const Surface*> planes;
   for (const Surface& f : s.surfaces)
     if (f.type == SurfaceType::kPlane && f.area > 0.006) planes.push_back(&f);
@@ -147,8 +151,7 @@ TEST(Ycb, CrackerBoxBroadFacesAreParallelPlanesAboutSixtyMillimetresApart) {
   // One broad face (158 x 210 mm = 332 cm^2 each) is bent by several mm in the scan (plane RMS
   // 2.2 mm, max 5 mm). At 1.7 mm both come out whole: the two largest surfaces, planes (the
   // bent one a nearly flat quadric patch reported as its least-squares plane).
-  SegmentationOptions looser;
-  looser.tolerance = 0.0017;
+  const SegmentationOptions looser = at_tolerance(0.0017);
   const Segmentation s = segment_file(path, looser);
   ASSERT_GE(s.surfaces.size(), 2u);
   const Surface& a = s.surfaces[0];
