@@ -16,6 +16,7 @@ option(QUADGRASP_BUILD_BENCHMARKS "Build the Google Benchmark binary" ON)
 option(QUADGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUADGRASP_WERROR "Treat warnings as errors" OFF)
 option(QUADGRASP_FUZZ "Build the libFuzzer targets in fuzz/ (requires clang)" OFF)
+option(QUADGRASP_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -105,6 +106,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quadgraspConfig.cmake
 if(QUADGRASP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# Not under the sanitizers: an instrumented extension cannot be loaded by a plain python3.
+if(QUADGRASP_BUILD_PYTHON AND NOT QUADGRASP_SANITIZE AND NOT QUADGRASP_FUZZ)
+  add_subdirectory(python)
 endif()
 if(QUADGRASP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libassimp-dev libqhull-dev libfcl-dev libmujoco-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
 )
 missing=()
 for p in "${packages[@]}"; do

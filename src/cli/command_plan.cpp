@@ -86,6 +86,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     double mass = 0.0;
     std::string out;
     std::string scene;
+    std::string hand_frame;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -95,6 +96,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
   add_mesh_options(*command, options->mesh, /*mesh_optional=*/true);
   add_gripper_option(*command, options->gripper);
   add_tolerance_option(*command, options->tolerance);
+  add_hand_frame_option(*command, options->hand_frame);
   command
       ->add_option("--top", options->top,
                    "How many of the best grasps the summary shows and the scene draws "
@@ -112,6 +114,9 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     if (!command->parsed()) return -1;
     const auto start = std::chrono::steady_clock::now();
     const Gripper gripper = load_gripper(options->gripper);  // fail fast on a bad gripper
+    PlanJsonOptions json_options;
+    if (!options->hand_frame.empty())
+      json_options.hand_frame = hand_frame(options->hand_frame, gripper);
     const MeshInput input =
         describe_mesh_input(load_plan_mesh(options->mesh), options->mesh.density);
     const auto& [loaded, topology, report] = input;
@@ -131,7 +136,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       if (options->scene == "-") throw InputError(options->scene, "--scene needs a file name");
       write_plan_scene(options->scene, loaded.mesh, plan, gripper, options->top);
     }
-    write_output(options->out, dump_json(to_json(plan, report, gripper)));
+    write_output(options->out, dump_json(to_json(plan, report, gripper, json_options)));
     std::cerr << summary(plan, options->top);
     return static_cast<int>(plan.feasible_count() > 0 ? kExitOk : kExitNoGrasp);
   });

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "quadgrasp/core/error.hpp"
+#include "quadgrasp/gripper/hand_frame.hpp"
 
 namespace quadgrasp::cli {
 
@@ -52,6 +53,14 @@ void add_gripper_option(CLI::App& command, std::string& gripper, const std::stri
                      "Gripper: a preset (franka, robotiq_2f85, generic) or a YAML file (default "
                      "franka" +
                          extra_help + ")");
+}
+
+void add_hand_frame_option(CLI::App& command, std::string& hand_frame) {
+  std::string names;
+  for (const std::string& n : hand_frame_names()) names += (names.empty() ? "" : ", ") + n;
+  command.add_option("--hand-frame", hand_frame,
+                     "Also write each grasp's `hand` pose: the pose of this URDF link (" + names +
+                         ") for a motion planner; must match --gripper");
 }
 
 void add_tolerance_option(CLI::App& command, double& tolerance) {

@@ -46,6 +46,9 @@ MeshInput describe_mesh_input(LoadedMesh loaded, double density);
 void add_gripper_option(CLI::App& command, std::string& gripper,
                         const std::string& extra_help = "");
 
+/// --hand-frame LINK: also give each grasp's pose of a robot description's hand link.
+void add_hand_frame_option(CLI::App& command, std::string& hand_frame);
+
 /// --tolerance METRES: the segmentation tolerance.
 void add_tolerance_option(CLI::App& command, double& tolerance);
 
@@ -66,5 +69,6 @@ void register_segment_command(CLI::App& app, std::vector<CommandRunner>& runners
 void register_candidates_command(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners);
+void register_batch_command(CLI::App& app, std::vector<CommandRunner>& runners);
 
 }  // namespace quadgrasp::cli

@@ -12,6 +12,7 @@ nlohmann::json pose_to_json(const Eigen::Isometry3d& pose) {
   nlohmann::json j;
   j["position"] = to_json(Eigen::Vector3d(pose.translation()));
   j["quat_wxyz"] = nlohmann::json::array({q.w(), q.x(), q.y(), q.z()});
+  j["quat_xyzw"] = nlohmann::json::array({q.x(), q.y(), q.z(), q.w()});  // ROS order
   j["matrix"] = to_json(Eigen::Matrix4d(pose.matrix()));
   return j;
 }

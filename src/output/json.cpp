@@ -23,7 +23,8 @@ nlohmann::json to_json(const MeshReport& r) {
   nlohmann::json j;
   j["file"] = l.file;
   j["format"] = l.format;
-  j["unit"] = to_string(l.unit);
+  // The unit of the file's coordinates; every number quadgrasp writes is in metres.
+  j["file_unit"] = to_string(l.unit);
   j["unit_assumed"] = l.unit_assumed;
   j["scale_to_metres"] = l.scale_to_metres;
   j["vertices"] = r.vertices;

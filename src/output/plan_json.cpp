@@ -11,6 +11,36 @@ namespace {
 
 nlohmann::json vec2(const Eigen::Vector2d& v) { return nlohmann::json::array({v(0), v(1)}); }
 
+// What a robot needs to read the numbers right: the unit of every kind of quantity and the
+// frame of every pose.
+nlohmann::json units_json() {
+  return {{"length", "m"},
+          {"mass", "kg"},
+          {"force", "N"},
+          {"pressure", "Pa"},
+          {"stiffness", "Pa/m"},
+          {"time", "s"},
+          {"angle", "rad (keys ending in _deg: degrees)"},
+          {"area", "m^2"},
+          {"acceleration", "m/s^2"},
+          {"torque", "N m"}};
+}
+
+nlohmann::json frames_json(const PlanJsonOptions& options) {
+  nlohmann::json j;
+  j["object"] =
+      "the mesh file's frame scaled to metres; every position, direction and pose is in it";
+  j["tcp"] =
+      "grasp pose: origin midway between the pad surfaces, +z the approach (palm toward "
+      "object), +x the closing axis, y = z x x";
+  j["base"] = "the gripper's flange / coupling: the TCP axes, origin at z = -tcp_offset";
+  if (options.hand_frame)
+    j["hand"] = options.hand_frame->name + ": the URDF link (" + options.hand_frame->source +
+                "), origin at the base frame's";
+  j["quaternions"] = "unit, w >= 0; quat_wxyz = [w, x, y, z], quat_xyzw = [x, y, z, w] (ROS)";
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const RatedContact& c) {
@@ -40,13 +70,18 @@ nlohmann::json to_json(const RatedContact& c) {
   return j;
 }
 
-nlohmann::json to_json(const PlannedGrasp& g, const Gripper& gripper) {
+nlohmann::json to_json(const PlannedGrasp& g, const Gripper& gripper,
+                       const PlanJsonOptions& options) {
   // The candidate's own fields (kind, surfaces, poses, width, contacts, screening), then the
   // rating: rated contacts replace the bare ones.
   nlohmann::json j = to_json(g.candidate, gripper);
   j["rank"] = g.rank;
   j["score"] = g.score();
   j["epsilon"] = g.rating ? nlohmann::json(g.rating->epsilon) : nlohmann::json(nullptr);
+  if (options.hand_frame) {
+    j["hand"] = pose_to_json(hand_pose(*options.hand_frame, gripper, g.candidate.tcp));
+    j["hand"]["frame"] = options.hand_frame->name;
+  }
   if (g.rating) {
     nlohmann::json contacts = nlohmann::json::array();
     for (const RatedContact& k : g.rating->contacts) contacts.push_back(to_json(k));
@@ -63,8 +98,12 @@ nlohmann::json to_json(const PlannedGrasp& g, const Gripper& gripper) {
   return j;
 }
 
-nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& gripper) {
+nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& gripper,
+                       const PlanJsonOptions& options) {
   nlohmann::json j;
+  j["schema_version"] = kPlanSchemaVersion;
+  j["units"] = units_json();
+  j["frames"] = frames_json(options);
   j["mesh"] = to_json(mesh);
   j["gripper"] = to_json(gripper);
   j["tolerance"] = plan.segmentation.tolerance;
@@ -82,7 +121,7 @@ nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& 
   nlohmann::json grasps = nlohmann::json::array();
   std::map<std::string, int> by_kind, by_rejection;
   for (const PlannedGrasp& g : plan.grasps) {
-    grasps.push_back(to_json(g, gripper));
+    grasps.push_back(to_json(g, gripper, options));
     ++by_kind[to_string(g.candidate.kind)];
     if (!g.candidate.feasible()) ++by_rejection[to_string(g.candidate.rejection)];
   }

@@ -66,7 +66,7 @@ TEST(CliInfo, UnitOptionScalesAndWarningsGoToStderr) {
   EXPECT_EQ(mm.err, "");
   const nlohmann::json j = nlohmann::json::parse(mm.out);
   EXPECT_NEAR(j["volume"].get<double>(), 0.04 * 0.04 * 0.04, 1e-12);
-  EXPECT_EQ(j["unit"], "mm");
+  EXPECT_EQ(j["file_unit"], "mm");
 }
 
 TEST(CliInfo, BadInputsGetAMessageAndTheInputErrorStatus) {

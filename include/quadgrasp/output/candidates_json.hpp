@@ -1,7 +1,8 @@
 // JSON forms of the gripper and the grasp posture candidates (see docs/readme/candidates.md).
 //
-// Pose: {"position": [x, y, z], "quat_wxyz": [w, x, y, z], "matrix": 4x4 rows}, the
-// quaternion normalised with w >= 0. Candidate: {"kind", "surfaces", "tcp", "base", "width",
+// Pose: {"position": [x, y, z], "quat_wxyz": [w, x, y, z], "quat_xyzw": [x, y, z, w] (the
+// same quaternion in ROS / Eigen-coeffs / scipy order), "matrix": 4x4 rows}, the quaternion
+// normalised with w >= 0. Candidate: {"kind", "surfaces", "tcp", "base", "width",
 // "contacts": [{"surface", "position", "normal"}], "feasible", "rejection" (null when
 // feasible), "colliding_parts"}.
 #pragma once

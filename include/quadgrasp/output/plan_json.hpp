@@ -1,25 +1,41 @@
 // JSON form of a plan (`quadgrasp plan`; field meanings in docs/readme/quality.md).
 //
-// Top level: mesh (the info report), gripper, tolerance, surfaces (as `segment` gives them),
+// Top level: schema_version (kPlanSchemaVersion), units (every quantity's unit), frames
+// (what each pose is relative to), mesh (the info report; `file_unit` is the input file's
+// unit, every number is in metres), gripper, tolerance, surfaces (as `segment` gives them),
 // friction, torque_scale, center_of_mass, mass, limit_surface_samples (per contact) and
 // limit_surface_sampling {azimuths, rings}, grasps (ranked), summary (counts by kind and by
 // rejection), timing (seconds per stage). A grasp: rank, kind, surfaces, score, epsilon,
 // feasible, rejection, width, tcp {position, quat_wxyz, matrix}, base, contacts [{surface,
 // position, normal, pressure, torsion_radius, area, ...}], and what a person can act on:
 // holds_weight, max_mass, com_offset, max_com_offset. A rejected posture has score 0 and
-// epsilon null and its contacts carry no pressure.
+// epsilon null and its contacts carry no pressure. With a hand frame (PlanJsonOptions), every
+// grasp also has `hand` {frame, position, quat_wxyz, quat_xyzw, matrix}: the pose of that
+// URDF link (hand_frame.hpp) in the object frame.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
+
 #include "quadgrasp/gripper/gripper.hpp"
+#include "quadgrasp/gripper/hand_frame.hpp"
 #include "quadgrasp/mesh/report.hpp"
 #include "quadgrasp/plan/plan.hpp"
 
 namespace quadgrasp {
 
+/// The version of the plan JSON's layout: raised when a key changes meaning or goes away.
+inline constexpr int kPlanSchemaVersion = 2;
+
+struct PlanJsonOptions {
+  std::optional<HandFrame> hand_frame;  ///< also write each grasp's pose of this link
+};
+
 nlohmann::json to_json(const RatedContact& contact);
-nlohmann::json to_json(const PlannedGrasp& grasp, const Gripper& gripper);
-nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& gripper);
+nlohmann::json to_json(const PlannedGrasp& grasp, const Gripper& gripper,
+                       const PlanJsonOptions& options = {});
+nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& gripper,
+                       const PlanJsonOptions& options = {});
 
 }  // namespace quadgrasp
