@@ -19,7 +19,22 @@
 #include "quadgrasp/output/validation_json.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
 
+// std::optional<double> as a number or null (nlohmann 3.11 has no serializer for it).
+template <>
+struct nlohmann::adl_serializer<std::optional<double>> {
+  static void to_json(json& j, const std::optional<double>& v) { j = v ? json(*v) : json(nullptr); }
+  static void from_json(const json& j, std::optional<double>& v) {
+    v = j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
+  }
+};
+
 namespace quadgrasp {
+
+// The summary row's JSON (summary.jsonl, <name>.result.json): the fields by their names.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BatchRow, file, name, status, resumed, faces, surfaces, feasible,
+                                   top_kind, top_width, top_score, top_class, verdict, load_s,
+                                   plan_s, validate_s, total_s, error, input_hash)
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -42,61 +57,13 @@ void write_atomically(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-nlohmann::json optional_number(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-nlohmann::json row_to_json(const BatchRow& r) {
-  return {{"file", r.file},
-          {"name", r.name},
-          {"status", r.status},
-          {"resumed", r.resumed},
-          {"faces", r.faces},
-          {"surfaces", r.surfaces},
-          {"feasible", r.feasible},
-          {"top_kind", r.top_kind},
-          {"top_width", optional_number(r.top_width)},
-          {"top_score", optional_number(r.top_score)},
-          {"top_class", r.top_class},
-          {"verdict", r.verdict},
-          {"load_s", r.load_s},
-          {"plan_s", r.plan_s},
-          {"validate_s", r.validate_s},
-          {"total_s", r.total_s},
-          {"error", r.error},
-          {"input_hash", r.input_hash}};
-}
-
-std::optional<double> optional_from(const nlohmann::json& j) {
-  return j.is_number() ? std::optional<double>(j.get<double>()) : std::nullopt;
-}
-
 // An earlier run's result file, or nothing when it is missing or unreadable (then the object
 // is planned again).
 std::optional<BatchRow> read_result(const fs::path& path) {
   std::ifstream in(path);
   if (!in) return std::nullopt;
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
-    BatchRow r;
-    r.file = j.at("file");
-    r.name = j.at("name");
-    r.status = j.at("status");
-    r.faces = j.at("faces");
-    r.surfaces = j.at("surfaces");
-    r.feasible = j.at("feasible");
-    r.top_kind = j.at("top_kind");
-    r.top_width = optional_from(j.at("top_width"));
-    r.top_score = optional_from(j.at("top_score"));
-    r.top_class = j.at("top_class");
-    r.verdict = j.at("verdict");
-    r.load_s = j.at("load_s");
-    r.plan_s = j.at("plan_s");
-    r.validate_s = j.at("validate_s");
-    r.total_s = j.at("total_s");
-    r.error = j.at("error");
-    r.input_hash = j.at("input_hash");
-    return r;
+    return nlohmann::json::parse(in).get<BatchRow>();
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
@@ -210,7 +177,7 @@ std::string csv_number(const std::optional<double>& v) {
 
 }  // namespace
 
-std::string batch_row_json(const BatchRow& row) { return row_to_json(row).dump(); }
+std::string batch_row_json(const BatchRow& row) { return nlohmann::json(row).dump(); }
 
 std::string batch_csv_header() {
   return "file,name,status,resumed,faces,surfaces,feasible,top_kind,top_width,top_score,"
