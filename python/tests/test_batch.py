@@ -129,3 +129,17 @@ def test_dask_example_equals_batch(tmp_path, small_meshes):
         assert row["top_score"] == batch_rows[name]["top_score"]
         assert without_timing((dask_out / f"{name}.plan.json").read_text()) == \
             without_timing((batch_out / f"{name}.plan.json").read_text())
+
+
+def test_batch_validate_equals_the_cli_validation(tmp_path):
+    demo = SOURCE / "data" / "models" / "demo_bottle.stl"
+    out = tmp_path / "out"
+    run_cli("batch", demo, "--out", out, "--validate", "--directions", 1)
+    cli = tmp_path / "v.json"
+    run_cli("validate", demo, "--top", 1, "--directions", 1, "--out", cli)
+    assert json.loads((out / "demo_bottle.validation.json").read_text()) == \
+        json.loads(cli.read_text())
+    (row,) = rows(out / "summary.jsonl")
+    held = json.loads(cli.read_text())["grasps"][0]["directions"][0]["result"] == "held"
+    assert row["verdict"] == f"held {int(held)}/1"
+    assert row["validate_s"] > 0
