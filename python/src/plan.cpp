@@ -12,7 +12,7 @@
 #include "quadgrasp/output/candidates_json.hpp"
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/plan_json.hpp"
-#include "quadgrasp/output/validation_json.hpp"
+#include "quadgrasp/output/validation_context.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/validate.hpp"
 
@@ -170,15 +170,8 @@ std::shared_ptr<ValidationObject> run_validate(const MeshHandle& mesh, const Pla
     const ValidationScene scene =
         build_validation_scene(mesh->loaded.mesh, report.mass, plan->gripper, settings);
     out->results = validate_grasps(scene, grasps, directions, jobs);
-    out->context.gripper = plan->gripper;
-    out->context.gripper.grip_force = scene.grip_force();
-    out->context.object_mass = scene.object_mass();
-    out->context.convexity = scene.convexity();
+    out->context = make_validation_context(report, plan->gripper, scene, settings, "plan");
   }
-  out->context.mesh = report;
-  out->context.convexity.hull_planes.clear();
-  out->context.settings = settings;
-  out->context.grasps_source = "plan";
   return out;
 }
 

@@ -16,7 +16,7 @@
 #include "quadgrasp/output/candidates_json.hpp"
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/plan_json.hpp"
-#include "quadgrasp/output/validation_json.hpp"
+#include "quadgrasp/output/validation_context.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
 
 // std::optional<double> as a number or null (nlohmann 3.11 has no serializer for it).
@@ -81,15 +81,8 @@ ValidationOutput validate_object(const LoadedMesh& loaded, const MeshReport& rep
   const ValidationScene scene =
       build_validation_scene(loaded.mesh, report.mass, o.gripper, o.validation);
   const std::vector<GraspValidation> results = validate_grasps(scene, grasps, o.directions, 1);
-  ValidationContext context;
-  context.mesh = report;
-  context.gripper = o.gripper;
-  context.gripper.grip_force = scene.grip_force();
-  context.object_mass = scene.object_mass();
-  context.convexity = scene.convexity();
-  context.convexity.hull_planes.clear();
-  context.settings = o.validation;
-  context.grasps_source = "plan";
+  const ValidationContext context =
+      make_validation_context(report, o.gripper, scene, o.validation, "plan");
   ValidationOutput out;
   out.json = dump_json(validation_to_json(results, context));
   const GraspValidation& best = results.front();
