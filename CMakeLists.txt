@@ -24,6 +24,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(fcl REQUIRED)
+# Embree 3: the bounding-volume hierarchy of the ray and closest-point queries (src/geometry).
+find_package(embree 3 REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -57,7 +59,7 @@ target_compile_options(quadgrasp PRIVATE ${QUADGRASP_WARNINGS})
 target_compile_definitions(quadgrasp PRIVATE QUADGRASP_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/quadgrasp")
 target_link_libraries(quadgrasp
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers assimp::assimp Qhull::qhull_r fcl mujoco::mujoco yaml-cpp)
+  PRIVATE Boost::headers assimp::assimp Qhull::qhull_r fcl embree mujoco::mujoco yaml-cpp)
 # Gripper presets: data/grippers/<name>.yaml stay the single source; their text is embedded
 # into the library at configure time so `--gripper franka` works from any install location.
 file(GLOB QUADGRASP_GRIPPER_PRESETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/grippers/*.yaml)

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libassimp-dev libqhull-dev libfcl-dev libmujoco-dev
+  libeigen3-dev libassimp-dev libqhull-dev libfcl-dev libembree-dev libmujoco-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <optional>
 
-#include "quadgrasp/candidates/raycast.hpp"
+#include "quadgrasp/core/error.hpp"
+#include "quadgrasp/geometry/line_hits.hpp"
 
 namespace quadgrasp {
 namespace {
@@ -290,10 +291,18 @@ std::vector<Candidate> single_surface_candidates(const TriangleMesh& mesh, const
 std::vector<Candidate> generate_candidates(const TriangleMesh& mesh,
                                            const std::vector<Surface>& surfaces,
                                            const CandidateOptions& options) {
+  if (options.max_surfaces > 0 && surfaces.size() > options.max_surfaces)
+    throw WorkLimitError(std::to_string(surfaces.size()) + " surfaces, more than the bound of " +
+                         std::to_string(options.max_surfaces) +
+                         " (--max-surfaces; a coarser --tolerance gives fewer)");
   std::vector<Candidate> out;
-  auto append = [&out](std::vector<Candidate>&& more) {
+  auto append = [&out, &options](std::vector<Candidate>&& more) {
     out.insert(out.end(), std::make_move_iterator(more.begin()),
                std::make_move_iterator(more.end()));
+    if (options.max_postures > 0 && out.size() > options.max_postures)
+      throw WorkLimitError("more than " + std::to_string(options.max_postures) +
+                           " grasp postures (--max-postures; a coarser --tolerance gives fewer "
+                           "surfaces and postures)");
   };
   if (options.pairs) {
     for (size_t i = 0; i < surfaces.size(); ++i) {

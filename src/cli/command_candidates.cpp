@@ -41,6 +41,7 @@ void register_candidates_command(CLI::App& app, std::vector<CommandRunner>& runn
     std::string gripper = kDefaultGripperPreset;
     double tolerance = kDefaultSegmentationTolerance;
     std::string out;
+    WorkLimits limits;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -50,6 +51,7 @@ void register_candidates_command(CLI::App& app, std::vector<CommandRunner>& runn
   add_mesh_options(*command, options->mesh);
   add_gripper_option(*command, options->gripper);
   add_tolerance_option(*command, options->tolerance);
+  add_work_limit_options(*command, options->limits);
   command->add_option("--out,-o", options->out, "Write the JSON to this file instead of stdout");
   runners.push_back([command, options]() {
     if (!command->parsed()) return -1;
@@ -59,9 +61,11 @@ void register_candidates_command(CLI::App& app, std::vector<CommandRunner>& runn
     const auto& [loaded, topology, report] = input;
     SegmentationOptions segmentation_options;
     segmentation_options.tolerance = options->tolerance;
-    const Segmentation segmentation = segment(loaded.mesh, topology, segmentation_options);
-    const std::vector<Candidate> candidates =
-        plan_candidates(loaded.mesh, segmentation.surfaces, gripper);
+    const ObjectModel object = build_object_model(loaded.mesh, topology, report.mass);
+    warn_if_larger_than_gripper(object, gripper);
+    const Segmentation segmentation = segment(object.mesh(), object.topology, segmentation_options);
+    const std::vector<Candidate> candidates = plan_candidates(
+        object, segmentation.surfaces, gripper, options->limits.candidate_options());
 
     nlohmann::json out;
     out["mesh"] = to_json(report);
@@ -72,7 +76,7 @@ void register_candidates_command(CLI::App& app, std::vector<CommandRunner>& runn
     out["surfaces"] = surfaces;
     out["candidates"] = candidates_to_json(candidates, gripper);
     out["summary"] = summary(candidates);
-    write_output(options->out, dump_json(out));
+    write_output(options->out, dump_json(out), options->limits.max_output_mb);
     return static_cast<int>(kExitOk);
   });
 }

@@ -11,6 +11,7 @@
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/plan_json.hpp"
 #include "quadgrasp/output/scene_glb.hpp"
@@ -86,6 +87,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     double mass = 0.0;
     std::string out;
     std::string scene;
+    WorkLimits limits;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -99,11 +101,12 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       ->add_option("--top", options->top,
                    "How many of the best grasps the summary shows and the scene draws "
                    "(default 5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   command
       ->add_option("--mass", options->mass,
                    "Object mass, kg (default: the mesh's volume x --density)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
+  add_work_limit_options(*command, options->limits);
   command->add_option("--out,-o", options->out, "Write the JSON to this file instead of stdout");
   command->add_option("--scene", options->scene,
                       "Also write a GLB scene: the object coloured by surface and the gripper "
@@ -120,18 +123,25 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     if (!(report.mass.mass > 0.0) && options->mass <= 0.0)
       throw InputError(report.load.file,
                        "the mesh encloses no volume, so its mass is unknown: give --mass");
+    ObjectModelOptions model_options;
+    model_options.density = options->mesh.density;
+    if (options->mass > 0.0) model_options.mass = options->mass;
+    const ObjectModel object =
+        build_object_model(loaded.mesh, topology, report.mass, model_options);
+    warn_if_larger_than_gripper(object, gripper);
     PlanOptions plan_options;
     plan_options.segmentation.tolerance = options->tolerance;
-    if (options->mass > 0.0) plan_options.mass = options->mass;
-    Plan plan = plan_grasps(loaded.mesh, topology, report.mass, gripper, plan_options);
+    plan_options.candidates = options->limits.candidate_options();
+    Plan plan = plan_grasps(object, gripper, plan_options);
     plan.timing.load_s = load_s;
     plan.timing.total_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!options->scene.empty()) {
       if (options->scene == "-") throw InputError(options->scene, "--scene needs a file name");
-      write_plan_scene(options->scene, loaded.mesh, plan, gripper, options->top);
+      write_plan_scene(options->scene, object.mesh(), plan, gripper, options->top);
     }
-    write_output(options->out, dump_json(to_json(plan, report, gripper)));
+    write_output(options->out, dump_json(to_json(plan, report, gripper)),
+                 options->limits.max_output_mb);
     std::cerr << summary(plan, options->top);
     return static_cast<int>(plan.feasible_count() > 0 ? kExitOk : kExitNoGrasp);
   });

@@ -28,12 +28,12 @@ void register_segment_command(CLI::App& app, std::vector<CommandRunner>& runners
           ->add_option("--tolerance", options->tolerance,
                        "Approximation tolerance: RMS distance of a surface's faces to its fit, "
                        "metres (default 0.0015)")
-          ->check(CLI::PositiveNumber);
+          ->check(positive_finite());
   CLI::Option* surfaces =
       command
           ->add_option("--surfaces", options->surfaces,
                        "Cut the merge tree at this many surfaces instead of at the tolerance")
-          ->check(CLI::PositiveNumber);
+          ->check(positive_finite());
   tolerance->excludes(surfaces);
   command->add_option("--out,-o", options->out, "Write the JSON to this file instead of stdout");
   command->add_option("--colored", options->colored,

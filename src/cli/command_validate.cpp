@@ -37,20 +37,10 @@ struct Options {
   int jobs = 1;
   std::string out;
   ValidationSettings settings;
+  // Angles the user gives in degrees (the library's defaults); settings holds radians.
+  double shake_angle_deg = 5.0;
+  double max_rotation_deg = 15.0;
 };
-
-// The mass properties at the density, or scaled to the given mass (same centre of mass;
-// inertia scales with mass at a uniform density).
-MassProperties object_mass(const MeshReport& report, double density, double mass) {
-  MassProperties m = report.mass;
-  if (mass > 0.0 && m.mass > 0.0) {
-    const double factor = mass / m.mass;
-    m.inertia *= factor;
-    m.mass = mass;
-    m.density = density * factor;
-  }
-  return m;
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -96,56 +86,57 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
   command
       ->add_option("--tolerance", o->tolerance,
                    "Planning without --grasps: segmentation tolerance, m (default 0.0015)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command->add_option("--gripper", o->gripper,
                       "Gripper: a preset (franka, robotiq_2f85, generic) or a YAML file "
                       "(default franka; use the one the plan used)");
   command->add_option("--top", o->top, "Test the best K feasible grasps (default 5)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command
       ->add_option("--directions", o->directions,
                    "Gravity directions per grasp: approach-down first (default 6)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command
       ->add_option("--grip-force", o->grip_force,
                    "Grip force per finger, N (default: the gripper's)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   CLI::Option* mass =
       command->add_option("--mass", o->mass, "Object mass, kg (instead of --density)")
-          ->check(CLI::PositiveNumber);
+          ->check(positive_finite());
   mass->excludes(command->get_option("--density"));
   command->add_option("--jobs,-j", o->jobs, "Simulation threads (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command->add_option("--out,-o", o->out, "Write the JSON to this file instead of stdout");
   // Test parameters (documented defaults in ValidationSettings).
   command->add_option("--timestep", s.timestep, "Simulation step, s (default 0.001)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command->add_option("--lift-height", s.lift_height, "Lift, m (default 0.1)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   command->add_option("--shake-amplitude", s.shake_amplitude, "Shake amplitude, m (default 0.02)")
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--shake-angle", s.shake_angle_deg, "Shake angle, degrees (default 5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
+  command->add_option("--shake-angle-deg,--shake-angle", o->shake_angle_deg,
+                      "Shake angle, degrees (default 5)")
+      ->check(non_negative_finite());
   command->add_option("--shake-frequency", s.shake_frequency, "Shake frequency, Hz (default 2)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command->add_option("--shake-duration", s.shake_duration, "Shake duration, s (default 1.5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   command
       ->add_option("--penetration-tolerance", s.penetration_tolerance,
                    "Pre-grasp penetration counted as collision, m (default 0.001)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   command
       ->add_option("--width-tolerance", s.width_tolerance,
                    "Closed vs planned width allowed, m (default 0.003)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   command
       ->add_option("--max-displacement", s.max_displacement,
                    "Held: object moved less than this in the hand, m (default 0.01)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command
-      ->add_option("--max-rotation", s.max_rotation_deg,
+      ->add_option("--max-rotation-deg,--max-rotation", o->max_rotation_deg,
                    "Held: object turned less than this in the hand, degrees (default 15)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
 
   runners.push_back([command, o]() {
     if (!command->parsed()) return -1;
@@ -173,14 +164,17 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
       print_warnings({"the mesh is not watertight: its mass and inertia are estimates"});
     if (!(context.mesh.mass.mass > 0.0))
       throw InputError(context.mesh.load.file, "the mesh encloses no volume: cannot simulate it");
-    const MassProperties mass = object_mass(context.mesh, o->mesh.density, o->mass);
+    ObjectModelOptions model_options;
+    model_options.density = o->mesh.density;
+    if (o->mass > 0.0) model_options.mass = o->mass;
+    const ObjectModel object =
+        build_object_model(loaded.mesh, topology, context.mesh.mass, model_options);
+    warn_if_larger_than_gripper(object, gripper);
     if (o->grasps.empty()) {
       PlanOptions plan_options;
       plan_options.segmentation.tolerance = o->tolerance;
-      if (o->mass > 0.0) plan_options.mass = o->mass;
       const auto plan_start = std::chrono::steady_clock::now();
-      const Plan plan =
-          plan_grasps(loaded.mesh, topology, context.mesh.mass, gripper, plan_options);
+      const Plan plan = plan_grasps(object, gripper, plan_options);
       grasps = grasp_poses(plan, o->top);
       std::cerr
           << "validate: planned " << plan.grasps.size() << " postures, " << plan.feasible_count()
@@ -194,10 +188,12 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
       }
     }
     ValidationSettings settings = o->settings;
+    settings.shake_angle = o->shake_angle_deg / kDegreesPerRadian;
+    settings.max_rotation = o->max_rotation_deg / kDegreesPerRadian;
     settings.grip_force = o->grip_force;
 
     const auto start = std::chrono::steady_clock::now();
-    const ValidationScene scene = build_validation_scene(loaded.mesh, mass, gripper, settings);
+    const ValidationScene scene = build_validation_scene(object, gripper, settings);
     const std::vector<GraspValidation> results =
         validate_grasps(scene, grasps, o->directions, o->jobs);
     const double seconds =

@@ -1,11 +1,44 @@
 #include "common.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
 #include "quadgrasp/core/error.hpp"
 
 namespace quadgrasp::cli {
+namespace {
+
+// The number the text holds in full, or NaN.
+double parse_number(const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) return std::nan("");
+  return value;
+}
+
+}  // namespace
+
+const CLI::Validator& positive_finite() {
+  static const CLI::Validator check(
+      [](std::string& text) -> std::string {
+        const double v = parse_number(text);
+        return std::isfinite(v) && v > 0.0 ? "" : "must be a positive finite number, not " + text;
+      },
+      "POSITIVE");
+  return check;
+}
+
+const CLI::Validator& non_negative_finite() {
+  static const CLI::Validator check(
+      [](std::string& text) -> std::string {
+        const double v = parse_number(text);
+        return std::isfinite(v) && v >= 0.0 ? "" : "must be a finite number >= 0, not " + text;
+      },
+      "NONNEGATIVE");
+  return check;
+}
 
 void add_mesh_options(CLI::App& command, MeshOptions& options, bool mesh_optional) {
   CLI::Option* mesh =
@@ -13,18 +46,22 @@ void add_mesh_options(CLI::App& command, MeshOptions& options, bool mesh_optiona
   if (!mesh_optional) mesh->required();
   command
       .add_option("--unit", options.unit,
-                  "Length unit of the mesh file: m, cm, mm or in (default: m, with a warning "
-                  "when the object's size is implausible)")
-      ->check(CLI::IsMember({"m", "cm", "mm", "in"}));
+                  "Length unit of the mesh file: m, cm, mm or in, any case (default: m; an "
+                  "object too large for metres is refused, exit 3, unless --unit m is given)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return parse_length_unit(text) ? "" : "must be m, cm, mm or in, not " + text;
+          },
+          "{m,cm,mm,in}"));
   command.add_option("--scale", options.scale, "Extra scale factor applied after the unit")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command.add_option("--density", options.density, "Object density, kg/m^3 (default 1000)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command
       .add_option("--max-faces", options.max_faces,
                   "Refuse meshes with more triangles (exit 3); 0: no limit (default 5000000, "
                   "about 4 GB of peak memory)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
 }
 
 LoadedMesh load_mesh_from_options(const MeshOptions& options) {
@@ -59,14 +96,58 @@ void add_tolerance_option(CLI::App& command, double& tolerance) {
       .add_option("--tolerance", tolerance,
                   "Segmentation tolerance: RMS distance of a surface's faces to its fit, metres "
                   "(default 0.0015)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
+}
+
+void warn_if_larger_than_gripper(const ObjectModel& object, const Gripper& gripper) {
+  const double narrowest = principal_extents(object).minCoeff();
+  if (narrowest > kFarLargerThanOpening * gripper.max_width) {
+    constexpr double kMillimetresPerMetre = 1000.0;
+    print_warnings({"the object is " +
+                    std::to_string(static_cast<long long>(narrowest * kMillimetresPerMetre)) +
+                    " mm across even where it is narrowest, far more than the gripper opens (" +
+                    std::to_string(static_cast<long long>(gripper.max_width * kMillimetresPerMetre)) +
+                    " mm): no grasp can fit (is --unit right?)"});
+  }
 }
 
 void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) std::cerr << "quadgrasp: warning: " << w << "\n";
 }
 
-void write_output(const std::string& path, const std::string& text) {
+CandidateOptions WorkLimits::candidate_options() const {
+  CandidateOptions options;
+  options.max_surfaces = static_cast<std::size_t>(max_surfaces);
+  options.max_postures = static_cast<std::size_t>(max_postures);
+  return options;
+}
+
+void add_work_limit_options(CLI::App& command, WorkLimits& limits) {
+  command
+      .add_option("--max-surfaces", limits.max_surfaces,
+                  "Stop (exit 6) when the segmentation has more surfaces; 0: no bound "
+                  "(default " +
+                      std::to_string(kDefaultMaxSurfaces) + ")")
+      ->check(non_negative_finite());
+  command
+      .add_option("--max-postures", limits.max_postures,
+                  "Stop (exit 6) at more grasp postures; 0: no bound (default " +
+                      std::to_string(kDefaultMaxPostures) + ", about 3 KB of JSON each)")
+      ->check(non_negative_finite());
+  command
+      .add_option("--max-output-mb", limits.max_output_mb,
+                  "Refuse (exit 6) to write a JSON larger than this many megabytes; 0: no bound "
+                  "(default 256)")
+      ->check(non_negative_finite());
+}
+
+void write_output(const std::string& path, const std::string& text, double max_megabytes) {
+  constexpr double kBytesPerMegabyte = 1e6;
+  if (max_megabytes > 0.0 && static_cast<double>(text.size()) > max_megabytes * kBytesPerMegabyte)
+    throw WorkLimitError("the output would be " +
+                         std::to_string(static_cast<long long>(text.size() / kBytesPerMegabyte)) +
+                         " MB, more than --max-output-mb " +
+                         std::to_string(static_cast<long long>(max_megabytes)));
   if (path.empty() || path == "-") {
     std::cout << text << std::flush;
     return;

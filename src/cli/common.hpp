@@ -9,10 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "quadgrasp/candidates/generate.hpp"
+#include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/load.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/mesh/report.hpp"
 
 namespace quadgrasp::cli {
+
+/// Option checks with short messages (CLI11's own print the range as 300-digit numbers):
+/// a finite number > 0, and a finite number >= 0.
+const CLI::Validator& positive_finite();
+const CLI::Validator& non_negative_finite();
 
 /// Options of every command that reads a mesh.
 struct MeshOptions {
@@ -42,6 +50,24 @@ struct MeshInput {
 MeshInput read_mesh_input(const MeshOptions& options);
 MeshInput describe_mesh_input(LoadedMesh loaded, double density);
 
+/// Bounds on the work of the commands that generate postures.
+inline constexpr double kDefaultMaxOutputMegabytes = 256.0;
+struct WorkLimits {
+  long max_surfaces = static_cast<long>(kDefaultMaxSurfaces);
+  long max_postures = static_cast<long>(kDefaultMaxPostures);
+  double max_output_mb = kDefaultMaxOutputMegabytes;
+  /// The candidate generator's options with these bounds.
+  CandidateOptions candidate_options() const;
+};
+
+/// --max-surfaces, --max-postures, --max-output-mb.
+void add_work_limit_options(CLI::App& command, WorkLimits& limits);
+
+/// Prints a warning when even the object's narrowest principal extent is more than
+/// kFarLargerThanOpening times the gripper's largest opening: no grasp can fit.
+inline constexpr double kFarLargerThanOpening = 2.0;
+void warn_if_larger_than_gripper(const ObjectModel& object, const Gripper& gripper);
+
 /// --gripper FILE|PRESET (default franka).
 void add_gripper_option(CLI::App& command, std::string& gripper,
                         const std::string& extra_help = "");
@@ -53,8 +79,9 @@ void add_tolerance_option(CLI::App& command, double& tolerance);
 void print_warnings(const std::vector<std::string>& warnings);
 
 /// Writes text to the file at path, or to stdout when path is empty or "-".
-/// Throws InputError if the file cannot be written.
-void write_output(const std::string& path, const std::string& text);
+/// Throws InputError if the file cannot be written, WorkLimitError if the text is larger
+/// than max_megabytes (0: no bound) (nothing is written then).
+void write_output(const std::string& path, const std::string& text, double max_megabytes = 0.0);
 
 /// A command: its name registers it; run() is called after parsing and returns the exit status.
 using CommandRunner = std::function<int()>;

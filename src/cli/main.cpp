@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <vector>
 
 #include "common.hpp"
@@ -27,9 +28,12 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
   } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
-    return status == 0 ? kExitOk : kExitUsage;
+    // Every error starts with the program's prefix, option errors included.
+    std::cerr << "quadgrasp: error: " << e.what() << "\nRun with --help for more information.\n";
+    return kExitUsage;
   }
   try {
     for (const cli::CommandRunner& run : runners) {
@@ -43,8 +47,15 @@ int main(int argc, char** argv) {
   } catch (const ConfigError& e) {
     std::cerr << "quadgrasp: error: " << e.what() << "\n";
     return kExitConfigError;
+  } catch (const WorkLimitError& e) {
+    std::cerr << "quadgrasp: error: " << e.what() << "\n";
+    return kExitWorkLimit;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "quadgrasp: error: out of memory (lower the work: --max-faces, --max-surfaces, "
+                 "--max-postures)\n";
+    return kExitInternalError;
   } catch (const std::exception& e) {
-    std::cerr << "quadgrasp: internal error: " << e.what() << "\n";
+    std::cerr << "quadgrasp: error: internal: " << e.what() << "\n";
     return kExitInternalError;
   }
 }

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <string_view>
 
@@ -128,6 +129,19 @@ void check_faces(const aiScene& scene, const std::string& name) {
   throw InputError(name, "cannot read mesh (" + why + ")");
 }
 
+// The unit (smaller than the metre) that brings a diagonal read as metres closest to a
+// typical hand-held object's, on a logarithmic scale.
+LengthUnit likely_unit(double diagonal_as_metres) {
+  LengthUnit best = LengthUnit::kMillimetre;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (LengthUnit u : {LengthUnit::kMillimetre, LengthUnit::kCentimetre, LengthUnit::kInch}) {
+    const double d =
+        std::abs(std::log(diagonal_as_metres * metres_per(u) / kTypicalObjectDiagonal));
+    if (d < best_distance) best_distance = d, best = u;
+  }
+  return best;
+}
+
 LoadedMesh finish(const aiScene* scene, Assimp::Importer& importer, const std::string& name,
                   const std::string& format, const LoadOptions& options) {
   if (scene == nullptr) throw_read_error(importer, name);
@@ -174,6 +188,17 @@ LoadedMesh finish(const aiScene* scene, Assimp::Importer& importer, const std::s
   }
 
   const double diagonal = bounding_box(out.mesh).diagonal();
+  if (report.unit_assumed && diagonal > kPlausibleObjectDiagonalMax) {
+    // Planning a scan in mm as metres runs away (thousands of surfaces): refuse, naming the
+    // unit that makes the object the most hand-sized.
+    const LengthUnit likely = likely_unit(diagonal);
+    throw InputError(name, "object size (bounding-box diagonal " + format_size(diagonal) +
+                               " read as metres: no --unit given) is implausible; the file is "
+                               "probably in " +
+                               to_string(likely) + ": give --unit " + to_string(likely) + " (" +
+                               format_size(diagonal * metres_per(likely)) +
+                               "), or --unit m to use it as it is");
+  }
   if (diagonal < kPlausibleObjectDiagonalMin || diagonal > kPlausibleObjectDiagonalMax) {
     std::string hint = report.unit_assumed ? " (no --unit given, metres assumed"
                                            : " (as --unit " + to_string(report.unit);

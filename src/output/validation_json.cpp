@@ -20,7 +20,7 @@ nlohmann::json to_json(const DirectionResult& r) {
   j["result"] = to_string(r.result);
   j["reason"] = r.reason;
   j["displacement"] = r.displacement;
-  j["rotation_deg"] = r.rotation_deg;
+  j["rotation_deg"] = r.rotation * kDegreesPerRadian;
   j["closed_width"] = r.closed_width ? nlohmann::json(*r.closed_width) : nlohmann::json(nullptr);
   j["simulated_time"] = r.simulated_time;
   return j;
@@ -49,7 +49,7 @@ nlohmann::json to_json(const ValidationSettings& s) {
           {"lift_duration", s.lift_duration},
           {"hold_duration", s.hold_duration},
           {"shake_amplitude", s.shake_amplitude},
-          {"shake_angle_deg", s.shake_angle_deg},
+          {"shake_angle_deg", s.shake_angle * kDegreesPerRadian},
           {"shake_frequency", s.shake_frequency},
           {"shake_duration", s.shake_duration},
           {"shake_ramp", s.shake_ramp},
@@ -57,7 +57,7 @@ nlohmann::json to_json(const ValidationSettings& s) {
           {"penetration_tolerance", s.penetration_tolerance},
           {"width_tolerance", s.width_tolerance},
           {"max_displacement", s.max_displacement},
-          {"max_rotation_deg", s.max_rotation_deg},
+          {"max_rotation_deg", s.max_rotation * kDegreesPerRadian},
           {"lost_distance", s.lost_distance},
           {"concave_volume_ratio", s.concave_volume_ratio},
           {"hull_tolerance", s.hull_tolerance}};

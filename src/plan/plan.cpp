@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <stdexcept>
@@ -27,26 +28,34 @@ int Plan::feasible_count() const {
 Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
                  const MassProperties& mass_properties, const Gripper& gripper,
                  const PlanOptions& options) {
+  ObjectModelOptions model_options;
+  model_options.mass = options.mass;
+  return plan_grasps(build_object_model(mesh, topology, mass_properties, model_options), gripper,
+                     options);
+}
+
+Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOptions& options) {
+  if (!(object.mass > 0.0) || !std::isfinite(object.mass))
+    throw std::invalid_argument("object mass must be positive");
   Plan plan;
-  plan.mass = options.mass.value_or(mass_properties.mass);
-  if (!(plan.mass > 0.0)) throw std::invalid_argument("object mass must be positive");
-  plan.center_of_mass = mass_properties.center_of_mass;
-  plan.torque_scale = torque_scale(mesh, plan.center_of_mass);
+  plan.mass = object.mass;
+  plan.center_of_mass = object.center_of_mass();
+  plan.torque_scale = object.torque_scale;
   plan.friction = gripper.friction;
   plan.sampling = options.rating.sampling;
 
   auto start = Clock::now();
-  plan.segmentation = segment(mesh, topology, options.segmentation);
+  plan.segmentation = segment(object.mesh(), object.topology, options.segmentation);
   plan.timing.segment_s = seconds_since(start);
 
   start = Clock::now();
-  std::vector<Candidate> candidates = plan_candidates(mesh, plan.segmentation.surfaces, gripper,
+  std::vector<Candidate> candidates = plan_candidates(object, plan.segmentation.surfaces, gripper,
                                                       options.candidates, options.screening);
   plan.timing.candidates_s = seconds_since(start);
 
   start = Clock::now();
   const std::vector<Surface>& surfaces = plan.segmentation.surfaces;
-  GraspRater rater(gripper, plan.center_of_mass, plan.torque_scale, plan.mass, options.rating);
+  GraspRater rater(object, gripper, options.rating);
   plan.grasps.reserve(candidates.size());
   for (Candidate& c : candidates) {
     PlannedGrasp g;

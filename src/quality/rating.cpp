@@ -141,12 +141,11 @@ GraspRating rate_grasp(const std::array<GraspContact, 2>& contacts,
   return rate_rated_contacts(rated, gripper, center_of_mass, torque_scale, mass, options);
 }
 
-double torque_scale(const TriangleMesh& mesh, const Eigen::Vector3d& center_of_mass) {
-  double r = 0.0;
-  for (const Eigen::Vector3i& f : mesh.faces)
-    for (int k = 0; k < 3; ++k)
-      r = std::max(r, (mesh.vertices[static_cast<size_t>(f[k])] - center_of_mass).norm());
-  return r;
+GraspRating rate_grasp(const ObjectModel& object, const std::array<GraspContact, 2>& contacts,
+                       const std::array<PadFrame, 2>& pads, const Gripper& gripper,
+                       const RatingOptions& options) {
+  return rate_grasp(contacts, pads, gripper, object.center_of_mass(), object.torque_scale,
+                    object.mass, options);
 }
 
 ContactKey contact_key(const GraspContact& contact, const PadFrame& pad) {
@@ -177,6 +176,10 @@ GraspRater::GraspRater(const Gripper& gripper, const Eigen::Vector3d& center_of_
       torque_scale_(torque_scale),
       mass_(mass),
       options_(options) {}
+
+GraspRater::GraspRater(const ObjectModel& object, const Gripper& gripper,
+                       const RatingOptions& options)
+    : GraspRater(gripper, object.center_of_mass(), object.torque_scale, object.mass, options) {}
 
 const RatedContact& GraspRater::contact(const GraspContact& c, const PadFrame& pad,
                                         const ContactKey& key) {

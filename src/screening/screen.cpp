@@ -1,141 +1,12 @@
 #include "quadgrasp/screening/screen.hpp"
 
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/collision_object.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
 
-#include "quadgrasp/candidates/raycast.hpp"
-
 namespace quadgrasp {
-
-namespace {
-
-// A fixed, generic direction for the point-in-mesh parity ray (components far from
-// multiples of each other, so it does not run along the edges or faces of axis-aligned
-// meshes).
-const Eigen::Vector3d kParityDirection = Eigen::Vector3d(0.5773, 0.5921, 0.5623).normalized();
-// Cells per side of the parity grid: about sqrt(faces), so a cell holds O(1) to
-// O(sqrt(faces)) triangles.
-constexpr int kMinGridCells = 1;
-constexpr int kMaxGridCells = 512;
-
-}  // namespace
-
-// The mesh, its FCL BVH, and a uniform grid over the mesh projected along kParityDirection,
-// so a parity ray only tests the triangles whose projection covers its start point.
-struct CollisionModel::Impl {
-  TriangleMesh mesh;
-  BoundingBox bounds;
-  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
-  // Built once: constructing an fcl::CollisionObject recomputes the BVH's AABB over all
-  // vertices, which would dominate every query.
-  std::shared_ptr<const fcl::CollisionObjectd> object;
-  Eigen::Vector3d u = Eigen::Vector3d::Zero();  // projection plane basis, orthogonal to the ray
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  Eigen::Vector2d grid_min = Eigen::Vector2d::Zero();
-  double cell_size = 1.0;
-  int cells = 1;
-  std::vector<std::vector<int>> grid;  // cell (i, j) -> faces, at i * cells + j
-
-  Eigen::Vector2d project(const Eigen::Vector3d& p) const { return {u.dot(p), v.dot(p)}; }
-  int cell_index(double coordinate, int axis) const {
-    const int i = static_cast<int>(std::floor((coordinate - grid_min[axis]) / cell_size));
-    return std::clamp(i, 0, cells - 1);
-  }
-};
-
-namespace {
-
-// Point-in-mesh by the parity of crossings of a ray (the mesh is assumed closed).
-bool inside(const CollisionModel::Impl& object, const Eigen::Vector3d& p) {
-  for (int i = 0; i < 3; ++i) {
-    if (p[i] < object.bounds.min[i] || p[i] > object.bounds.max[i]) return false;
-  }
-  const Eigen::Vector2d q = object.project(p);
-  const int cell = object.cell_index(q.x(), 0) * object.cells + object.cell_index(q.y(), 1);
-  int crossings = 0;
-  for (const LineHit& h :
-       intersect_line(object.mesh, object.grid[static_cast<size_t>(cell)], p, kParityDirection)) {
-    if (h.t > 0.0) ++crossings;
-  }
-  return crossings % 2 == 1;
-}
-
-void build_parity_grid(CollisionModel::Impl& m) {
-  m.u = kParityDirection.unitOrthogonal();
-  m.v = kParityDirection.cross(m.u);
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector2d hi = -lo;
-  for (const Eigen::Vector3d& p : m.mesh.vertices) {
-    lo = lo.cwiseMin(m.project(p));
-    hi = hi.cwiseMax(m.project(p));
-  }
-  if (m.mesh.vertices.empty()) lo = hi = Eigen::Vector2d::Zero();
-  const double extent = std::max((hi - lo).maxCoeff(), 1e-12);
-  m.cells = std::clamp(static_cast<int>(std::sqrt(double(m.mesh.face_count()))), kMinGridCells,
-                       kMaxGridCells);
-  m.cell_size = extent / m.cells;
-  m.grid_min = lo;
-  m.grid.assign(static_cast<size_t>(m.cells) * static_cast<size_t>(m.cells), {});
-  for (int f = 0; f < m.mesh.face_count(); ++f) {
-    Eigen::Vector2d a = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Vector2d b = -a;
-    for (const Eigen::Vector3d& p : m.mesh.corners(f)) {
-      a = a.cwiseMin(m.project(p));
-      b = b.cwiseMax(m.project(p));
-    }
-    // Widen by a hair so a start point on a cell border still sees the triangle.
-    const double pad = 1e-9 * extent;
-    for (int i = m.cell_index(a.x() - pad, 0); i <= m.cell_index(b.x() + pad, 0); ++i) {
-      for (int j = m.cell_index(a.y() - pad, 1); j <= m.cell_index(b.y() + pad, 1); ++j) {
-        m.grid[static_cast<size_t>(i * m.cells + j)].push_back(f);
-      }
-    }
-  }
-}
-
-bool box_intersects(const CollisionModel::Impl& object, const Eigen::Isometry3d& pose,
-                    const Eigen::Vector3d& half_extents) {
-  const auto box = std::make_shared<fcl::Boxd>(2.0 * half_extents);
-  fcl::Transform3d box_pose = fcl::Transform3d::Identity();
-  box_pose.linear() = pose.linear();
-  box_pose.translation() = pose.translation();
-  const fcl::CollisionObjectd box_geom(box, box_pose);
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(object.object.get(), &box_geom, request, result);
-  if (result.isCollision()) return true;
-  return inside(object, pose.translation());
-}
-
-}  // namespace
-
-CollisionModel build_collision_model(const TriangleMesh& mesh) {
-  auto impl = std::make_shared<CollisionModel::Impl>();
-  impl->mesh = mesh;
-  impl->bounds = bounding_box(mesh);
-  build_parity_grid(*impl);
-  std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
-  std::vector<fcl::Triangle> triangles;
-  triangles.reserve(mesh.faces.size());
-  for (const Eigen::Vector3i& t : mesh.faces) {
-    triangles.emplace_back(static_cast<size_t>(t[0]), static_cast<size_t>(t[1]),
-                           static_cast<size_t>(t[2]));
-  }
-  impl->bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  impl->bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
-  impl->bvh->addSubModel(vertices, triangles);
-  impl->bvh->endModel();
-  impl->object = std::make_shared<const fcl::CollisionObjectd>(impl->bvh);
-  return CollisionModel(std::move(impl));
-}
 
 std::vector<std::string> colliding_parts(const CollisionModel& object, const Gripper& gripper,
                                          const Eigen::Isometry3d& tcp, double opening,
@@ -150,7 +21,7 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
       box.half_extents.x() = 0.5 * kept;
       box.pose.translation().x() = side * (0.5 * opening + contact_allowance + 0.5 * kept);
     }
-    if (box_intersects(object.impl(), tcp * box.pose, box.half_extents)) parts.push_back(box.part);
+    if (box_intersects_solid(object, tcp * box.pose, box.half_extents)) parts.push_back(box.part);
   }
   return parts;
 }
@@ -229,6 +100,14 @@ std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
     c = screen_candidate(std::move(c), object, gripper, options, deviation);
   }
   return candidates;
+}
+
+std::vector<Candidate> plan_candidates(const ObjectModel& object,
+                                       const std::vector<Surface>& surfaces, const Gripper& gripper,
+                                       const CandidateOptions& candidate_options,
+                                       const ScreeningOptions& screening_options) {
+  return screen_candidates(generate_candidates(object.mesh(), surfaces, candidate_options),
+                           object.collision, gripper, screening_options, surfaces);
 }
 
 std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,

@@ -2,16 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <optional>
 
 #include "quadgrasp/core/error.hpp"
 
-extern "C" {
-#include <libqhull_r/qhull_ra.h>
-}
+#include "quadgrasp/geometry/closest_point_mesh.hpp"
+#include "quadgrasp/geometry/convex_hull.hpp"
+#include "quadgrasp/geometry/ray_mesh.hpp"
 
 namespace quadgrasp {
 namespace {
@@ -44,112 +42,36 @@ std::optional<double> ray_hull_entry(const std::vector<Eigen::Vector4d>& planes,
   return t_enter;
 }
 
-// First hit of the ray with the mesh (Moller-Trumbore 1997), either side of each face.
-double ray_mesh_hit(const TriangleMesh& mesh, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-  double best = kInf;
-  for (int f = 0; f < mesh.face_count(); ++f) {
-    const auto [a, b, c] = mesh.corners(f);
-    const Eigen::Vector3d e1 = b - a, e2 = c - a;
-    const Eigen::Vector3d p = d.cross(e2);
-    const double det = e1.dot(p);
-    if (std::abs(det) < kRayEpsilon * e1.norm() * e2.norm()) continue;
-    const double inv = 1.0 / det;
-    const Eigen::Vector3d s = o - a;
-    const double u = s.dot(p) * inv;
-    if (u < 0.0 || u > 1.0) continue;
-    const Eigen::Vector3d q = s.cross(e1);
-    const double v = d.dot(q) * inv;
-    if (v < 0.0 || u + v > 1.0) continue;
-    const double t = e2.dot(q) * inv;
-    if (t >= 0.0 && t < best) best = t;
-  }
-  return best;
-}
-
-// Closest point on triangle abc to p (Ericson, "Real-Time Collision Detection", 5.1.5).
-Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
-// The reentrant Qhull state, freed on scope exit. (libqhullcpp's headers do not compile as
-// C++20, so the C API is used directly.) Qhull's messages go to a memory stream, not stderr.
-class QhullRun {
- public:
-  QhullRun() {
-    qh_zero(&qh_, nullptr);
-    messages_ = open_memstream(&buffer_, &size_);
-  }
-  ~QhullRun() {
-    int long_count = 0, long_bytes = 0;
-    qh_freeqhull(&qh_, !qh_ALL);
-    qh_memfreeshort(&qh_, &long_count, &long_bytes);
-    if (messages_) std::fclose(messages_);
-    std::free(buffer_);
-  }
-  QhullRun(const QhullRun&) = delete;
-  QhullRun& operator=(const QhullRun&) = delete;
-
-  /// Runs qhull on 3-d points; returns false (see messages()) on failure.
-  bool run(std::vector<double>& coords, const char* options) {
-    char command[64];
-    std::snprintf(command, sizeof command, "qhull %s", options);
-    const int points = static_cast<int>(coords.size() / 3);
-    return qh_new_qhull(&qh_, 3, points, coords.data(), False, command, messages_, messages_) == 0;
-  }
-  std::string messages() {
-    if (messages_) std::fflush(messages_);
-    return buffer_ ? std::string(buffer_, size_) : std::string();
-  }
-  qhT* qh() { return &qh_; }
-
- private:
-  qhT qh_;
-  FILE* messages_ = nullptr;
-  char* buffer_ = nullptr;
-  size_t size_ = 0;
-};
-
 }  // namespace
 
 ConvexityAnalysis analyse_convexity(const TriangleMesh& mesh, double mesh_volume,
                                     double concave_ratio) {
+  Eigen::MatrixXd points(3, mesh.vertex_count());
+  for (int i = 0; i < mesh.vertex_count(); ++i)
+    points.col(i) = mesh.vertices[static_cast<size_t>(i)];
+  try {
+    return analyse_convexity(convex_hull(points, /*with_volume=*/true), mesh_volume, concave_ratio);
+  } catch (const HullError& e) {
+    throw InputError("", std::string("the object's convex hull cannot be built: ") + e.what());
+  }
+}
+
+ConvexityAnalysis analyse_convexity(const HalfspaceHull& hull, double mesh_volume,
+                                    double concave_ratio) {
+  if (!hull.full_dimensional || hull.dimension != 3)
+    throw InputError("", "the object's convex hull cannot be built: the mesh is flat");
   ConvexityAnalysis result;
   result.mesh_volume = mesh_volume;
-  std::vector<double> coords;
-  coords.reserve(3 * mesh.vertices.size());
-  for (const Eigen::Vector3d& v : mesh.vertices) coords.insert(coords.end(), {v.x(), v.y(), v.z()});
-  QhullRun hull;
-  if (!hull.run(coords, "Qt FA"))  // Qt: triangulated output; FA: compute the volume
-    throw InputError("", "the object's convex hull cannot be built: " + hull.messages());
-  qhT* qh = hull.qh();
-  result.hull_volume = qh->totvol;
-  for (facetT* facet = qh->facet_list; facet && facet->next; facet = facet->next)
-    result.hull_planes.emplace_back(facet->normal[0], facet->normal[1], facet->normal[2],
-                                    facet->offset);
+  result.hull_volume = hull.volume;
+  for (int f = 0; f < hull.facet_count(); ++f)
+    result.hull_planes.emplace_back(hull.normals(0, f), hull.normals(1, f), hull.normals(2, f),
+                                    -hull.offsets[f]);
   result.volume_ratio = mesh_volume > 0.0 ? result.hull_volume / mesh_volume : kInf;
   result.concave = result.volume_ratio > concave_ratio;
   return result;
 }
 
-HullAgreement pad_region_on_hull(const TriangleMesh& mesh, const ConvexityAnalysis& hull,
+HullAgreement pad_region_on_hull(const MeshBvh& mesh, const ConvexityAnalysis& hull,
                                  const Gripper& gripper, const Eigen::Isometry3d& tcp,
                                  double opening, double contact_depth, double tolerance) {
   HullAgreement result;
@@ -181,7 +103,8 @@ HullAgreement pad_region_on_hull(const TriangleMesh& mesh, const ConvexityAnalys
     for (const Ray& r : rays) t_min = std::min(t_min, r.t_hull);
     for (const Ray& r : rays) {
       if (r.t_hull > t_min + contact_depth) continue;  // hull not pressed by the pad here
-      const double t_mesh = ray_mesh_hit(mesh, r.origin, direction);
+      const std::optional<LineHit> hit = first_ray_hit(mesh, r.origin, direction);
+      const double t_mesh = hit ? hit->t : kInf;
       const double gap = t_mesh - r.t_hull;
       result.worst_gap = std::max(result.worst_gap, gap);
       if (gap > tolerance) {
@@ -193,13 +116,8 @@ HullAgreement pad_region_on_hull(const TriangleMesh& mesh, const ConvexityAnalys
   return result;
 }
 
-double distance_to_mesh(const TriangleMesh& mesh, const Eigen::Vector3d& point) {
-  double best = kInf;
-  for (int f = 0; f < mesh.face_count(); ++f) {
-    const auto [a, b, c] = mesh.corners(f);
-    best = std::min(best, (closest_on_triangle(point, a, b, c) - point).squaredNorm());
-  }
-  return std::sqrt(best);
+double distance_to_mesh(const MeshBvh& mesh, const Eigen::Vector3d& point) {
+  return closest_point_on_mesh(mesh, point).distance;
 }
 
 }  // namespace quadgrasp

@@ -64,7 +64,7 @@ void check_settings(const Gripper& g, const ValidationSettings& s) {
   positive(s.lift_duration, "lift_duration");
   positive(s.shake_frequency, "shake_frequency");
   positive(s.max_displacement, "max_displacement");
-  positive(s.max_rotation_deg, "max_rotation_deg");
+  positive(s.max_rotation, "max_rotation");
   positive(g.pad_width, "gripper pad_width");
   positive(g.pad_height, "gripper pad_height");
   positive(g.pad_thickness, "gripper pad_thickness");
@@ -221,8 +221,13 @@ SimulationState::SimulationState(SimulationState&&) noexcept = default;
 SimulationState& SimulationState::operator=(SimulationState&&) noexcept = default;
 SimulationState::~SimulationState() = default;
 
-ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
-                                       const Gripper& gripper, const ValidationSettings& settings) {
+namespace {
+
+// The scene from the object's parts (the hull already built or built here).
+ValidationScene build_scene(const MeshBvh& surface, const HalfspaceHull* hull,
+                            const MassProperties& mass, const Gripper& gripper,
+                            const ValidationSettings& settings) {
+  const TriangleMesh& mesh = surface.mesh();
   check_settings(gripper, settings);
   install_mujoco_handlers();
   if (mesh.empty()) throw InputError("", "the object mesh is empty");
@@ -231,13 +236,14 @@ ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassPrope
   auto impl = std::make_unique<ValidationScene::Impl>();
   impl->grip_force = settings.grip_force >= 0.0 ? settings.grip_force : gripper.grip_force;
   if (!(impl->grip_force > 0.0)) throw ConfigError("the grip force must be positive");
-  impl->mesh = mesh;
+  impl->mesh = surface;
   impl->gripper = gripper;
   impl->settings = settings;
   impl->object_mass = mass.mass;
   impl->finger_travel = 0.5 * (gripper.max_width - gripper.min_width);
   impl->default_torsion_radius = default_torsion_radius(gripper, settings);
-  impl->convexity = analyse_convexity(mesh, mass.volume, settings.concave_volume_ratio);
+  impl->convexity = hull ? analyse_convexity(*hull, mass.volume, settings.concave_volume_ratio)
+                         : analyse_convexity(mesh, mass.volume, settings.concave_volume_ratio);
 
   const std::string xml = scene_xml(gripper, mass, settings, impl->grip_force);
   const std::string stl = binary_stl(mesh);
@@ -279,6 +285,19 @@ ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassPrope
   ids.actuator_left = mj_name2id(m, mjOBJ_ACTUATOR, "finger_left");
   ids.actuator_right = mj_name2id(m, mjOBJ_ACTUATOR, "finger_right");
   return ValidationScene(std::move(impl));
+}
+
+}  // namespace
+
+ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
+                                       const Gripper& gripper, const ValidationSettings& settings) {
+  return build_scene(build_mesh_bvh(mesh), nullptr, mass, gripper, settings);
+}
+
+ValidationScene build_validation_scene(const ObjectModel& object, const Gripper& gripper,
+                                       const ValidationSettings& settings) {
+  return build_scene(object.surface, &object.hull, scaled_mass_properties(object), gripper,
+                     settings);
 }
 
 }  // namespace quadgrasp

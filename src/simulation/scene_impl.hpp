@@ -34,7 +34,7 @@ struct SceneIds {
 struct ValidationScene::Impl {
   ModelPtr model;
   SceneIds ids;
-  TriangleMesh mesh;  // kept for the concave contact checks
+  MeshBvh mesh;  // the mesh and its BVH, for the concave contact checks
   Gripper gripper;
   ValidationSettings settings;
   ConvexityAnalysis convexity;

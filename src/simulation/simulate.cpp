@@ -10,7 +10,6 @@ namespace {
 
 constexpr double kDerivativeStep = 1e-6;  // s, central differences of the hand trajectory
 constexpr int kLostCheckInterval = 20;    // steps between early-drop checks
-constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 using RowMatrix3d = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
@@ -64,7 +63,7 @@ struct HandTrajectory {
   double angle(double t) const {
     const double tau = t - times.shake;
     const double phase = 2.0 * std::numbers::pi * s->shake_frequency * tau;
-    return s->shake_angle_deg / kDegrees * envelope(tau) * std::sin(phase);
+    return s->shake_angle * envelope(tau) * std::sin(phase);
   }
   // Writes the hand's free-joint position and velocity (linear in the world frame, angular
   // in the body frame, MuJoCo's convention) at time t.
@@ -258,8 +257,8 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
   const Eigen::Vector3d com1 =
       hand1.inverse() * Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * ids.object_body);
   result.displacement = (com1 - com0).norm();
-  result.rotation_deg =
-      Eigen::AngleAxisd(relative0.linear().transpose() * relative1.linear()).angle() * kDegrees;
+  result.rotation =
+      Eigen::AngleAxisd(relative0.linear().transpose() * relative1.linear()).angle();
   const ContactSummary after = summarise_contacts(m, d, ids);
   if (lost || !after.pad_left || !after.pad_right)
     return with(result, ValidationOutcome::kDropped, "the object left a pad");
@@ -268,7 +267,7 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
                 "concave: a contact lies on the convex hull, off the mesh");
   if (result.displacement > s.max_displacement)
     return with(result, ValidationOutcome::kSlipped, "the object moved in the hand");
-  if (result.rotation_deg > s.max_rotation_deg)
+  if (result.rotation > s.max_rotation)
     return with(result, ValidationOutcome::kSlipped, "the object turned in the hand");
   result.result = ValidationOutcome::kHeld;
   return result;

@@ -6,7 +6,7 @@
 
 #include "hand_surfaces.hpp"
 #include "quadgrasp/candidates/generate.hpp"
-#include "quadgrasp/candidates/raycast.hpp"
+#include "quadgrasp/geometry/line_hits.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 
 using namespace quadgrasp;

@@ -58,10 +58,16 @@ TEST(CliInfo, UnitOptionScalesAndWarningsGoToStderr) {
              "OFF\n8 12 0\n0 0 0\n40 0 0\n40 40 0\n0 40 0\n0 0 40\n40 0 40\n40 40 40\n0 40 40\n"
              "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n"
              "3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n");
-  const auto metres = run_cli("info --json " + path);
+  // 40 x 40 x 40 read as metres: refused, naming the likely unit, unless metres are explicit.
+  const auto assumed = run_cli("info --json " + path);
+  EXPECT_EQ(assumed.exit_status, 3);
+  EXPECT_EQ(assumed.err.rfind("quadgrasp: error: ", 0), 0u) << assumed.err;
+  EXPECT_NE(assumed.err.find("--unit mm"), std::string::npos) << assumed.err;
+  EXPECT_EQ(assumed.out, "");
+  const auto metres = run_cli("info --json --unit m " + path);
   ASSERT_EQ(metres.exit_status, 0);
   EXPECT_NE(metres.err.find("implausible"), std::string::npos);
-  const auto mm = run_cli("info --json --unit mm " + path);
+  const auto mm = run_cli("info --json --unit MM " + path);  // unit names in any case
   ASSERT_EQ(mm.exit_status, 0);
   EXPECT_EQ(mm.err, "");
   const nlohmann::json j = nlohmann::json::parse(mm.out);

@@ -144,7 +144,16 @@ TEST(LoadMesh, OpenMeshGivesApproximateMassWithWarning) {
 TEST(LoadMesh, ImplausibleSizeWarnsAboutTheUnit) {
   const std::string path = temp_dir("mm") + "/box.stl";
   export_mesh(make_box({50, 30, 90}), path, MeshFormat::kStlBinary);  // millimetres as metres
-  const LoadedMesh as_metres = load_mesh(path);
+  // No unit: refused, naming millimetres (the diagonal 0.11 m is the nearest to 0.2 m).
+  try {
+    load_mesh(path);
+    ADD_FAILURE() << "a 111 m object without a unit was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--unit mm"), std::string::npos) << e.what();
+  }
+  LoadOptions metres;
+  metres.unit = LengthUnit::kMetre;
+  const LoadedMesh as_metres = load_mesh(path, metres);
   ASSERT_FALSE(as_metres.report.warnings.empty());
   EXPECT_NE(as_metres.report.warnings.back().find("implausible"), std::string::npos);
   LoadOptions mm;

@@ -2,6 +2,7 @@
 // the distance to the mesh, on meshes with known answers.
 #include <gtest/gtest.h>
 
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/simulation/concavity.hpp"
 
@@ -51,30 +52,32 @@ TEST(Concavity, HullVolumeOfConvexAndConcaveSolids) {
 TEST(Concavity, PadsOnTheHullBridgeAreRejectedAndOnTheSolidAccepted) {
   const TriangleMesh blocks = two_blocks();
   const ConvexityAnalysis hull = analyse_convexity(blocks, enclosed_volume(blocks));
+  const MeshBvh surface = build_mesh_bvh(blocks);
   const Gripper gripper;  // 2 x 2 cm pads
   const double opening = 0.07, depth = 0.003, tolerance = 0.0015;
   const HullAgreement gap =
-      pad_region_on_hull(blocks, hull, gripper, across_y_at(0.0), opening, depth, tolerance);
+      pad_region_on_hull(surface, hull, gripper, across_y_at(0.0), opening, depth, tolerance);
   EXPECT_FALSE(gap.agrees);
   EXPECT_EQ(gap.reason.rfind("concave", 0), 0u) << gap.reason;
   const HullAgreement solid =
-      pad_region_on_hull(blocks, hull, gripper, across_y_at(0.03), opening, depth, tolerance);
+      pad_region_on_hull(surface, hull, gripper, across_y_at(0.03), opening, depth, tolerance);
   EXPECT_TRUE(solid.agrees) << solid.reason;
   EXPECT_LT(solid.worst_gap, 1e-9);
   // Half a pad over the gap: some pressed rays meet no mesh.
   EXPECT_FALSE(
-      pad_region_on_hull(blocks, hull, gripper, across_y_at(0.02), opening, depth, tolerance)
+      pad_region_on_hull(surface, hull, gripper, across_y_at(0.02), opening, depth, tolerance)
           .agrees);
   // A pad that starts inside the hull.
   EXPECT_FALSE(
-      pad_region_on_hull(blocks, hull, gripper, across_y_at(0.03), 0.03, depth, tolerance).agrees);
+      pad_region_on_hull(surface, hull, gripper, across_y_at(0.03), 0.03, depth, tolerance).agrees);
 }
 
 TEST(Concavity, DistanceToMesh) {
-  const TriangleMesh box = make_box({0.04, 0.04, 0.04}, 2);
-  EXPECT_NEAR(distance_to_mesh(box, {0.0, 0.0, 0.05}), 0.03, 1e-12);  // above a face
-  EXPECT_NEAR(distance_to_mesh(box, {0.03, 0.03, 0.0}), std::sqrt(2.0) * 0.01,
-              1e-12);                                                    // off an edge
-  EXPECT_NEAR(distance_to_mesh(box, {0.0, 0.0, 0.0}), 0.02, 1e-12);      // inside
-  EXPECT_NEAR(distance_to_mesh(box, {0.01, -0.005, 0.02}), 0.0, 1e-12);  // on the surface
+  const MeshBvh box = build_mesh_bvh(make_box({0.04, 0.04, 0.04}, 2));
+  EXPECT_NEAR(distance_to_mesh(box, Eigen::Vector3d{0.0, 0.0, 0.05}), 0.03, 1e-12);  // above a face
+  EXPECT_NEAR(distance_to_mesh(box, Eigen::Vector3d{0.03, 0.03, 0.0}), std::sqrt(2.0) * 0.01,
+              1e-12);                                                               // off an edge
+  EXPECT_NEAR(distance_to_mesh(box, Eigen::Vector3d{0.0, 0.0, 0.0}), 0.02, 1e-12);  // inside
+  EXPECT_NEAR(distance_to_mesh(box, Eigen::Vector3d{0.01, -0.005, 0.02}), 0.0,
+              1e-12);  // on the surface
 }

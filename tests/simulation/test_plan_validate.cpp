@@ -95,7 +95,7 @@ TEST(PlanValidate, PlannedTorsionRadiusSetsThePadsTorsionalFriction) {
   grasp.torsion_radius = {0.0001, 0.0001};
   const DirectionResult narrow = simulate_grasp(scene, state, grasp, down);
   EXPECT_NE(narrow.result, ValidationOutcome::kHeld);
-  EXPECT_GT(narrow.rotation_deg, 15.0);
+  EXPECT_GT(narrow.rotation, 15.0 / kDegreesPerRadian);
 }
 
 TEST(PlanValidate, ReadsEachContactsTorsionRadiusFromThePlanJson) {

@@ -67,7 +67,7 @@ TEST(Simulation, CentredBoxGraspHoldsInEveryDirection) {
     ASSERT_TRUE(r.closed_width.has_value());
     EXPECT_NEAR(*r.closed_width, kBoxSize.x(), 0.001);
     EXPECT_LT(r.displacement, 0.005);
-    EXPECT_LT(r.rotation_deg, 5.0);
+    EXPECT_LT(r.rotation, 5.0 / kDegreesPerRadian);
     EXPECT_NEAR(r.simulated_time, 2.7, 0.01);  // the whole test ran
   }
 }

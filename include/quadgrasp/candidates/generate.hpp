@@ -31,6 +31,7 @@
 //  Contacts are the outermost hits of the closing line on the patch, one each side.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "quadgrasp/candidates/candidate.hpp"
@@ -46,6 +47,10 @@ inline constexpr int kEllipsoidPostures = 12;
 inline constexpr int kCylinderPosturesPerPosition = 8;
 inline constexpr int kHyperboloidPostures = 8;
 
+/// Defaults of the work bounds: the YCB scans need at most 60 surfaces and 1,000 postures.
+inline constexpr std::size_t kDefaultMaxSurfaces = 1000;
+inline constexpr std::size_t kDefaultMaxPostures = 20000;
+
 struct CandidateOptions {
   /// rad: planes are "parallel" (opposite normals) and a cylinder axis "perpendicular" to a
   /// plane normal within this angle.
@@ -56,6 +61,11 @@ struct CandidateOptions {
   int cylinder_positions = 3;
   bool pairs = true;            ///< generate the paper's pair postures
   bool single_surfaces = true;  ///< generate the single-surface baseline
+  /// Bounds on the work (0: none): more surfaces than max_surfaces, or more postures than
+  /// max_postures, throw WorkLimitError before memory runs out (postures grow with the square
+  /// of the surfaces; a posture costs about 3 KB of JSON).
+  std::size_t max_surfaces = kDefaultMaxSurfaces;
+  std::size_t max_postures = kDefaultMaxPostures;
 };
 
 /// The 8 postures of one ellipsoid-plane or cylinder-plane pair (empty when a cylinder's

@@ -17,6 +17,7 @@ enum ExitStatus : int {
   kExitInputError = 3,     ///< an input file (mesh, grasps) is missing, unreadable or invalid
   kExitConfigError = 4,    ///< a gripper file or preset is unknown or invalid
   kExitNoGrasp = 5,        ///< planning ran but found no feasible grasp
+  kExitWorkLimit = 6,      ///< a bound on the work was hit (surfaces, postures, output size)
 };
 
 /// An input file is missing, unreadable, of an unknown format or holds invalid data.
@@ -38,6 +39,13 @@ class InputError : public std::runtime_error {
 class ConfigError : public std::runtime_error {
  public:
   explicit ConfigError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// The input would take more work than a bound allows (too many surfaces or postures, too
+/// large an output); names the bound and the option that raises it.
+class WorkLimitError : public std::runtime_error {
+ public:
+  explicit WorkLimitError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace quadgrasp

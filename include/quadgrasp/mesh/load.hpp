@@ -29,7 +29,9 @@ inline constexpr double kWeldRelativeTolerance = 1e-7;
 inline constexpr long kDefaultMaxFaces = 5'000'000;
 
 struct LoadOptions {
-  /// The file's length unit; nullopt: assume metres and warn if the size is implausible.
+  /// The file's length unit; nullopt: metres, but an object larger than
+  /// kPlausibleObjectDiagonalMax is refused (InputError naming the likely unit), and one
+  /// smaller than kPlausibleObjectDiagonalMin gets a warning. Given: a warning either way.
   std::optional<LengthUnit> unit;
   /// An extra factor applied after the unit (e.g. 0.5 to halve the object).
   double scale = 1.0;

@@ -21,6 +21,7 @@
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/quality/rating.hpp"
 #include "quadgrasp/screening/screen.hpp"
 #include "quadgrasp/segmentation/segment.hpp"
@@ -32,7 +33,8 @@ struct PlanOptions {
   CandidateOptions candidates;
   ScreeningOptions screening;
   RatingOptions rating;
-  /// kg; unset: the mesh's volume x density (mass properties).
+  /// kg; unset: the mesh's volume x density (mass properties). Only for the mesh overload of
+  /// plan_grasps: the ObjectModel overload uses the model's mass.
   std::optional<double> mass;
 };
 
@@ -67,7 +69,13 @@ struct Plan {
   int feasible_count() const;
 };
 
-/// Plans; see the top of this header. Throws std::invalid_argument for a non-positive mass.
+/// Plans for the object; see the top of this header. Throws std::invalid_argument when the
+/// object's mass is not positive, WorkLimitError when a bound of options.candidates is hit.
+Plan plan_grasps(const ObjectModel& object, const Gripper& gripper,
+                 const PlanOptions& options = {});
+
+/// The same, building the object model first (options.mass). Throws std::invalid_argument for
+/// a non-positive mass.
 Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
                  const MassProperties& mass_properties, const Gripper& gripper,
                  const PlanOptions& options = {});

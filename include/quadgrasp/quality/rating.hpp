@@ -34,6 +34,7 @@
 
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/quality/pressure.hpp"
 #include "quadgrasp/quality/wrench_space.hpp"
 #include "quadgrasp/surfaces/surface.hpp"
@@ -121,8 +122,10 @@ GraspRating rate_grasp(const std::array<GraspContact, 2>& contacts,
                        const Eigen::Vector3d& center_of_mass, double torque_scale, double mass,
                        const RatingOptions& options = {});
 
-/// The torque scale plan uses: the largest distance from the centre of mass to a vertex, m.
-double torque_scale(const TriangleMesh& mesh, const Eigen::Vector3d& center_of_mass);
+/// The same for the object: its centre of mass, torque scale and mass from the model.
+GraspRating rate_grasp(const ObjectModel& object, const std::array<GraspContact, 2>& contacts,
+                       const std::array<PadFrame, 2>& pads, const Gripper& gripper,
+                       const RatingOptions& options = {});
 
 /// Lengths (m) and unit-vector components are rounded to these quanta in cache keys.
 inline constexpr double kContactKeyLength = 1e-9;
@@ -146,6 +149,8 @@ class GraspRater {
  public:
   GraspRater(const Gripper& gripper, const Eigen::Vector3d& center_of_mass, double torque_scale,
              double mass, const RatingOptions& options = {});
+  /// The rater of one object (its centre of mass, torque scale and mass) with one gripper.
+  GraspRater(const ObjectModel& object, const Gripper& gripper, const RatingOptions& options = {});
 
   GraspRating rate(const std::array<GraspContact, 2>& contacts,
                    const std::array<PadFrame, 2>& pads);

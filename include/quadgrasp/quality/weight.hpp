@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "quadgrasp/quality/convex_hull.hpp"
+#include "quadgrasp/geometry/convex_hull.hpp"
 
 namespace quadgrasp {
 

@@ -22,7 +22,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "quadgrasp/quality/convex_hull.hpp"
+#include "quadgrasp/geometry/convex_hull.hpp"
 
 namespace quadgrasp {
 

@@ -11,9 +11,8 @@
 //  - collision at the grasp pose, with the pads closed to the contacts (opening = width):
 //    finger and palm boxes (gripper_boxes) must not intersect the object; the pads may
 //    indent the gripped surfaces by up to contact_allowance (soft rubber), so each pad box
-//    is tested without its inner contact_allowance layer. Intersection is FCL
-//    (BVHModel<OBBRSS> of the mesh vs fcl::Box); a box entirely inside a closed object
-//    (no triangle crossed) is found by a point-in-mesh parity test of its centre.
+//    is tested without its inner contact_allowance layer (geometry/collision_model.hpp:
+//    FCL, and point-in-mesh for a box entirely inside).
 //  - the pads close until they touch: a fitted surface is an average, and a scanned face
 //    stands out of it by up to the surface's max_error (Surface::max_error), so when only
 //    pads collide at the width, the opening is widened, by at most that deviation per side
@@ -28,26 +27,13 @@
 
 #include "quadgrasp/candidates/candidate.hpp"
 #include "quadgrasp/candidates/generate.hpp"
+#include "quadgrasp/geometry/collision_model.hpp"
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/surfaces/surface.hpp"
 
 namespace quadgrasp {
-
-/// The object as FCL sees it: a bounding-volume hierarchy built once per mesh. Immutable;
-/// cheap to copy (shared).
-class CollisionModel {
- public:
-  struct Impl;
-  explicit CollisionModel(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
-  const Impl& impl() const { return *impl_; }
-
- private:
-  std::shared_ptr<const Impl> impl_;
-};
-
-/// Builds the BVH (OBBRSS) of the mesh, in the object frame.
-CollisionModel build_collision_model(const TriangleMesh& mesh);
 
 struct ScreeningOptions {
   /// m: the gripper must open this much wider than the width to get around the object.
@@ -79,8 +65,14 @@ std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
                                          const ScreeningOptions& options = {},
                                          const std::vector<Surface>& surfaces = {});
 
-/// The whole stage from (mesh, surfaces, gripper): generate every posture, then screen it,
-/// building the collision model once.
+/// The whole stage for the object: generate every posture on its surfaces, then screen it
+/// against the object's collision model.
+std::vector<Candidate> plan_candidates(const ObjectModel& object,
+                                       const std::vector<Surface>& surfaces, const Gripper& gripper,
+                                       const CandidateOptions& candidate_options = {},
+                                       const ScreeningOptions& screening_options = {});
+
+/// The same from a mesh, building the collision model once.
 std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
                                        const std::vector<Surface>& surfaces, const Gripper& gripper,
                                        const CandidateOptions& candidate_options = {},

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "quadgrasp/geometry/convex_hull.hpp"
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 
@@ -36,9 +38,12 @@ struct ConvexityAnalysis {
   std::vector<Eigen::Vector4d> hull_planes;
 };
 
-/// Convex hull of the mesh's vertices (Qhull) against the mesh volume. Throws InputError if
-/// the hull cannot be built (flat or degenerate mesh).
+/// Convex hull of the mesh's vertices (geometry/convex_hull.hpp) against the mesh volume. Throws
+/// InputError if the hull cannot be built (flat or degenerate mesh).
 ConvexityAnalysis analyse_convexity(const TriangleMesh& mesh, double mesh_volume,
+                                    double concave_ratio = kConcaveVolumeRatio);
+/// The same from the hull already built (with its volume; ObjectModel::hull).
+ConvexityAnalysis analyse_convexity(const HalfspaceHull& hull, double mesh_volume,
                                     double concave_ratio = kConcaveVolumeRatio);
 
 struct HullAgreement {
@@ -49,11 +54,11 @@ struct HullAgreement {
 
 /// The pads' region check above, for the pads at `opening` (m) with the TCP pose in the
 /// object frame.
-HullAgreement pad_region_on_hull(const TriangleMesh& mesh, const ConvexityAnalysis& hull,
+HullAgreement pad_region_on_hull(const MeshBvh& mesh, const ConvexityAnalysis& hull,
                                  const Gripper& gripper, const Eigen::Isometry3d& tcp,
                                  double opening, double contact_depth, double tolerance);
 
-/// Distance from a point to the mesh surface (brute force over faces), m.
-double distance_to_mesh(const TriangleMesh& mesh, const Eigen::Vector3d& point);
+/// Distance from a point to the mesh surface (closest_point_mesh.hpp), m.
+double distance_to_mesh(const MeshBvh& mesh, const Eigen::Vector3d& point);
 
 }  // namespace quadgrasp

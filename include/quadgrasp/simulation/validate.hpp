@@ -23,7 +23,7 @@
 //     shake_amplitude along and across gravity and shake_angle about the grasp axis at
 //     shake_frequency for shake_duration (smooth envelope), then settles;
 //  5. judge: relative to the hand, the object's centre of mass moved less than
-//     max_displacement and it turned less than max_rotation_deg since the close, and both
+//     max_displacement and it turned less than max_rotation since the close, and both
 //     pads still touch: `held`; a pad lost contact: `dropped`; otherwise `slipped`.
 // The hand is driven kinematically: its free joint's position and velocity are prescribed
 // every step, so contacts see the hand's true velocity (a mocap body's motion is invisible
@@ -43,9 +43,11 @@
 #include <string>
 #include <vector>
 
+#include "quadgrasp/core/units.hpp"
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/quality/rating.hpp"  // kStandardGravity (one definition for both stages)
 #include "quadgrasp/simulation/concavity.hpp"
 
@@ -79,7 +81,7 @@ struct ValidationSettings {
   double lift_duration = 0.5;        ///< s
   double hold_duration = 0.1;        ///< s, between lift and shake
   double shake_amplitude = 0.02;     ///< m, along gravity and across it
-  double shake_angle_deg = 5.0;      ///< degrees, about the grasp (closing) axis
+  double shake_angle = 5.0 / kDegreesPerRadian;  ///< rad (5 degrees), about the closing axis
   double shake_frequency = 2.0;      ///< Hz
   double shake_duration = 1.5;       ///< s
   double shake_ramp = 0.25;          ///< s, envelope rise and fall within shake_duration
@@ -88,7 +90,7 @@ struct ValidationSettings {
   double penetration_tolerance = 0.001;  ///< m, pre-grasp
   double width_tolerance = 0.003;        ///< m, closed vs planned width
   double max_displacement = 0.010;       ///< m, object CoM relative to the hand
-  double max_rotation_deg = 15.0;        ///< degrees, relative to the hand
+  double max_rotation = 15.0 / kDegreesPerRadian;  ///< rad (15 degrees), relative to the hand
   double lost_distance = 0.05;  ///< m, CoM this far from its held place: stop early, dropped
   // Concave objects.
   double concave_volume_ratio = kConcaveVolumeRatio;  ///< hull / mesh volume above: concave
@@ -130,7 +132,7 @@ struct DirectionResult {
   ValidationOutcome result = ValidationOutcome::kNotValidated;
   std::string reason;                  ///< why, for every result but held
   double displacement = 0.0;           ///< m, object CoM relative to the hand since the close
-  double rotation_deg = 0.0;           ///< degrees, object relative to the hand since the close
+  double rotation = 0.0;               ///< rad, object relative to the hand since the close
   std::optional<double> closed_width;  ///< m, after closing (absent before the close)
   double simulated_time = 0.0;         ///< s of simulated time
 };
@@ -184,6 +186,9 @@ class SimulationState {
 /// to stdout or MUJOCO_LOG.TXT) and turn a MuJoCo error into an exception, not an exit.
 ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
                                        const Gripper& gripper, const ValidationSettings& settings);
+/// The same for the object: its mesh and BVH, its hull and its mass properties at its mass.
+ValidationScene build_validation_scene(const ObjectModel& object, const Gripper& gripper,
+                                       const ValidationSettings& settings);
 
 /// Runs one test (see the top of this header), resetting `state` first.
 DirectionResult simulate_grasp(const ValidationScene& scene, SimulationState& state,

@@ -5,8 +5,12 @@
 // Qhull's messages go to an in-memory stream and into the exception's text. (The C interface
 // of qhull_r, not libqhullcpp: the Debian 2020.2 libqhullcpp headers do not compile as C++20.)
 //
+// The one Qhull wrapper of quadgrasp: wrench spaces (quality/) and the object's hull
+// (model/, simulation/) both use it.
+//
 // Input: points as the columns of a dim x n matrix (dim >= 2). Output: the hull's facets as
-// outward unit normals and offsets, n . x <= offset for every point of the hull.
+// outward unit normals and offsets, n . x <= offset for every point of the hull, and on
+// request its volume.
 #pragma once
 
 #include <Eigen/Core>
@@ -22,6 +26,7 @@ struct HalfspaceHull {
   Eigen::MatrixXd normals;  ///< dimension x facets, outward unit normals
   Eigen::VectorXd offsets;  ///< facets: n . x <= offset inside; the origin's distance when inside
   bool joggled = false;     ///< Qhull needed joggled input ("QJ") to resolve precision trouble
+  double volume = 0.0;      ///< the hull's volume (units^dim), when asked for; else 0
 
   int facet_count() const { return static_cast<int>(offsets.size()); }
 };
@@ -40,8 +45,9 @@ inline constexpr double kHullFlatRelative = 1e-9;
 /// a precision problem, merged and triangulated ("Qt"); then joggled input ("QJ"). Throws
 /// HullError if all fail, std::invalid_argument for fewer than two dimensions or non-finite
 /// points. Points that are flat (affine rank below the dimension, see kHullFlatRelative) or
-/// too few give an empty hull with full_dimensional = false.
-HalfspaceHull convex_hull(const Eigen::MatrixXd& points);
+/// too few give an empty hull with full_dimensional = false. with_volume: also compute the
+/// volume (Qhull's qh_getarea; cheap in 3-D, costly in 6-D).
+HalfspaceHull convex_hull(const Eigen::MatrixXd& points, bool with_volume = false);
 
 /// Distance from `point` to the hull's boundary when strictly inside, else 0: the smallest
 /// offset - n . point over the facets (Ferrari & Canny's epsilon for the origin).

@@ -1,4 +1,4 @@
-#include "quadgrasp/quality/convex_hull.hpp"
+#include "quadgrasp/geometry/convex_hull.hpp"
 
 #include <Eigen/QR>
 #include <algorithm>
@@ -73,8 +73,8 @@ bool is_flat(const Eigen::MatrixXd& points) {
 }
 
 // Runs Qhull; returns false (with the message) on a Qhull error.
-bool run_qhull(const Eigen::MatrixXd& points, const char* options, HalfspaceHull& hull,
-               std::string& message) {
+bool run_qhull(const Eigen::MatrixXd& points, const char* options, bool with_volume,
+               HalfspaceHull& hull, std::string& message) {
   const int dim = static_cast<int>(points.rows());
   const int count = static_cast<int>(points.cols());
   // Column-major dim x n: each point's coordinates are contiguous, as Qhull wants.
@@ -85,6 +85,10 @@ bool run_qhull(const Eigen::MatrixXd& points, const char* options, HalfspaceHull
     return false;
   }
   qhT* qh = run.get();
+  if (with_volume) {
+    qh_getarea(qh, qh->facet_list);
+    hull.volume = qh->totvol;
+  }
   std::vector<double> normals;
   std::vector<double> offsets;
   for (facetT* facet = qh->facet_list; facet && facet->next; facet = facet->next) {
@@ -103,16 +107,16 @@ bool run_qhull(const Eigen::MatrixXd& points, const char* options, HalfspaceHull
 
 }  // namespace
 
-HalfspaceHull convex_hull(const Eigen::MatrixXd& points) {
+HalfspaceHull convex_hull(const Eigen::MatrixXd& points, bool with_volume) {
   if (points.rows() < 2) throw std::invalid_argument("convex hull needs at least two dimensions");
   if (!points.allFinite()) throw std::invalid_argument("convex hull of non-finite points");
   HalfspaceHull hull;
   hull.dimension = static_cast<int>(points.rows());
   if (points.cols() <= points.rows() || is_flat(points)) return hull;
   std::string message;
-  if (run_qhull(points, kQhullOptions, hull, message)) return hull;
-  if (run_qhull(points, kQhullMergeOptions, hull, message)) return hull;
-  if (run_qhull(points, kQhullJoggleOptions, hull, message)) {
+  if (run_qhull(points, kQhullOptions, with_volume, hull, message)) return hull;
+  if (run_qhull(points, kQhullMergeOptions, with_volume, hull, message)) return hull;
+  if (run_qhull(points, kQhullJoggleOptions, with_volume, hull, message)) {
     hull.joggled = true;
     return hull;
   }
