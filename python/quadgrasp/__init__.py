@@ -26,6 +26,7 @@ from ._core import (
     Surface,
     UsageError,
     Validation,
+    WorkLimitError,
     gripper_presets,
     hand_frames,
     load_mesh,
@@ -36,7 +37,7 @@ from ._core import (
 
 __all__ = [
     "ConfigError", "Error", "Grasp", "InputError", "InternalError", "Mesh", "NoGraspError",
-    "Plan", "Surface", "UsageError", "Validation", "gripper_presets", "hand_frames",
+    "Plan", "Surface", "UsageError", "Validation", "WorkLimitError", "gripper_presets", "hand_frames",
     "load_mesh", "plan", "segment", "validate",
 ]
 __version__ = "0.1.0"

@@ -14,17 +14,18 @@
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/report.hpp"
 #include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/plan/plan.hpp"
 
 namespace quadgrasp::python {
 
-/// A mesh as Python holds it: read once, its topology and report computed once, shared by
-/// every segment / plan / validate call.
+/// A mesh as Python holds it: read once, its report and ObjectModel (topology, mass, BVH,
+/// collision model, hull) built once, shared by every segment / plan / validate call.
 struct MeshObject {
   LoadedMesh loaded;
-  Topology topology;
   MeshReport report;
-  double load_s = 0.0;  ///< s, reading and describing
+  std::shared_ptr<const ObjectModel> model;  ///< at the mesh's density
+  double load_s = 0.0;                       ///< s, reading and building
 };
 using MeshHandle = std::shared_ptr<MeshObject>;  ///< immutable once built
 
@@ -32,6 +33,7 @@ using MeshHandle = std::shared_ptr<MeshObject>;  ///< immutable once built
 struct PlanObject {
   Plan plan;
   MeshHandle mesh;
+  std::shared_ptr<const ObjectModel> model;  ///< the one planned (validate reuses it)
   Gripper gripper;
   std::optional<HandFrame> hand_frame;
 };

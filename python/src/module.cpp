@@ -36,8 +36,12 @@ py::array_t<std::int32_t> faces_array(const std::vector<Eigen::Vector3i>& faces)
 MeshHandle describe(LoadedMesh loaded, double density) {
   auto object = std::make_shared<MeshObject>();
   object->loaded = std::move(loaded);
-  object->topology = compute_topology(object->loaded.mesh);
-  object->report = describe_mesh(object->loaded, object->topology, density);
+  Topology topology = compute_topology(object->loaded.mesh);
+  object->report = describe_mesh(object->loaded, topology, density);
+  ObjectModelOptions options;
+  options.density = density;
+  object->model = std::make_shared<const ObjectModel>(
+      build_object_model(object->loaded.mesh, std::move(topology), object->report.mass, options));
   return object;
 }
 
@@ -147,6 +151,8 @@ void bind_errors(py::module_& m) {
       {"ConfigError", kExitConfigError, nullptr,
        "A gripper file, preset, hand frame or option is unknown or invalid (exit 4)."},
       {"NoGraspError", kExitNoGrasp, nullptr, "No feasible grasp where one is needed (exit 5)."},
+      {"WorkLimitError", kExitWorkLimit, nullptr,
+       "A bound on the work (surfaces, postures) was hit (exit 6)."},
   };
   static std::map<int, py::handle> classes;
   for (const Kind& k : kinds) {
@@ -174,6 +180,8 @@ void bind_errors(py::module_& m) {
       raise(kExitUsage, e.what());
     } catch (const NoGraspError& e) {
       raise(kExitNoGrasp, e.what());
+    } catch (const WorkLimitError& e) {
+      raise(kExitWorkLimit, e.what());
     } catch (const std::invalid_argument& e) {
       raise(kExitUsage, e.what());
     } catch (const std::exception& e) {
@@ -264,7 +272,7 @@ void bind_mesh(py::module_& m) {
         SegmentationOptions options;
         options.tolerance = tolerance;
         py::gil_scoped_release release;
-        return segment(mesh.loaded.mesh, mesh.topology, options).surfaces;
+        return segment(mesh.model->mesh(), mesh.model->topology, options).surfaces;
       },
       py::arg("mesh"), py::arg("tolerance") = kDefaultSegmentationTolerance,
       "Piecewise quadric approximation (`quadgrasp segment`): a list of Surface. tolerance: "

@@ -105,32 +105,37 @@ PlanHandle run_plan(const MeshHandle& mesh, const py::object& gripper_spec, doub
                      "the mesh encloses no volume, so its mass is unknown: give --mass");
   PlanOptions options;
   options.segmentation.tolerance = tolerance;
-  options.mass = mass;
   {
     py::gil_scoped_release release;
     const auto start = Clock::now();
-    result->plan =
-        plan_grasps(mesh->loaded.mesh, mesh->topology, report.mass, result->gripper, options);
+    result->model = mesh->model;
+    if (mass) {  // another mass: a model of its own (the mesh's stays as it is)
+      ObjectModelOptions model_options;
+      model_options.mass = mass;
+      result->model = std::make_shared<const ObjectModel>(build_object_model(
+          mesh->model->mesh(), mesh->model->topology, report.mass, model_options));
+    }
+    result->plan = plan_grasps(*result->model, result->gripper, options);
     result->plan.timing.load_s = mesh->load_s;
     result->plan.timing.total_s = mesh->load_s + seconds_since(start);
   }
   return result;
 }
 
-// ValidationSettings fields a protocol dict may set (names as in `quadgrasp validate`'s
-// options and the validation JSON's settings).
+// ValidationSettings fields a protocol dict may set (names as in the validation JSON's
+// settings; SI: angles in radians).
 const std::map<std::string, double ValidationSettings::*>& protocol_fields() {
   static const std::map<std::string, double ValidationSettings::*> fields = {
       {"timestep", &ValidationSettings::timestep},
       {"lift_height", &ValidationSettings::lift_height},
       {"shake_amplitude", &ValidationSettings::shake_amplitude},
-      {"shake_angle_deg", &ValidationSettings::shake_angle_deg},
+      {"shake_angle", &ValidationSettings::shake_angle},
       {"shake_frequency", &ValidationSettings::shake_frequency},
       {"shake_duration", &ValidationSettings::shake_duration},
       {"penetration_tolerance", &ValidationSettings::penetration_tolerance},
       {"width_tolerance", &ValidationSettings::width_tolerance},
       {"max_displacement", &ValidationSettings::max_displacement},
-      {"max_rotation_deg", &ValidationSettings::max_rotation_deg},
+      {"max_rotation", &ValidationSettings::max_rotation},
       {"torsion_radius", &ValidationSettings::torsion_radius},
   };
   return fields;
@@ -167,8 +172,7 @@ std::shared_ptr<ValidationObject> run_validate(const MeshHandle& mesh, const Pla
   auto out = std::make_shared<ValidationObject>();
   {
     py::gil_scoped_release release;
-    const ValidationScene scene =
-        build_validation_scene(mesh->loaded.mesh, report.mass, plan->gripper, settings);
+    const ValidationScene scene = build_validation_scene(*plan->model, plan->gripper, settings);
     out->results = validate_grasps(scene, grasps, directions, jobs);
     out->context = make_validation_context(report, plan->gripper, scene, settings, "plan");
   }
@@ -366,9 +370,10 @@ void bind_plan(py::module_& m) {
         py::arg("jobs") = 1, py::arg("protocol") = py::none(),
         "Tests the plan's best `top` feasible grasps in MuJoCo (`quadgrasp validate`). "
         "grip_force: N per finger (default the gripper's). protocol: a dict overriding test "
-        "settings (timestep, lift_height, shake_amplitude, shake_angle_deg, shake_frequency, "
-        "shake_duration, penetration_tolerance, width_tolerance, max_displacement, "
-        "max_rotation_deg, torsion_radius). Raises NoGraspError without a feasible grasp. The "
+        "settings, SI (timestep, lift_height, shake_amplitude, shake_angle (rad), "
+        "shake_frequency, shake_duration, penetration_tolerance, width_tolerance, "
+        "max_displacement, max_rotation (rad), torsion_radius). Raises NoGraspError without a "
+        "feasible grasp. The "
         "GIL is released while simulating.");
 }
 

@@ -31,7 +31,7 @@ def test_any_jobs_gives_the_same_files_and_a_corrupt_mesh_is_reported(tmp_path, 
         out = tmp_path / f"out{jobs}"
         status, _, stderr = run_cli("batch", folder, bad, "--out", out, "--jobs", jobs,
                                     check=False)
-        assert status == 6, stderr  # one object failed, the others finished
+        assert status == 7, stderr  # one object failed, the others finished
         assert "1 of 5 objects failed" in stderr
         outs[jobs] = out
     r1, r2 = rows(outs[1] / "summary.jsonl"), rows(outs[2] / "summary.jsonl")

@@ -74,12 +74,11 @@ struct ValidationOutput {
   std::string verdict;  ///< the best grasp's: "held K/N"
 };
 
-ValidationOutput validate_object(const LoadedMesh& loaded, const MeshReport& report,
+ValidationOutput validate_object(const ObjectModel& object, const MeshReport& report,
                                  const Plan& plan, const BatchOptions& o) {
   const std::vector<GraspPose> grasps = grasp_poses(plan, o.validate_top);
   if (grasps.empty()) return {"", ""};
-  const ValidationScene scene =
-      build_validation_scene(loaded.mesh, report.mass, o.gripper, o.validation);
+  const ValidationScene scene = build_validation_scene(object, o.gripper, o.validation);
   const std::vector<GraspValidation> results = validate_grasps(scene, grasps, o.directions, 1);
   const ValidationContext context =
       make_validation_context(report, o.gripper, scene, o.validation, "plan");
@@ -119,7 +118,13 @@ BatchRow run_object(const BatchInput& in, const BatchOptions& o, const std::stri
       throw InputError(report.load.file,
                        "the mesh encloses no volume, so its mass is unknown: give --mass");
     const auto plan_start = Clock::now();
-    Plan plan = plan_grasps(loaded.mesh, topology, report.mass, o.gripper, o.plan);
+    // Built once: planning and validation read the same model.
+    ObjectModelOptions model_options;
+    model_options.density = o.density;
+    model_options.mass = o.plan.mass;
+    const ObjectModel object =
+        build_object_model(loaded.mesh, topology, report.mass, model_options);
+    Plan plan = plan_grasps(object, o.gripper, o.plan);
     row.plan_s = seconds_since(plan_start);
     plan.timing.load_s = row.load_s;
     plan.timing.total_s = seconds_since(start);
@@ -134,11 +139,18 @@ BatchRow run_object(const BatchInput& in, const BatchOptions& o, const std::stri
     }
     PlanJsonOptions json_options;
     json_options.hand_frame = o.hand_frame;
-    write_atomically(dir / (in.name + ".plan.json"),
-                     dump_json(to_json(plan, report, o.gripper, json_options)));
+    const std::string plan_text = dump_json(to_json(plan, report, o.gripper, json_options));
+    constexpr double kBytesPerMegabyte = 1e6;
+    if (o.max_output_mb > 0.0 &&
+        static_cast<double>(plan_text.size()) > o.max_output_mb * kBytesPerMegabyte)
+      throw WorkLimitError(
+          in.path + ": the plan JSON would be " +
+          std::to_string(static_cast<long long>(plan_text.size() / kBytesPerMegabyte)) +
+          " MB, more than --max-output-mb");
+    write_atomically(dir / (in.name + ".plan.json"), plan_text);
     if (o.validate) {
       const auto validate_start = Clock::now();
-      const ValidationOutput v = validate_object(loaded, report, plan, o);
+      const ValidationOutput v = validate_object(object, report, plan, o);
       row.validate_s = seconds_since(validate_start);
       row.verdict = v.verdict;
       if (!v.json.empty()) write_atomically(dir / (in.name + ".validation.json"), v.json);

@@ -74,6 +74,7 @@ void register_batch_command(CLI::App& app, std::vector<CommandRunner>& runners) 
     int jobs = 1;
     bool resume = false;
     std::string shard;
+    WorkLimits limits;
   };
   auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -90,30 +91,31 @@ void register_batch_command(CLI::App& app, std::vector<CommandRunner>& runners) 
       ->add_option("--unit", o->unit, "Length unit of every mesh file: m, cm, mm or in (default m)")
       ->check(CLI::IsMember({"m", "cm", "mm", "in"}));
   command->add_option("--scale", o->scale, "Extra scale factor after the unit")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command->add_option("--density", o->density, "Object density, kg/m^3 (default 1000)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command
       ->add_option("--max-faces", o->max_faces,
                    "Refuse meshes with more triangles; 0: no "
                    "limit (default 5000000)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   add_gripper_option(*command, o->gripper);
   add_hand_frame_option(*command, o->hand_frame);
   add_tolerance_option(*command, o->tolerance);
+  add_work_limit_options(*command, o->limits);
   command->add_flag("--validate", o->validate,
                     "Also validate the best grasps in MuJoCo (<name>.validation.json)");
   command->add_option("--validate-top", o->validate_top, "Grasps validated per object (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command->add_option("--directions", o->directions, "Gravity directions per grasp (default 6)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command
       ->add_option("--grip-force", o->grip_force,
                    "Validation grip force per finger, N "
                    "(default: the gripper's)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command->add_option("--jobs,-j", o->jobs, "Objects planned at once, threads (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
   command->add_flag("--resume", o->resume,
                     "Skip objects whose result in --out matches the input's hash and settings");
   command->add_option("--shard", o->shard,
@@ -130,10 +132,12 @@ void register_batch_command(CLI::App& app, std::vector<CommandRunner>& runners) 
     options.load.max_faces = o->max_faces;
     options.density = o->density;
     options.plan.segmentation.tolerance = o->tolerance;
+    options.plan.candidates = o->limits.candidate_options();  // a hit fails that object only
     options.validate = o->validate;
     options.validate_top = o->validate_top;
     options.directions = o->directions;
     options.validation.grip_force = o->grip_force;
+    options.max_output_mb = o->limits.max_output_mb;
     options.jobs = o->jobs;
     options.resume = o->resume;
     if (!o->shard.empty()) {

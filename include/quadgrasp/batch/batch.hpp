@@ -33,7 +33,7 @@
 namespace quadgrasp {
 
 /// Exit status of `quadgrasp batch` when at least one object failed (the others finished).
-inline constexpr int kExitBatchFailures = 6;
+inline constexpr int kExitBatchFailures = 7;
 
 /// One mesh of a batch: its path and output name (see the top).
 struct BatchInput {
@@ -67,6 +67,7 @@ struct BatchOptions {
   int validate_top = 1;  ///< best feasible grasps tested per object
   int directions = 6;    ///< gravity directions per grasp
   ValidationSettings validation;
+  double max_output_mb = 0.0;  ///< a larger plan JSON fails its object (WorkLimitError); 0: none
   int jobs = 1;
   bool resume = false;
   int shard_index = 0;
