@@ -9,9 +9,6 @@
 
 namespace quadgrasp::segmentation {
 
-/// The normalised frame of a mesh: bounding-box centre, half diagonal.
-FitFrame fit_frame(const TriangleMesh& mesh);
-
 /// Moments of every face (and, during clustering, of every cluster, at the slot of one of its
 /// faces), in two arrays: the degree <= 2 part that every candidate merge's plane test reads
 /// (80 bytes a face) apart from the rest (296 bytes), so the merge loop's most frequent reads
@@ -34,12 +31,12 @@ struct SplitMoments {
 SplitMoments face_moments(const TriangleMesh& mesh, const FitFrame& frame);
 
 /// Runs the greedy merging to the end and returns the merge tree.
-MergeTree cluster_faces(SplitMoments moments, const Topology& topology, const FitFrame& frame,
-                        const SegmentationOptions& options);
+MergeTree cluster_faces(const SplitMoments& face_moments, const Topology& topology,
+                        const FitFrame& frame, const SegmentationOptions& options);
 
-/// Builds the segmentation after `merge_count` merges of tree.
+/// Builds the segmentation after `merge_count` merges of tree; face_moments as face_moments().
 Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topology,
-                               const FitFrame& frame, MergeTree tree, int merge_count,
-                               const SegmentationOptions& options);
+                               const FitFrame& frame, const SplitMoments& face_moments,
+                               MergeTree tree, int merge_count, const SegmentationOptions& options);
 
 }  // namespace quadgrasp::segmentation

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "cluster.hpp"
+#include "quadgrasp/segmentation/classify.hpp"
 #include "quadgrasp/segmentation/refine.hpp"
 #include "quadgrasp/surfaces/boundary.hpp"
 
@@ -89,72 +90,6 @@ void apply_form(const CanonicalForm& form, const Quadric& q, Surface& s) {
   s.axis = form.rotation.col(2);
 }
 
-void describe_quadric(const Cluster& cluster, const FitFrame& frame,
-                      const SegmentationOptions& options, Surface& s) {
-  const double lambda = std::pow(options.normal_weight_length / frame.scale, 2);
-  const QuadricSystem system = assemble_system(cluster.moments);
-  const QuadricFit fit = fit_quadric(system, lambda);
-  const Eigen::Vector3d centroid =
-      frame.origin + frame.scale * cluster.moments.first() / cluster.moments.area();
-  const Quadric qn = to_quadric(fit.coefficients);
-  const Quadric q = to_object_frame(qn, frame);
-  CanonicalForm form = canonical_form(q, centroid, options.classification);
-  apply_form(form, q, s);
-  if (form.type == SurfaceType::kEllipticCylinder) return;
-  // Occam among quadrics: a cylinder along the flattest axis wins a near tie.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(qn.A);
-  int flattest = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(eigen.eigenvalues()[i]) < std::abs(eigen.eigenvalues()[flattest])) flattest = i;
-  const QuadricFit cylinder = fit_cylinder(system, eigen.eigenvectors().col(flattest), lambda);
-  if (!cylinder.solved) return;
-  // Semi-axes go as 1 / sqrt|eigenvalue|: the flattest axis against the next one.
-  std::array<double, 3> magnitude{};
-  for (int i = 0; i < 3; ++i) magnitude[static_cast<size_t>(i)] = std::abs(eigen.eigenvalues()[i]);
-  std::sort(magnitude.begin(), magnitude.end());
-  const bool long_axis =
-      (form.type == SurfaceType::kEllipsoid || form.type == SurfaceType::kHyperboloidOneSheet) &&
-      magnitude[1] >=
-          options.cylinder_min_axis_ratio * options.cylinder_min_axis_ratio * magnitude[0];
-  const double cylinder_rms = cylinder.rms() * frame.scale;
-  const bool near_tie = cylinder.rms() <= options.cylinder_error_ratio * fit.rms() ||
-                        cylinder_rms <= options.cylinder_tolerance_fraction * options.tolerance ||
-                        (long_axis && cylinder_rms <= options.tolerance);
-  if (!near_tie) return;
-  const Quadric qc = to_object_frame(to_quadric(cylinder.coefficients), frame);
-  const CanonicalForm cylinder_form = canonical_form(qc, centroid, options.classification);
-  if (cylinder_form.type == SurfaceType::kEllipticCylinder) apply_form(cylinder_form, qc, s);
-}
-
-// A quadric patch that is nearly flat (SegmentationOptions::flat_*): its plane fits within a
-// small multiple of the tolerance, its normal turns little across its extent and bends it by
-// only a few tolerances (sagitta), and its faces' normals agree with the plane's.
-bool nearly_flat(const TriangleMesh& mesh, const Cluster& cluster, const FitFrame& frame,
-                 const SegmentationOptions& options, const Surface& s) {
-  // A uniform segment of length L has variance L^2 / 12.
-  constexpr double kExtentPerDeviation2 = 12.0;
-  const double area = cluster.moments.area();
-  if (!(area > 0.0)) return false;
-  const double plane_rms = std::sqrt(plane_mean_squared_distance(cluster.moments)) * frame.scale;
-  if (!(plane_rms <= options.flat_plane_error_ratio * options.tolerance)) return false;
-  const PlaneFit plane = fit_plane(cluster.moments);
-  if (!(plane.normal_misfit <= options.flat_max_normal_misfit)) return false;
-  const Eigen::Vector3d mean = cluster.moments.first() / area;
-  const Eigen::Matrix3d covariance = cluster.moments.second() / area - mean * mean.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance, Eigen::EigenvaluesOnly);
-  const double extent =
-      std::sqrt(kExtentPerDeviation2 * std::max(eigen.eigenvalues()[2], 0.0)) * frame.scale;
-  double curvature = 0.0;
-  for (int f : cluster.faces)
-    for (const Eigen::Vector3d& x : mesh.corners(f))
-      curvature = std::max(curvature, std::abs(principal_curvatures(s.quadric, x).curvature1));
-  // Sagitta of a circular arc of chord L and curvature k: L^2 k / 8.
-  constexpr double kSagittaPerChord2Curvature = 1.0 / 8.0;
-  return extent * curvature <= options.flat_max_bending &&
-         kSagittaPerChord2Curvature * extent * extent * curvature <=
-             options.flat_max_sagitta_ratio * options.tolerance;
-}
-
 // The orthogonal-distance refinement of an ellipsoid or elliptic cylinder (refine.hpp), kept
 // when it fits the surface's vertices better; the type and the side (convex) stay.
 void refine_surface(const TriangleMesh& mesh, const SegmentationOptions& options,
@@ -189,7 +124,8 @@ void refine_surface(const TriangleMesh& mesh, const SegmentationOptions& options
 }  // namespace
 
 Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topology,
-                               const FitFrame& frame, MergeTree tree, int merge_count,
+                               const FitFrame& frame, const SplitMoments& face_moments,
+                               MergeTree tree, int merge_count,
                                const SegmentationOptions& options) {
   const int face_count = mesh.face_count();
   const std::vector<int> node_of_face = cut_merge_tree(tree, merge_count);
@@ -210,10 +146,7 @@ Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topolog
            {}});
     }
     clusters[static_cast<size_t>(c)].faces.push_back(f);
-    const auto [p, q, r] = mesh.corners(f);
-    clusters[static_cast<size_t>(c)].moments +=
-        triangle_moments(frame.to_normalised(p), frame.to_normalised(q), frame.to_normalised(r),
-                         face_normal(mesh, f));
+    clusters[static_cast<size_t>(c)].moments += face_moments.at(static_cast<size_t>(f));
     cluster_of_face[static_cast<size_t>(f)] = c;
   }
 
@@ -244,20 +177,13 @@ Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topolog
     s.id = static_cast<int>(i);
     s.faces = cluster.faces;
     s.area = cluster.moments.area() * frame.scale * frame.scale;
-    // Occam: a cluster that a plane fits within the tolerance is a plane, whatever its last
-    // merge fitted (a flat-ish scanned face must not come out as a flat hyperboloid).
-    const bool plane_fits =
-        std::sqrt(plane_mean_squared_distance(cluster.moments)) * frame.scale <= options.tolerance;
-    if (cluster.quadric && !plane_fits && cluster.moments.area() > 0.0) {
-      describe_quadric(cluster, frame, options, s);
-      if (nearly_flat(mesh, cluster, frame, options, s)) {
-        describe_plane(cluster, frame, s);
-        s.axis = Eigen::Vector3d::UnitZ();
-      } else {
-        refine_surface(mesh, options, slot_of_vertex, s);
-      }
-    } else {
+    const Classification kind =
+        classify_surface(mesh, cluster.faces, cluster.moments, frame, cluster.quadric, options);
+    if (kind.plane) {
       describe_plane(cluster, frame, s);
+    } else {
+      apply_form(kind.form, kind.quadric, s);
+      refine_surface(mesh, options, slot_of_vertex, s);
     }
     measure_errors(mesh, s.faces, s.quadric, s);
   }

@@ -12,6 +12,7 @@
 #include "cluster.hpp"
 #include "quadgrasp/segmentation/cluster_graph.hpp"
 #include "quadgrasp/segmentation/merge_heap.hpp"
+#include "quadgrasp/segmentation/merge_policy.hpp"
 
 namespace quadgrasp {
 namespace segmentation {
@@ -50,91 +51,23 @@ float place(const PlaneMoments& a, const PlaneMoments& b) {
   return static_cast<float>((kX * (a[1] + b[1]) + kY * (a[2] + b[2]) + kZ * (a[3] + b[3])) / area);
 }
 
-class PairEvaluator {
- public:
-  PairEvaluator(const ClusterState& state, const FitFrame& frame, const SegmentationOptions& o)
-      : state_(state),
-        options_(o),
-        scale_(frame.scale),
-        tolerance_(o.tolerance / frame.scale),
-        plane_first_(o.plane_first_fraction * tolerance_),
-        fold_min_area_(tolerance_ * tolerance_),
-        growth_ratio_(o.part_growth_ratio),
-        growth_floor_(o.part_growth_floor * tolerance_),
-        lambda_(std::pow(o.normal_weight_length / frame.scale, 2)) {}
-
-  MergeCandidate operator()(int a, int b) const {
-    MergeCandidate c;
-    c.a = std::min(a, b);
-    c.b = std::max(a, b);
-    c.version_a = state_.slots[static_cast<size_t>(c.a)].version;
-    c.version_b = state_.slots[static_cast<size_t>(c.b)].version;
-    c.place = place(state_.moments.plane[static_cast<size_t>(a)],
-                    state_.moments.plane[static_cast<size_t>(b)]);
-    const double plane_rms =
-        std::sqrt(plane_mean_squared_distance(state_.moments.plane[static_cast<size_t>(a)],
-                                              state_.moments.plane[static_cast<size_t>(b)]));
-    // Two parts facing away from each other on average (the faces of a thin plate) are never
-    // one plane, however close their points: they may still be one quadric (an ellipsoid's
-    // halves). A refused plane costs more than the tolerance.
-    const bool folded = options_.refuse_folded_planes && facing_away(a, b);
-    c.set_fit(static_cast<float>((folded ? tolerance_ + plane_rms : plane_rms) * scale_),
-              ClusterModel::kPlane);
-    if (!folded && plane_rms <= plane_first_) return c;  // Occam: the plane wins, no solve
-    const QuadricMoments ma = state_.moments.at(static_cast<size_t>(a));
-    const QuadricMoments mb = state_.moments.at(static_cast<size_t>(b));
-    const QuadricFit quadric = fit_quadric(assemble_system(ma + mb), lambda_);
-    const double rival = folded ? std::numeric_limits<double>::infinity() : plane_rms;
-    if (!acceptable(quadric, rival, ma, mb, a, b)) return c;
-    c.set_fit(static_cast<float>(quadric.rms() * scale_), ClusterModel::kQuadric);
-    return c;
-  }
-
- private:
-  // The area-weighted normals of the two clusters point into opposite half-spaces, and both
-  // are at least a tolerance-sized patch (tolerance^2 of area): a smaller piece has no facing
-  // of its own (a sliver flipped by noise), and exempting it saves a quadric solve per such
-  // pair (the noisy 100k-face ellipsoid benchmark: 584 ms without, 380 ms with).
-  bool facing_away(int a, int b) const {
-    const PlaneMoments& pa = state_.moments.plane[static_cast<size_t>(a)];
-    const PlaneMoments& pb = state_.moments.plane[static_cast<size_t>(b)];
-    if (std::min(pa[0], pb[0]) < fold_min_area_) return false;
-    const auto& na = state_.moments.higher[static_cast<size_t>(a)].normal;
-    const auto& nb = state_.moments.higher[static_cast<size_t>(b)].normal;
-    return na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2] < 0.0;
-  }
-
-  // The degenerate-quadric gates.
-  bool acceptable(const QuadricFit& quadric, double plane_rms, const QuadricMoments& ma,
-                  const QuadricMoments& mb, int a, int b) const {
-    if (!quadric.solved || quadric.rms() >= plane_rms) return false;
-    if (quadric.normal_misfit > options_.max_normal_misfit) return false;
-    const double part_limit = options_.part_error_ratio * std::max(tolerance_, quadric.rms());
-    const std::array<const QuadricMoments*, 2> parts{&ma, &mb};
-    const std::array<double, 2> own{state_.slots[static_cast<size_t>(a)].error,
-                                    state_.slots[static_cast<size_t>(b)].error};
-    for (size_t i = 0; i < parts.size(); ++i) {
-      const QuadricFit on_part = evaluate_quadric(assemble_system(*parts[i]), quadric.coefficients);
-      if (on_part.rms() > part_limit) return false;
-      // A part that its own fit approximates closely must stay close: two exact pieces (a
-      // bottle's flat and the cylinder arc beside it) do not merge into one loose quadric just
-      // because the loose fit is within the tolerance.
-      if (on_part.rms() > std::max(growth_ratio_ * own[i], growth_floor_)) return false;
-    }
-    return !homogeneous_rank_at_most_two(to_quadric(quadric.coefficients), options_.rank_tolerance);
-  }
-
- private:
-  const ClusterState& state_;
-  const SegmentationOptions& options_;
-  double scale_;
-  double tolerance_;      // normalised
-  double plane_first_;    // normalised
-  double fold_min_area_;  // normalised
-  double growth_ratio_;
-  double growth_floor_;  // normalised
-  double lambda_;
-};
+// A candidate merge of slots a and b: the policy's cost and model, the heap's bookkeeping.
+MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, double scale, int a,
+                         int b) {
+  MergeCandidate c;
+  c.a = std::min(a, b);
+  c.b = std::max(a, b);
+  c.version_a = state.slots[static_cast<size_t>(c.a)].version;
+  c.version_b = state.slots[static_cast<size_t>(c.b)].version;
+  const auto ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
+  c.place = place(state.moments.plane[ia], state.moments.plane[ib]);
+  const MergeCost cost =
+      policy.evaluate({state.moments.plane[ia], state.moments.higher[ia], state.slots[ia].error},
+                      {state.moments.plane[ib], state.moments.higher[ib], state.slots[ib].error});
+  c.set_fit(static_cast<float>(cost.cost * scale),
+            cost.quadric ? ClusterModel::kQuadric : ClusterModel::kPlane);
+  return c;
+}
 
 }  // namespace
 
@@ -166,16 +99,17 @@ SplitMoments face_moments(const TriangleMesh& mesh, const FitFrame& frame) {
   return moments;
 }
 
-MergeTree cluster_faces(SplitMoments moments, const Topology& topology, const FitFrame& frame,
-                        const SegmentationOptions& options) {
-  const int face_count = static_cast<int>(moments.size());
+MergeTree cluster_faces(const SplitMoments& face_moments, const Topology& topology,
+                        const FitFrame& frame, const SegmentationOptions& options) {
+  const int face_count = static_cast<int>(face_moments.size());
   ClusterState state;
-  state.moments = std::move(moments);
+  state.moments = face_moments;  // the working copy: a merge is `a += b`
   state.slots.resize(static_cast<size_t>(face_count));
   for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 
   ClusterGraph graph(topology);
-  const PairEvaluator evaluate(state, frame, options);
+  const MergePolicy policy(options, frame);
+  auto evaluate = [&](int a, int b) { return candidate(state, policy, frame.scale, a, b); };
   MergeHeap heap(options.tolerance * kTieQuantumFraction);
   heap.reserve(static_cast<size_t>(face_count) * 4);
   for (int f = 0; f < face_count; ++f)
@@ -258,11 +192,11 @@ Segmentation segment(const TriangleMesh& mesh, const Topology& topology,
                      const SegmentationOptions& options) {
   check_inputs(mesh, topology, options);
   const segmentation::FitFrame frame = segmentation::fit_frame(mesh);
-  MergeTree tree = segmentation::cluster_faces(segmentation::face_moments(mesh, frame), topology,
-                                               frame, options);
+  const segmentation::SplitMoments faces = segmentation::face_moments(mesh, frame);
+  MergeTree tree = segmentation::cluster_faces(faces, topology, frame, options);
   const int k = options.surface_count > 0 ? merges_for_count(tree, options.surface_count)
                                           : merges_within(tree, options.tolerance);
-  return segmentation::describe_clusters(mesh, topology, frame, std::move(tree), k, options);
+  return segmentation::describe_clusters(mesh, topology, frame, faces, std::move(tree), k, options);
 }
 
 Segmentation cut_segmentation(const TriangleMesh& mesh, const Topology& topology,
@@ -272,7 +206,8 @@ Segmentation cut_segmentation(const TriangleMesh& mesh, const Topology& topology
   if (tree.leaf_count != mesh.face_count())
     throw std::invalid_argument("merge tree does not belong to the mesh (face counts differ)");
   const segmentation::FitFrame frame = segmentation::fit_frame(mesh);
-  return segmentation::describe_clusters(mesh, topology, frame, tree, merge_count, options);
+  return segmentation::describe_clusters(
+      mesh, topology, frame, segmentation::face_moments(mesh, frame), tree, merge_count, options);
 }
 
 }  // namespace quadgrasp

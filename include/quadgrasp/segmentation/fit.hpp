@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/segmentation/moments.hpp"
 #include "quadgrasp/surfaces/surface.hpp"
 
@@ -30,6 +31,8 @@ struct FitFrame {
   double scale = 1.0;  ///< m
   Eigen::Vector3d to_normalised(const Eigen::Vector3d& x) const { return (x - origin) / scale; }
 };
+/// The normalised frame of a mesh: bounding-box centre, half diagonal.
+FitFrame fit_frame(const TriangleMesh& mesh);
 
 /// The quadratic forms of the fit: int f^2 = a^T M a, int |grad f|^2 = a^T G a,
 /// int grad f . n = a^T g, int |n|^2 = area.
