@@ -20,15 +20,17 @@ TEST(DemoObject, SegmentsIntoDomeTwoArcsTwoFlatsAndBaseAtTheDefaultTolerance) {
   EXPECT_EQ(count[SurfaceType::kPlane], 3);
   for (const Surface& surface : s.surfaces) {
     if (surface.type == SurfaceType::kEllipticCylinder) {
-      // The side: radius 35 mm, axis along z. Each arc spans only +-51 degrees between the
-      // flats, so the cross-section's two radii are determined to within 10%.
-      EXPECT_NEAR(surface.radii[0], 0.035, 0.0035);
-      EXPECT_NEAR(surface.radii[1], 0.035, 0.0035);
+      // The side: radius 35 mm, axis along z, its vertices on the circle: the refined fit is
+      // exact at its optimum, within 1% after its 8 trials on arcs of +-51 degrees.
+      EXPECT_NEAR(surface.radii[0], 0.035, 0.01 * 0.035);
+      EXPECT_NEAR(surface.radii[1], 0.035, 0.01 * 0.035);
       EXPECT_GT(std::abs(surface.axis.z()), 0.99);
     } else if (surface.type == SurfaceType::kEllipsoid) {
-      // The dome: a half spheroid 35/35/20 mm, flattened at its sides (within 15%).
-      EXPECT_NEAR(surface.radii[0], 0.035, 0.005);
-      EXPECT_NEAR(surface.radii[2], 0.020, 0.003);
+      // The dome: a half spheroid 35/35/20 mm whose vertices lie on it (the flats cut its
+      // sides): the refined fit is exact at its optimum (measured 35.01/34.98/20.01 mm).
+      EXPECT_NEAR(surface.radii[0], 0.035, 0.002 * 0.035);
+      EXPECT_NEAR(surface.radii[1], 0.035, 0.002 * 0.035);
+      EXPECT_NEAR(surface.radii[2], 0.020, 0.002 * 0.020);
     } else {
       // The base (normal -z at z = 0) or a flat (normal +-y at |y| = 22 mm).
       const bool base = surface.normal.z() < -0.999 && std::abs(surface.offset) < 1e-6;
