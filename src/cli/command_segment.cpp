@@ -31,8 +31,10 @@ void register_segment_command(CLI::App& app, std::vector<CommandRunner>& runners
           ->check(CLI::PositiveNumber);
   CLI::Option* surfaces =
       command
-          ->add_option("--surfaces", options->surfaces,
-                       "Cut the merge tree at this many surfaces instead of at the tolerance")
+          ->add_option(
+              "--surfaces", options->surfaces,
+              "Cut the merge tree at this many surfaces instead of at the tolerance (more where a "
+              "surface would not fit the mesh: docs/segmentation.md)")
           ->check(CLI::PositiveNumber);
   tolerance->excludes(surfaces);
   command->add_option("--out,-o", options->out, "Write the JSON to this file instead of stdout");

@@ -24,15 +24,16 @@ struct Cluster {
 // RMS (area-weighted, by the degree-4 rule) and max (rule points and corners) of the
 // distance over the faces: Taubin's second-order bound for quadrics (fit.hpp; the
 // first-order |f| / |grad f| blows up where |grad f| is small), exact for planes.
-void measure_errors(const TriangleMesh& mesh, const std::vector<int>& faces, const Quadric& q,
-                    Surface& s) {
+// Returns the area (m^2, by the same rule) where the distance exceeds misfit_limit.
+double measure_errors(const TriangleMesh& mesh, const std::vector<int>& faces, const Quadric& q,
+                      double misfit_limit, Surface& s) {
   const TriangleRule& rule = dunavant_degree4();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(q.A, Eigen::EigenvaluesOnly);
   const double a_norm = eigen.eigenvalues().cwiseAbs().maxCoeff();
   auto distance = [&](const Eigen::Vector3d& x) {
     return quadric_distance(q.value(x), q.gradient(x).norm(), a_norm);
   };
-  double sum = 0.0, area = 0.0, worst = 0.0;
+  double sum = 0.0, area = 0.0, worst = 0.0, misfit_area = 0.0;
   for (int f : faces) {
     const auto corners = mesh.corners(f);
     const double a = face_area(mesh, f);
@@ -43,12 +44,14 @@ void measure_errors(const TriangleMesh& mesh, const std::vector<int>& faces, con
                                 rule.barycentric[p][2] * corners[2];
       const double d = distance(x);
       sum += rule.weight[p] * a * d * d;
+      if (d > misfit_limit) misfit_area += rule.weight[p] * a;
       worst = std::max(worst, d);
     }
     area += a;
   }
   s.rms_error = area > 0.0 ? std::sqrt(sum / area) : 0.0;
   s.max_error = worst;
+  return misfit_area;
 }
 
 void describe_plane(const Cluster& cluster, const FitFrame& frame, Surface& s) {
@@ -121,6 +124,62 @@ void refine_surface(const TriangleMesh& mesh, const SegmentationOptions& options
   s.quadric = shape_quadric(r.shape, s.convex, samples);
 }
 
+// The surface of one cluster: classified, refined, measured. Returns whether it fits where the
+// pads go (SegmentationOptions::misfit_*); a failing quadric falls back to its least-squares
+// plane when that passes.
+bool describe_cluster(const TriangleMesh& mesh, const FitFrame& frame, const Cluster& cluster,
+                      const SegmentationOptions& options, std::vector<int>& slot_of_vertex,
+                      Surface& s) {
+  s.faces = cluster.faces;
+  s.area = cluster.moments.area() * frame.scale * frame.scale;
+  const double limit = options.misfit_error_factor * options.tolerance;
+  const double allowed = options.misfit_area_fraction * s.area;
+  const Classification kind =
+      classify_surface(mesh, cluster.faces, cluster.moments, frame, cluster.quadric, options);
+  if (!kind.plane) {
+    apply_form(kind.form, kind.quadric, s);
+    refine_surface(mesh, options, slot_of_vertex, s);
+    if (measure_errors(mesh, s.faces, s.quadric, limit, s) <= allowed) return true;
+  }
+  describe_plane(cluster, frame, s);
+  return measure_errors(mesh, s.faces, s.quadric, limit, s) <= allowed;
+}
+
+// The two clusters the merge that made `cluster` joined, from the tree.
+std::array<Cluster, 2> split_cluster(const Cluster& cluster, const MergeTree& tree,
+                                     const SplitMoments& face_moments,
+                                     std::vector<int>& side_of_face) {
+  const int leaves = tree.leaf_count;
+  const Merge& merge = tree.merges[static_cast<size_t>(cluster.node - leaves)];
+  std::array<Cluster, 2> parts;
+  const std::array<int, 2> nodes{merge.left, merge.right};
+  for (int side = 0; side < 2; ++side) {
+    Cluster& part = parts[static_cast<size_t>(side)];
+    part.node = nodes[static_cast<size_t>(side)];
+    part.quadric =
+        part.node >= leaves && tree.merges[static_cast<size_t>(part.node - leaves)].quadric;
+    // Mark the leaves under the child (its subtree holds only this cluster's faces).
+    std::vector<int> stack{part.node};
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      if (n < leaves) {
+        side_of_face[static_cast<size_t>(n)] = side;
+        continue;
+      }
+      const Merge& m = tree.merges[static_cast<size_t>(n - leaves)];
+      stack.push_back(m.left);
+      stack.push_back(m.right);
+    }
+  }
+  for (int f : cluster.faces) {
+    Cluster& part = parts[static_cast<size_t>(side_of_face[static_cast<size_t>(f)])];
+    part.faces.push_back(f);
+    part.moments += face_moments.at(static_cast<size_t>(f));
+  }
+  return parts;
+}
+
 }  // namespace
 
 Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topology,
@@ -132,60 +191,64 @@ Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topolog
 
   // Clusters in order of their first face.
   std::vector<int> cluster_of_node(static_cast<size_t>(face_count + merge_count), -1);
-  std::vector<Cluster> clusters;
-  std::vector<int> cluster_of_face(static_cast<size_t>(face_count));
+  std::vector<Cluster> pending;
   for (int f = 0; f < face_count; ++f) {
     const int node = node_of_face[static_cast<size_t>(f)];
     int& c = cluster_of_node[static_cast<size_t>(node)];
     if (c < 0) {
-      c = static_cast<int>(clusters.size());
-      clusters.push_back(
+      c = static_cast<int>(pending.size());
+      pending.push_back(
           {node,
            node >= face_count && tree.merges[static_cast<size_t>(node - face_count)].quadric,
            {},
            {}});
     }
-    clusters[static_cast<size_t>(c)].faces.push_back(f);
-    clusters[static_cast<size_t>(c)].moments += face_moments.at(static_cast<size_t>(f));
-    cluster_of_face[static_cast<size_t>(f)] = c;
+    pending[static_cast<size_t>(c)].faces.push_back(f);
+    pending[static_cast<size_t>(c)].moments += face_moments.at(static_cast<size_t>(f));
+  }
+
+  // Each cluster described; one that does not fit where the pads go is replaced by the two
+  // clusters its last merge joined (a face alone always fits: it is its own plane).
+  std::vector<Cluster> clusters;
+  std::vector<Surface> surfaces;
+  std::vector<int> slot_of_vertex(static_cast<size_t>(mesh.vertex_count()), -1);  // scratch
+  std::vector<int> side_of_face(static_cast<size_t>(face_count), 0);              // scratch
+  std::reverse(pending.begin(), pending.end());  // a stack, first face on top
+  while (!pending.empty()) {
+    Cluster cluster = std::move(pending.back());
+    pending.pop_back();
+    Surface s;
+    if (describe_cluster(mesh, frame, cluster, options, slot_of_vertex, s) ||
+        cluster.node < face_count) {
+      clusters.push_back(std::move(cluster));
+      surfaces.push_back(std::move(s));
+      continue;
+    }
+    std::array<Cluster, 2> parts = split_cluster(cluster, tree, face_moments, side_of_face);
+    pending.push_back(std::move(parts[1]));
+    pending.push_back(std::move(parts[0]));
   }
 
   // Surfaces by decreasing area, then first face.
   std::vector<int> order(clusters.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-    return clusters[static_cast<size_t>(x)].moments.area() >
-           clusters[static_cast<size_t>(y)].moments.area();
+    const Cluster& cx = clusters[static_cast<size_t>(x)];
+    const Cluster& cy = clusters[static_cast<size_t>(y)];
+    if (cx.moments.area() != cy.moments.area()) return cx.moments.area() > cy.moments.area();
+    return cx.faces.front() < cy.faces.front();
   });
-  std::vector<int> id_of_cluster(clusters.size());
-  for (size_t i = 0; i < order.size(); ++i)
-    id_of_cluster[static_cast<size_t>(order[i])] = static_cast<int>(i);
 
   Segmentation result;
   result.tolerance = options.tolerance;
   result.tree = std::move(tree);
   result.face_surface.resize(static_cast<size_t>(face_count));
-  for (int f = 0; f < face_count; ++f)
-    result.face_surface[static_cast<size_t>(f)] =
-        id_of_cluster[static_cast<size_t>(cluster_of_face[static_cast<size_t>(f)])];
-
   result.surfaces.resize(clusters.size());
-  std::vector<int> slot_of_vertex(static_cast<size_t>(mesh.vertex_count()), -1);  // scratch
   for (size_t i = 0; i < order.size(); ++i) {
-    const Cluster& cluster = clusters[static_cast<size_t>(order[i])];
     Surface& s = result.surfaces[i];
+    s = std::move(surfaces[static_cast<size_t>(order[i])]);
     s.id = static_cast<int>(i);
-    s.faces = cluster.faces;
-    s.area = cluster.moments.area() * frame.scale * frame.scale;
-    const Classification kind =
-        classify_surface(mesh, cluster.faces, cluster.moments, frame, cluster.quadric, options);
-    if (kind.plane) {
-      describe_plane(cluster, frame, s);
-    } else {
-      apply_form(kind.form, kind.quadric, s);
-      refine_surface(mesh, options, slot_of_vertex, s);
-    }
-    measure_errors(mesh, s.faces, s.quadric, s);
+    for (int f : s.faces) result.face_surface[static_cast<size_t>(f)] = s.id;
   }
 
   // Boundary (edges to other surfaces or to no face) and neighbours.

@@ -164,9 +164,14 @@ TEST(Segment, TreeCutsWithoutReclustering) {
   EXPECT_EQ(mesh.face_count() - k, 3);
   const Segmentation again = cut_segmentation(mesh, topo, s.tree, k);
   EXPECT_EQ(again.face_surface, s.face_surface);
-  // Two surfaces: the next merge joins a cap to the side.
-  const Segmentation two = cut_segmentation(mesh, topo, s.tree, merges_for_count(s.tree, 2));
-  EXPECT_EQ(two.surfaces.size(), 2u);
+  // Two surfaces: the next merge joins a cap to the side, a surface that does not fit where
+  // the pads go (SegmentationOptions::misfit_*), so it is reported as the two it joined.
+  SegmentationOptions old_rules;
+  old_rules.misfit_area_fraction = 1.0;
+  const int two_merges = merges_for_count(s.tree, 2);
+  EXPECT_EQ(cut_segmentation(mesh, topo, s.tree, two_merges, old_rules).surfaces.size(), 2u);
+  const Segmentation two = cut_segmentation(mesh, topo, s.tree, two_merges);
+  EXPECT_EQ(two.face_surface, s.face_surface);
   SegmentationOptions options;
   options.surface_count = 2;
   EXPECT_EQ(segment(mesh, topo, options).face_surface, two.face_surface);
@@ -253,13 +258,16 @@ TEST_P(DemoBottle, PartsAndTypesAtTheDefaults) {
   int flats = 0, bases = 0;
   for (const Surface& f : s.surfaces) {
     if (f.type == SurfaceType::kEllipsoid) {
-      EXPECT_NEAR(f.radii[0], p.radius, 0.02 * p.radius);  // refined: 35.00/34.98/20.00 mm
-      EXPECT_NEAR(f.radii[1], p.radius, 0.02 * p.radius);
-      EXPECT_NEAR(f.radii[2], p.dome, 0.05 * p.dome);
+      // Vertices on the spheroid: the refined fit is exact at its optimum (35.01/34.98/20.01).
+      EXPECT_NEAR(f.radii[0], p.radius, 0.002 * p.radius);
+      EXPECT_NEAR(f.radii[1], p.radius, 0.002 * p.radius);
+      EXPECT_NEAR(f.radii[2], p.dome, 0.002 * p.dome);
     } else if (f.type == SurfaceType::kEllipticCylinder) {
-      // The arcs span 77-94 degrees each: the cross-section is loosely determined.
-      EXPECT_NEAR(f.radii[0], p.radius, 0.15 * p.radius);
-      EXPECT_NEAR(f.radii[1], p.radius, 0.15 * p.radius);
+      // The side's vertices lie on the circle of radius p.radius, so the orthogonal-distance
+      // refinement's optimum is exact; its 8 trials stop short on arcs of 77-94 degrees, where
+      // the cross-section is loosely determined (shipped: 35.15/35.06 mm): within 1%.
+      EXPECT_NEAR(f.radii[0], p.radius, 0.01 * p.radius);
+      EXPECT_NEAR(f.radii[1], p.radius, 0.01 * p.radius);
       EXPECT_NEAR(std::abs(f.axis.z()), 1.0, 0.01);
     } else if (std::abs(f.normal.y()) > 0.99) {
       ++flats;

@@ -229,9 +229,15 @@ TEST(SegmentCommand, WritesDeterministicJsonAndAColouredMesh) {
 
 TEST(SegmentCommand, CutsAtASurfaceCount) {
   const std::string mesh = quadgrasp::testing::test_data("ycb/005_tomato_soup_can.stl");
-  const auto result = run_cli("segment " + mesh + " --surfaces 2");
-  ASSERT_EQ(result.exit_status, kExitOk) << result.err;
-  EXPECT_EQ(nlohmann::json::parse(result.out)["surfaces"].size(), 2u);
+  // 3: the cut at 2 joins a cap to the side, which does not fit where the pads go
+  // (SegmentationOptions::misfit_*) and is reported as the two it joined; at 4 the tree's own
+  // cut splits a cap, and every surface fits.
+  const auto two = run_cli("segment " + mesh + " --surfaces 2");
+  ASSERT_EQ(two.exit_status, kExitOk) << two.err;
+  EXPECT_EQ(nlohmann::json::parse(two.out)["surfaces"].size(), 3u);
+  const auto four = run_cli("segment " + mesh + " --surfaces 4");
+  ASSERT_EQ(four.exit_status, kExitOk) << four.err;
+  EXPECT_EQ(nlohmann::json::parse(four.out)["surfaces"].size(), 4u);
 }
 
 TEST(SegmentCommand, BadInputAndUsage) {

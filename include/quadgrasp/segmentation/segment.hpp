@@ -114,6 +114,16 @@ struct SegmentationOptions {
   /// 1 - (mean face normal . n)^2 at most this (cracker box face 0.022, curved YCB patches
   /// 0.11 or more; 0.05 is a mean tilt of about 13 degrees).
   double flat_max_normal_misfit = 0.05;
+  /// A surface must fit where the pads go: its distance may exceed misfit_error_factor
+  /// tolerances on at most misfit_area_fraction of its area. A correct model with noise of
+  /// RMS sigma <= tolerance exceeds 3 sigma on 0.27% of its area (Gaussian), 1.4% (Laplace,
+  /// heavier tailed), 0% (uniform noise, whose maximum is sqrt(3) sigma; tessellation, whose
+  /// chord sagitta is <= 1.37 tolerances when its RMS is within it); an RMS within the
+  /// tolerance allows at most 1/9 = 11% beyond 3 tolerances (Chebyshev), so 5% is a wrong
+  /// model's misfit concentrated in one region (docs/segmentation.md). A failing quadric falls
+  /// back to its least-squares plane, a failing plane to the two clusters its last merge joined.
+  double misfit_error_factor = 3.0;
+  double misfit_area_fraction = 0.05;
   ClassificationTolerances classification;
 };
 
