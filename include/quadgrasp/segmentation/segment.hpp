@@ -35,7 +35,7 @@
 namespace quadgrasp {
 
 /// Default approximation tolerance, m: RMS distance of a surface's faces to its fit. Chosen on
-/// the YCB scans (docs/readme/segmentation.md): at 1.5 mm the soup can is a cylinder and two
+/// the YCB scans (README, segmentation): at 1.5 mm the soup can is a cylinder and two
 /// caps, the tennis ball one ellipsoid, the boxes their large planes.
 inline constexpr double kDefaultSegmentationTolerance = 0.0015;
 /// The length that weights normals against positions in the quadric fit, m.
