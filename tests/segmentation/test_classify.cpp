@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "analytic_patches.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
 #include "quadgrasp/segmentation/classify.hpp"
@@ -16,6 +17,8 @@
 
 using namespace quadgrasp;
 using namespace quadgrasp::segmentation;
+using quadgrasp::testing::add_grid_faces;
+using quadgrasp::testing::bent_sheet;
 
 namespace {
 
@@ -37,26 +40,6 @@ Classification classify_whole(const TriangleMesh& mesh, bool merged_as_quadric =
   return classify_surface(mesh, faces, moments_of(mesh, frame), frame, merged_as_quadric, options);
 }
 
-// An open sheet bent to a circular arc of the given radius about the y axis (centre of
-// curvature below it), width along the arc, depth along y; outward normal ~ +z.
-TriangleMesh bent_sheet(double radius, double width, double depth, int nu, int nv) {
-  TriangleMesh mesh;
-  for (int i = 0; i <= nu; ++i)
-    for (int j = 0; j <= nv; ++j) {
-      const double angle = (static_cast<double>(i) / nu - 0.5) * width / radius;
-      mesh.vertices.emplace_back(radius * std::sin(angle),
-                                 (static_cast<double>(j) / nv - 0.5) * depth,
-                                 radius * std::cos(angle) - radius);
-    }
-  auto index = [&](int i, int j) { return i * (nv + 1) + j; };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      mesh.faces.emplace_back(index(i, j), index(i + 1, j), index(i + 1, j + 1));
-      mesh.faces.emplace_back(index(i, j), index(i + 1, j + 1), index(i, j + 1));
-    }
-  return mesh;
-}
-
 // An open patch of the ellipsoid with these radii over |longitude| <= half_u about +x and
 // |latitude| <= half_v: a long ellipsoid's side looks like a barrel-shaped cylinder.
 TriangleMesh ellipsoid_patch(const Eigen::Vector3d& radii, double half_u, double half_v, int n) {
@@ -68,12 +51,7 @@ TriangleMesh ellipsoid_patch(const Eigen::Vector3d& radii, double half_u, double
       mesh.vertices.emplace_back(radii.x() * std::cos(v) * std::cos(u),
                                  radii.y() * std::cos(v) * std::sin(u), radii.z() * std::sin(v));
     }
-  auto index = [&](int i, int j) { return i * (n + 1) + j; };
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      mesh.faces.emplace_back(index(i, j), index(i + 1, j), index(i + 1, j + 1));
-      mesh.faces.emplace_back(index(i, j), index(i + 1, j + 1), index(i, j + 1));
-    }
+  add_grid_faces(mesh, n, n);
   return mesh;
 }
 

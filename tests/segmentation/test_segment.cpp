@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "analytic_patches.hpp"
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
@@ -15,6 +16,7 @@
 #include "test_support.hpp"
 
 using namespace quadgrasp;
+using quadgrasp::testing::bent_sheet;
 
 namespace {
 
@@ -336,30 +338,6 @@ TEST(HalfEllipsoid, CoarseBaseIsAPlane) {
   EXPECT_EQ(counts.count(SurfaceType::kHyperboloidTwoSheets), 0u) << describe(s);
   EXPECT_EQ(counts.count(SurfaceType::kEllipsoid), 1u) << describe(s);
 }
-
-namespace {
-
-// An open sheet bent to a circular arc of the given radius about the y axis (centre of
-// curvature below it), width along the arc, depth along y; outward normal ~ +z.
-TriangleMesh bent_sheet(double radius, double width, double depth, int nu, int nv) {
-  TriangleMesh mesh;
-  for (int i = 0; i <= nu; ++i)
-    for (int j = 0; j <= nv; ++j) {
-      const double angle = (static_cast<double>(i) / nu - 0.5) * width / radius;
-      mesh.vertices.emplace_back(radius * std::sin(angle),
-                                 (static_cast<double>(j) / nv - 0.5) * depth,
-                                 radius * std::cos(angle) - radius);
-    }
-  auto index = [&](int i, int j) { return i * (nv + 1) + j; };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      mesh.faces.emplace_back(index(i, j), index(i + 1, j), index(i + 1, j + 1));
-      mesh.faces.emplace_back(index(i, j), index(i + 1, j + 1), index(i, j + 1));
-    }
-  return mesh;
-}
-
-}  // namespace
 
 // A 200 x 150 mm sheet bent to R = 0.8 m (a bent box face: plane RMS 1.9 mm, just above the
 // tolerance; its normal turns 0.25 rad, sagitta 6.25 mm) is a plane; a 40 mm wide arc of
