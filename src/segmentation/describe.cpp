@@ -140,6 +140,7 @@ bool describe_cluster(const TriangleMesh& mesh, const FitFrame& frame, const Clu
     apply_form(kind.form, kind.quadric, s);
     refine_surface(mesh, options, slot_of_vertex, s);
     if (measure_errors(mesh, s.faces, s.quadric, limit, s) <= allowed) return true;
+    s.axis = Surface{}.axis;  // the only field describe_plane leaves as the quadric set it
   }
   describe_plane(cluster, frame, s);
   return measure_errors(mesh, s.faces, s.quadric, limit, s) <= allowed;
