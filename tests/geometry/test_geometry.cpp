@@ -60,7 +60,7 @@ TEST(LineHits, CubeCrossedTwiceAlongEveryAxis) {
 
 TEST(LineHits, BvhEqualsTheLoopOverEveryFace) {
   // Lines through a sphere's vertices (shared edges and vertices: merged) and generic ones.
-  const TriangleMesh sphere = make_uv_sphere(0.05, 24, 12);
+  const TriangleMesh sphere = make_ellipsoid(Eigen::Vector3d::Constant(0.05), 24, 12);
   const MeshBvh bvh = build_mesh_bvh(sphere);
   const std::vector<int> faces = all_faces(sphere);
   int lines = 0;
@@ -121,7 +121,7 @@ TEST(ClosestPointMesh, CubeDistancesAndTheLoop) {
   EXPECT_TRUE(corner.point.isApprox(Eigen::Vector3d::Constant(0.02), 1e-12));
   EXPECT_NEAR(corner.distance, std::sqrt(3.0) * 0.98, 1e-12);
   // Against the loop over every face, on a sphere, face index included (ties: lowest).
-  const TriangleMesh sphere = make_uv_sphere(0.05, 20, 10);
+  const TriangleMesh sphere = make_ellipsoid(Eigen::Vector3d::Constant(0.05), 20, 10);
   const MeshBvh tree = build_mesh_bvh(sphere);
   for (int i = 0; i < 40; ++i) {
     const Eigen::Vector3d p(0.003 * i - 0.06, 0.07 * std::sin(i), 0.05 * std::cos(3.0 * i));
@@ -145,7 +145,7 @@ TEST(PointInMesh, CubeAndSphere) {
   EXPECT_TRUE(point_in_mesh(cube, {0.49, -0.49, 0.3}));
   EXPECT_FALSE(point_in_mesh(cube, {0.51, 0.0, 0.0}));
   EXPECT_FALSE(point_in_mesh(cube, {-0.2, 0.0, 3.0}));  // outside the box: no ray cast
-  const MeshBvh sphere = build_mesh_bvh(make_uv_sphere(1.0, 32, 16));
+  const MeshBvh sphere = build_mesh_bvh(make_ellipsoid(Eigen::Vector3d::Constant(1.0), 32, 16));
   for (int i = 0; i < 50; ++i) {
     const Eigen::Vector3d p(std::sin(1.3 * i), std::cos(0.7 * i), std::sin(2.1 * i + 1.0));
     const double r = p.norm();
