@@ -249,12 +249,47 @@ TEST(Plan, JsonIsDeterministicApartFromTiming) {
   EXPECT_EQ(j["limit_surface_samples"], 8);
 }
 
-TEST(Plan, SoupCanHasFeasibleGraspsAcrossItsCaps) {
+TEST(Plan, SoupCanIsGraspedAroundItsSideNotAcrossItsRecessedCaps) {
   const LoadedMesh can = load_mesh(quadgrasp::testing::test_data("ycb/005_tomato_soup_can.stl"));
   const Object obj = make_object(can.mesh);
   Gripper g = test_gripper();
-  g.max_width = 0.12;  // the can is 101 mm tall, 67 mm across
+  g.max_width = 0.12;  // wide enough for the can's 101.9 mm height (z) as well as its 67.9 mm
   const Plan plan = plan_grasps(obj.mesh, obj.topology, obj.mass, g);
+  // The caps: the two planes facing +z and -z (within 1 degree).
+  const double one_degree = std::cos(std::numbers::pi / 180.0);
+  int top = -1, bottom = -1;
+  for (const Surface& s : plan.segmentation.surfaces) {
+    if (s.type != SurfaceType::kPlane) continue;
+    if (s.normal.z() > one_degree) top = s.id;
+    if (s.normal.z() < -one_degree) bottom = s.id;
+  }
+  ASSERT_GE(top, 0);
+  ASSERT_GE(bottom, 0);
+  // The lids sit below the rims (a can's seams stand a few mm proud): the postures across
+  // them close along the axis to less than the height (the bounding box's z extent), and the
+  // fingers meet the rims, so every one of them is a collision.
+  const double height = bounding_box(obj.mesh).size().z();
+  constexpr double kMaxRecess = 0.008;  // m per lid: well above a can's 3-6 mm
+  int across_caps = 0;
+  for (const PlannedGrasp& p : plan.grasps) {
+    const Candidate& c = p.candidate;
+    if (c.kind != CandidateKind::kPlanePlane) continue;
+    EXPECT_TRUE((c.surfaces[0] == top && c.surfaces[1] == bottom) ||
+                (c.surfaces[0] == bottom && c.surfaces[1] == top));
+    ++across_caps;
+    EXPECT_LT(c.width, height);
+    EXPECT_GT(c.width, height - 2.0 * kMaxRecess);
+    // Closing along the axis, within the generator's parallel tolerance (10 degrees).
+    EXPECT_GT(std::abs(c.tcp.linear().col(0).z()), std::cos(CandidateOptions{}.parallel_tolerance));
+    EXPECT_EQ(c.rejection, Rejection::kCollision);
+  }
+  EXPECT_EQ(across_caps, kPlanePlanePostures);
+  // The feasible grasps close across the side (a cylinder): no wider than the can's
+  // bounding box across (67.9 mm), and within the scan's out-of-roundness (a few mm) of it.
   ASSERT_GT(plan.feasible_count(), 0);
-  EXPECT_GT(plan.grasps.front().score(), 0.0);
+  const Candidate& best = plan.grasps.front().candidate;
+  const double across = bounding_box(obj.mesh).size().x();
+  EXPECT_EQ(best.kind, CandidateKind::kCylinder);
+  EXPECT_LT(best.width, across);
+  EXPECT_GT(best.width, across - 0.006);
 }

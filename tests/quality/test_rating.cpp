@@ -1,8 +1,12 @@
 // rate_grasp: pressure per contact, epsilon, weight checks, and the contact cache.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <vector>
 
 #include "quadgrasp/quality/rating.hpp"
 #include "quadgrasp/quality/weight.hpp"
@@ -96,15 +100,53 @@ TEST(RateGrasp, FlatPadsOnABoxAreUniformWithTheRectangleTorsionRadius) {
     EXPECT_NEAR(c.pressure.peak_pressure, 20.0 / 4e-4, 1e-9);  // N / pad area
     EXPECT_NEAR(c.pressure.delta, 20.0 / 4e-4 / (1e6 / 0.003), 1e-15);
   }
-  // Epsilon as the wrench space gives it for the same contacts.
-  std::vector<SoftContact> soft;
-  for (const RatedContact& c : r.contacts)
-    soft.push_back({c.center_of_pressure, c.normal, c.tangent_u, 0.5, c.pressure.torsion_radius});
-  EXPECT_NEAR(r.epsilon, grasp_wrench_space(soft, Eigen::Vector3d::Zero(), kRho).epsilon, 1e-15);
+  // Epsilon by a second method: the 16 wrenches written out from the soft-contact model (8
+  // limit-surface samples per pad: torsion poles and 6 friction directions from t_u), and
+  // the hull's facets found by trying every 6 of them (no Qhull). The torsion radius is the
+  // closed form for a uniform square of half-side a: e = a (sqrt 2 + asinh 1) / 3.
+  const double e = 0.01 * (std::sqrt(2.0) + std::asinh(1.0)) / 3.0;
+  std::vector<Eigen::Matrix<double, 6, 1>> w;
+  for (const RatedContact& c : r.contacts) {
+    EXPECT_NEAR(c.pressure.torsion_radius, e, 1e-12);
+    const Eigen::Vector3d n_in = -c.normal;
+    const Eigen::Vector3d t_u = c.tangent_u;
+    const Eigen::Vector3d t_v = n_in.cross(t_u);
+    auto add = [&](const Eigen::Vector3d& f, double tau) {
+      Eigen::Matrix<double, 6, 1> v;
+      v << f, (c.center_of_pressure.cross(f) + tau * n_in) / kRho;
+      w.push_back(v);
+    };
+    add(n_in, 0.5 * e);
+    add(n_in, -0.5 * e);
+    for (int k = 0; k < 6; ++k) {
+      const double phi = std::numbers::pi * k / 3.0;
+      add(n_in + 0.5 * (std::cos(phi) * t_u + std::sin(phi) * t_v), 0.0);
+    }
+  }
+  double epsilon = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(w.size());
+  std::array<int, 6> pick{0, 1, 2, 3, 4, 5};
+  for (;;) {  // every 6-subset in lexicographic order
+    Eigen::Matrix<double, 5, 6> edges;
+    for (int j = 1; j < 6; ++j) edges.row(j - 1) = (w[pick[j]] - w[pick[0]]).transpose();
+    Eigen::FullPivLU<Eigen::Matrix<double, 5, 6>> lu(edges);
+    if (lu.rank() == 5) {
+      Eigen::Matrix<double, 6, 1> normal = lu.kernel().col(0).normalized();
+      double offset = normal.dot(w[pick[0]]);
+      if (offset < 0) normal = -normal, offset = -offset;
+      bool supporting = true;
+      for (const auto& v : w) supporting &= normal.dot(v) <= offset + 1e-12;
+      if (supporting) epsilon = std::min(epsilon, offset);
+    }
+    int i = 5;
+    while (i >= 0 && pick[i] == n - 6 + i) --i;
+    if (i < 0) break;
+    ++pick[i];
+    for (int j = i + 1; j < 6; ++j) pick[j] = pick[j - 1] + 1;
+  }
+  EXPECT_NEAR(r.epsilon, epsilon, 1e-12);
   EXPECT_TRUE(r.force_closure);
   EXPECT_DOUBLE_EQ(r.score, r.epsilon);
-  EXPECT_GT(r.epsilon, 0.0);
-  EXPECT_LT(r.epsilon, 1.0);
   EXPECT_NEAR(r.total_normal_force, 40.0, 0.0);
   EXPECT_NEAR(r.weight, kMass * kStandardGravity, 1e-15);
   EXPECT_TRUE(r.holds_weight);

@@ -21,6 +21,27 @@ std::string shared_mesh(const std::string& relative) {
   return std::filesystem::exists(path) ? path : std::string();
 }
 
+namespace {
+
+int shared_skips = 0;
+
+// Prints the count once the binary's tests have run (gtest owns and deletes it).
+class SharedSkipReport : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (shared_skips > 0)
+      std::printf("quadgrasp tests: %d skipped: %s is absent\n", shared_skips,
+                  QUADGRASP_SHARED_MESH_DIR);
+  }
+};
+
+[[maybe_unused]] ::testing::Environment* const shared_skip_report =
+    ::testing::AddGlobalTestEnvironment(new SharedSkipReport);
+
+}  // namespace
+
+void note_shared_skip() { ++shared_skips; }
+
 std::string temp_dir(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("quadgrasp_test_" + std::to_string(::getpid()) + "_" + name);

@@ -35,6 +35,10 @@ std::string temp_dir(const std::string& name);
 int for_each_bad_mesh(const std::function<void(const std::string&, const std::string&,
                                                const nlohmann::json&)>& visit);
 
+/// Counts a test skipped because ../shared is absent; at the end of the run each test binary
+/// prints how many were ("quadgrasp tests: N skipped: ../shared/data/meshes is absent").
+void note_shared_skip();
+
 /// Reads a whole file.
 std::string read_file(const std::string& path);
 
@@ -43,5 +47,6 @@ std::string read_file(const std::string& path);
 /// Skips the current test when the shared corpus is absent.
 #define QUADGRASP_REQUIRE_SHARED(path_variable)                                  \
   if ((path_variable).empty()) {                                                 \
+    quadgrasp::testing::note_shared_skip();                                      \
     GTEST_SKIP() << "../shared/data/meshes is absent: skipping the corpus test"; \
   }
