@@ -8,8 +8,8 @@
 
 #include "../candidates/hand_surfaces.hpp"
 #include "quadgrasp/candidates/generate.hpp"
+#include "quadgrasp/geometry/convex_hull.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
-#include "quadgrasp/quality/convex_hull.hpp"
 #include "quadgrasp/segmentation/fit.hpp"
 #include "quadgrasp/segmentation/moments.hpp"
 
@@ -114,22 +114,22 @@ TEST(NumericalEdges, ParallelPlaneTestIsInclusiveExactlyAtTheTolerance) {
   std::vector<Surface> s = quadgrasp::testing::box_surfaces(box);
   const CandidateOptions options;
   ASSERT_NEAR(s[0].normal.dot(s[1].normal), -1.0, 1e-12);
-  // Turn the second plane's normal about an axis in the first plane by exactly the
-  // tolerance: its dot product with the first is -cos(tolerance), the limit itself.
+  // The second plane's normal turned by exactly the tolerance, written so that its dot
+  // product with the first (an exact axis) is -cos(tolerance) to the last bit: the limit
+  // itself, which the test is inclusive of.
+  ASSERT_NEAR((s[0].normal - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-12);  // the -x face
+  s[0].normal = Eigen::Vector3d(-1, 0, 0);
   const Eigen::Vector3d axis = s[0].normal.unitOrthogonal();
+  ASSERT_EQ(s[0].normal.dot(axis), 0.0);
   auto turned = [&](double angle) {
     Surface t = s[1];
-    t.normal = Eigen::AngleAxisd(angle, axis) * s[1].normal;
+    t.normal = -std::cos(angle) * s[0].normal + std::sin(angle) * axis;
     return t;
   };
   const Surface at_limit = turned(options.parallel_tolerance);
-  EXPECT_NEAR(s[0].normal.dot(at_limit.normal), -std::cos(options.parallel_tolerance), 1e-15);
-  const double dot = s[0].normal.dot(at_limit.normal);
-  const double limit = -std::cos(options.parallel_tolerance);
+  ASSERT_EQ(s[0].normal.dot(at_limit.normal), -std::cos(options.parallel_tolerance));
   const auto listed = plane_plane_candidates(box, s[0], at_limit, options);
-  // Inclusive: listed iff dot <= -cos(tolerance); rounding may put the turned normal one ulp
-  // either side, and the test must follow exactly that comparison.
-  EXPECT_EQ(listed.size(), dot <= limit ? static_cast<size_t>(kPlanePlanePostures) : 0u);
+  EXPECT_EQ(listed.size(), static_cast<size_t>(kPlanePlanePostures));
   // Clearly inside and clearly outside.
   EXPECT_EQ(
       plane_plane_candidates(box, s[0], turned(options.parallel_tolerance * (1 - 1e-6)), options)
