@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Plan and validate the shared YCB scans; print the closing-note table of docs/readme/validate.md.
+"""Plan and validate the shared YCB scans; print the tables of docs/measurements.md ("Validation").
 
 Usage: scripts/validate_ycb.py [--quadgrasp build/quadgrasp] [--ycb DIR] [--top K] [--jobs N]
                               [--grip-force NEWTONS]

@@ -59,7 +59,8 @@ TEST(TorsionRadius, ParaboloidEllipseMatchesIntegrationAtManyAspects) {
       EXPECT_LT(m.first.norm() / m.weight, 1e-9 * a2);  // centred
     }
   }
-  // The circle-of-radius-sqrt(ab) shortcut is low for an elongated ellipse (issue 5).
+  // An elongated ellipse's torsion radius is not that of the circle of radius sqrt(ab): the
+  // ellipse's is more than 1.08 times the shortcut's at 3:1.
   EXPECT_GT(torsion_radius_paraboloid_ellipse(3.0, 1.0),
             1.08 * torsion_radius_paraboloid_disc(std::sqrt(3.0)));
 }

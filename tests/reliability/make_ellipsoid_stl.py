@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes a closed UV ellipsoid as a binary STL for the memory figures in
-docs/readme/reliability.md (not committed: 1M faces is 50 MB).
+docs/benchmarks.md (not committed: 1M faces is 50 MB).
   make_ellipsoid_stl.py FACES OUT.stl [RX RY RZ]   radii in metres (default 0.04 0.03 0.05)
 Faces come out as 2 * slices * (stacks - 1), slices = 2 * stacks, close to FACES."""
 import math

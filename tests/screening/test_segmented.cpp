@@ -1,4 +1,4 @@
-// The whole stage on segmented meshes (segment() of issue 3), analytic and real scans.
+// The whole stage on meshes segmented by segment(), analytic and real scans.
 #include <gtest/gtest.h>
 
 #include <map>

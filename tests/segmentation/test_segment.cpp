@@ -195,8 +195,8 @@ TEST(Segment, ZeroAreaFacesJoinANeighbour) {
 }
 
 // A plate thinner than twice the tolerance: its two broad faces lie within 1.5 mm of the
-// mid-plane, but face away from each other, so they are two planes (before the folded-plane
-// rule, 1-3 mm plates were one plane, leaving no plane pair to grasp across). The thin rims
+// mid-plane, but face away from each other, so they are two planes (without the folded-plane
+// rule they are one, leaving no plane pair to grasp across: the last check). The thin rims
 // join the broad faces (each within the tolerance of either).
 TEST(Segment, ThinPlateFacesStayTwoPlanes) {
   for (const double thickness : {0.001, 0.002, 0.003}) {
@@ -228,10 +228,9 @@ TEST(Segment, RejectsBadOptions) {
 
 // The demo object at the default options, in its shipped proportions (radius 35 mm, flats at
 // +-22 mm, 40 mm side, 20 mm dome) and in other ones (radius 30 mm, 50 mm side): dome
-// ellipsoid, two cylinder arcs, the two flats and the base. Before the plane-first fraction
-// (SegmentationOptions::plane_first_fraction = 1) the 30 mm variant merged a flat and an arc
-// into one long ellipsoid (364/195/67 mm), and the shipped one's dome and arcs merged into
-// ellipsoids unless the faces came in their generated order.
+// ellipsoid, two cylinder arcs, the two flats and the base. The plane-first fraction keeps a
+// flat and the arc beside it, and the dome and the arcs, from growing into plane patches
+// across their tangent-continuous seams, which would then merge into one loose quadric.
 struct BottleProportions {
   const char* name;
   double radius, side, dome;

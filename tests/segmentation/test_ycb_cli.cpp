@@ -45,8 +45,8 @@ TEST(Ycb, SoupCanSideIsOneCylinderAlongTheLongAxis) {
   const Surface& side = s.surfaces[0];
   ASSERT_EQ(side.type, SurfaceType::kEllipticCylinder) << describe(s);
   // The can is 66 mm across (r = 33 mm). The orthogonal-distance fit of the side's vertices
-  // gives 33.20 and 32.77 mm (mean 32.98; 33.17 and 32.88 while the rim's 5 cm^2 were a
-  // plane of their own): the scan is ~0.4 mm out of round. Bounds: 33.2/32.9 mm +-0.2 mm
+  // gives 33.20 and 32.77 mm (mean 32.98): the scan is ~0.4 mm out of round. Bounds:
+  // 33.2/32.9 mm +-0.2 mm
   // (the scan's lumps are +-0.4 mm around the axis).
   EXPECT_GT(side.radii[0], 0.0330);
   EXPECT_LT(side.radii[0], 0.0334);
@@ -129,8 +129,8 @@ TEST(Ycb, MugSidesAreCylinders) {
 
 TEST(Ycb, SpatulaBladeFacesStayTwoPlanesAtTwoMillimetres) {
   // YCB 033 spatula: the blade is about 2.7 mm thick, so at 2 mm both faces are within the
-  // tolerance of its mid-plane; they face away from each other and stay two planes (one
-  // plane of 158 cm^2 before the folded-plane rule). Measured 79.1 and 78.1 cm^2, 0.39
+  // tolerance of its mid-plane; they face away from each other and stay two planes (the
+  // folded-plane rule). Measured 79.1 and 78.1 cm^2, 0.39
   // degrees from opposite, 2.73 mm apart at the centroids.
   const std::string path = quadgrasp::testing::shared_mesh("ycb/033_spatula/nontextured.stl");
   QUADGRASP_REQUIRE_SHARED(path);

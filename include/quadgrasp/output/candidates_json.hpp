@@ -1,4 +1,5 @@
-// JSON forms of the gripper and the grasp posture candidates (see docs/readme/candidates.md).
+// JSON forms of the gripper and the grasp posture candidates (field meanings: README.md,
+// `quadgrasp candidates`).
 //
 // Pose: {"position": [x, y, z], "quat_wxyz": [w, x, y, z], "matrix": 4x4 rows}, the
 // quaternion normalised with w >= 0. Candidate: {"kind", "surfaces", "tcp", "base", "width",

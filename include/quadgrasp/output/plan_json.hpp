@@ -1,4 +1,4 @@
-// JSON form of a plan (`quadgrasp plan`; field meanings in docs/readme/quality.md).
+// JSON form of a plan (`quadgrasp plan`; field meanings in README.md, `quadgrasp plan`).
 //
 // Top level: mesh (the info report), gripper, tolerance, surfaces (as `segment` gives them),
 // friction, torque_scale, center_of_mass, mass, limit_surface_samples (per contact) and

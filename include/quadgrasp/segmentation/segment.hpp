@@ -35,7 +35,7 @@
 namespace quadgrasp {
 
 /// Default approximation tolerance, m: RMS distance of a surface's faces to its fit. Chosen on
-/// the YCB scans (docs/readme/segmentation.md): at 1.5 mm the soup can is a cylinder and two
+/// the YCB scans (docs/measurements.md): at 1.5 mm the soup can is a cylinder and two
 /// caps, the tennis ball one ellipsoid, the boxes their large planes.
 inline constexpr double kDefaultSegmentationTolerance = 0.0015;
 /// The length that weights normals against positions in the quadric fit, m.
@@ -50,10 +50,8 @@ struct SegmentationOptions {
   /// a plane without a quadric solve; above it the quadric competes. At 1 (plane whenever
   /// within the tolerance) a curved patch grows as a plane until its plane RMS reaches the
   /// tolerance, and such plane patches straddle tangent-continuous seams (a bottle's dome and
-  /// side, a flat and the arc beside it), which then merge into one loose quadric. 0.3 keeps
-  /// those patches small (the demo bottle in any face order and in other proportions, the YCB
-  /// sugar box's six planes); 0.5 turned the sugar box's face into an ellipsoid, 0.25 the
-  /// cracker box's bent face into a hyperboloid of two sheets.
+  /// side, a flat and the arc beside it), which then merge into one loose quadric. A fraction
+  /// well below 1 keeps those patches small (docs/design.md, "How a merge is costed").
   double plane_first_fraction = 0.3;
   /// Two clusters, each of at least tolerance^2 of area, whose area-weighted normals point
   /// into opposite half-spaces never merge as a plane (they may as a quadric): without this
@@ -71,9 +69,8 @@ struct SegmentationOptions {
   /// (the cost of the merge that made it)...
   double part_growth_ratio = 10.0;
   /// ...and worse than this fraction of the tolerance: an almost exact piece (a flat, a half
-  /// ellipsoid's base) does not dissolve into a loose quadric. Stricter ratios (2-4) split
-  /// noisy YCB scans (the mustard bottle 12 -> 20 surfaces at 2, the screwdriver 10 -> 14),
-  /// so the default is the looser 10.
+  /// ellipsoid's base) does not dissolve into a loose quadric. The ratio is loose because a
+  /// noisy scan's own fit errors vary from part to part; a strict one splits smooth patches.
   double part_growth_floor = 1.0 / 3.0;
   /// Rank test of the 4x4 homogeneous matrix: relative eigenvalue magnitude counted as 0.
   double rank_tolerance = 1e-3;

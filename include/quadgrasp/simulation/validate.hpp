@@ -55,15 +55,15 @@ namespace quadgrasp {
 /// (a curved surface's contact, the common case) has mean radius L/4 about its centre.
 inline constexpr double kDefaultTorsionFraction = 0.25;
 
-/// Test settings; every field has a documented default (docs/readme/validate.md).
+/// Test settings; every field has a documented default (README.md, `quadgrasp validate`).
 struct ValidationSettings {
   // MuJoCo solver (the measured settings under which two-finger grasps hold in 2.2.2).
   double timestep = 0.001;   ///< s; 0.0005 is the accurate mode
   double impratio = 10.0;    ///< friction-to-normal impedance ratio (elliptic cones)
   int solref_min_steps = 3;  ///< contact time constant >= this many time steps
   /// MuJoCo's no-slip post-pass iterations: removes the creep soft friction shows under a
-  /// steady load inside the friction cone (a held can turned 7-17 degrees over the test
-  /// without it); the force at which grasps fail is unchanged (measured, docs/readme).
+  /// steady load inside the friction cone (a held object turns slowly without it); it does
+  /// not change the force at which grasps fail.
   int noslip_iterations = 3;
   /// Torsional friction radius e (m): MuJoCo's torsional coefficient is friction * e, the
   /// torque a pad's pressure patch resists per newton of grip (MuJoCo represents a patch by
