@@ -1,5 +1,5 @@
 // A mesh of a million faces works: topology, mass properties and segmentation of a closed
-// ellipsoid of 998 000 faces give its known answers (README "Limits" has the memory figures
+// ellipsoid of 998 000 faces give its known answers (docs/benchmarks.md has the memory figures
 // of the same size read from a file).
 #include <gtest/gtest.h>
 

@@ -24,7 +24,7 @@ namespace quadgrasp {
 inline constexpr double kWeldRelativeTolerance = 1e-7;
 
 /// Default cap on the triangles of an input mesh. Peak memory of `quadgrasp plan` grows by
-/// about 0.8 KB a face (README, "Limits": 31 MB at 16k faces, 100 MB at 100k, 790 MB at 1M),
+/// about 0.8 KB a face (docs/benchmarks.md: 31 MB at 16k faces, 100 MB at 100k, 790 MB at 1M),
 /// so the cap keeps a run within about 4 GB; raise it for bigger machines.
 inline constexpr long kDefaultMaxFaces = 5'000'000;
 
