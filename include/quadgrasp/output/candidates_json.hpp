@@ -1,4 +1,5 @@
-// JSON forms of the gripper and the grasp posture candidates (see docs/readme/candidates.md).
+// JSON forms of the gripper and the grasp posture candidates (field meanings: README.md,
+// `quadgrasp candidates`).
 //
 // Pose: {"position": [x, y, z], "quat_wxyz": [w, x, y, z], "quat_xyzw": [x, y, z, w] (the
 // same quaternion in ROS / Eigen-coeffs / scipy order), "matrix": 4x4 rows}, the quaternion

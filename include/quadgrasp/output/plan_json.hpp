@@ -1,4 +1,4 @@
-// JSON form of a plan (`quadgrasp plan`; field meanings in docs/readme/quality.md).
+// JSON form of a plan (`quadgrasp plan`; field meanings in README.md, `quadgrasp plan`).
 //
 // Top level: schema_version (kPlanSchemaVersion), units (every quantity's unit), frames
 // (what each pose is relative to), mesh (the info report; `file_unit` is the input file's
