@@ -73,6 +73,25 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/gripper_presets.inc
   CONTENT "// Generated from data/grippers/*.yaml by CMakeLists.txt: do not edit.\n@QUADGRASP_PRESET_ENTRIES@"
   @ONLY)
 target_include_directories(quadgrasp PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The viewer page's template and script (src/output/viewer/), embedded like the presets; the
+# page inlines three.js from Debian's libjs-three, found here and read at run time.
+set(QUADGRASP_VIEWER_ASSETS ${CMAKE_CURRENT_SOURCE_DIR}/src/output/viewer/page.html
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/output/viewer/viewer.js)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${QUADGRASP_VIEWER_ASSETS})
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/output/viewer/page.html QUADGRASP_VIEWER_PAGE)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/src/output/viewer/viewer.js QUADGRASP_VIEWER_SCRIPT)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_assets.inc
+  CONTENT "// Generated from src/output/viewer/ by CMakeLists.txt: do not edit.
+const char* const kViewerPage = R\"quadgrasp_asset(@QUADGRASP_VIEWER_PAGE@)quadgrasp_asset\";
+const char* const kViewerScript = R\"quadgrasp_asset(@QUADGRASP_VIEWER_SCRIPT@)quadgrasp_asset\";
+" @ONLY)
+find_path(QUADGRASP_THREE_JS_DIR three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
+  DOC "Directory of three.js (Debian's libjs-three), inlined into `quadgrasp view` pages")
+if(NOT QUADGRASP_THREE_JS_DIR)
+  message(STATUS "three.js not found (Debian: libjs-three): `quadgrasp view` reports it at run time")
+  set(QUADGRASP_THREE_JS_DIR /usr/share/javascript/three CACHE PATH "three.js directory" FORCE)
+endif()
+target_compile_definitions(quadgrasp PRIVATE QUADGRASP_THREE_JS_DIR="${QUADGRASP_THREE_JS_DIR}")
 set_target_properties(quadgrasp PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAME quadgrasp)
 
 # The command-line program: a thin layer over the library.

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libassimp-dev libqhull-dev libfcl-dev libmujoco-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libjs-three chromium python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

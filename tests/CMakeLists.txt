@@ -24,6 +24,14 @@ foreach(dir ${QUADGRASP_TEST_DIRS})
   gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${stage})
 endforeach()
 
+# The viewer page in headless Chromium (skipped, exit 77, where chromium is absent).
+find_package(Python3 COMPONENTS Interpreter)
+add_test(NAME viewer.headless_chromium
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/check_viewer.py
+    $<TARGET_FILE:quadgrasp_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+set_tests_properties(viewer.headless_chromium PROPERTIES LABELS viewer TIMEOUT 900
+  SKIP_RETURN_CODE 77)
+
 # The installed package works for a downstream CMake project (not in the sanitizer build,
 # whose library a plain consumer cannot link).
 if(NOT QUADGRASP_SANITIZE)

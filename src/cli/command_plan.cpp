@@ -1,6 +1,8 @@
 // `quadgrasp plan [MESH] [--unit U] [--gripper FILE|PRESET] [--tolerance T] [--top K]
-// [--mass KG] [--out FILE] [--scene FILE.glb]`: segment, generate, screen, rate, rank.
+// [--mass KG] [--out FILE] [--scene FILE.glb] [--html VIEW.html]`: segment, generate, screen, rate,
+// rank.
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -86,6 +88,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     double mass = 0.0;
     std::string out;
     std::string scene;
+    std::string html;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -108,6 +111,9 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
   command->add_option("--scene", options->scene,
                       "Also write a GLB scene: the object coloured by surface and the gripper "
                       "at the best --top poses");
+  command->add_option("--html", options->html,
+                      "Also write the viewer page (as `quadgrasp view`): the object by surface "
+                      "and the best --top grasps, self-contained HTML");
   runners.push_back([command, options]() {
     if (!command->parsed()) return -1;
     const auto start = std::chrono::steady_clock::now();
@@ -131,7 +137,15 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       if (options->scene == "-") throw InputError(options->scene, "--scene needs a file name");
       write_plan_scene(options->scene, loaded.mesh, plan, gripper, options->top);
     }
-    write_output(options->out, dump_json(to_json(plan, report, gripper)));
+    const nlohmann::json plan_json = to_json(plan, report, gripper);
+    if (!options->html.empty()) {
+      ViewerInput view;
+      view.title = std::filesystem::path(report.load.file).filename().string();
+      view.plan = plan_json;
+      view.top = options->top;
+      write_viewer(options->html, loaded.mesh, plan.segmentation, view);
+    }
+    write_output(options->out, dump_json(plan_json));
     std::cerr << summary(plan, options->top);
     return static_cast<int>(plan.feasible_count() > 0 ? kExitOk : kExitNoGrasp);
   });

@@ -52,15 +52,6 @@ MassProperties object_mass(const MeshReport& report, double density, double mass
   return m;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the grasps file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "reading the grasps file failed");
-  return text.str();
-}
-
 std::string summary(const std::vector<GraspValidation>& results, const ValidationScene& scene,
                     int tests, double seconds, int jobs) {
   std::ostringstream s;
@@ -153,7 +144,8 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
     Gripper gripper = load_gripper(o->gripper);
     std::vector<GraspPose> grasps;
     if (!o->grasps.empty()) {
-      for (const PlanEntry& p : read_planned_grasps(read_text(o->grasps), o->grasps))
+      for (const PlanEntry& p :
+           read_planned_grasps(read_text_file(o->grasps, "grasps file"), o->grasps))
         if (p.feasible) grasps.push_back(p.pose);
       std::stable_sort(grasps.begin(), grasps.end(),
                        [](const GraspPose& a, const GraspPose& b) { return a.rank < b.rank; });

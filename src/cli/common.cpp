@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "quadgrasp/core/error.hpp"
 
@@ -75,6 +76,31 @@ void write_output(const std::string& path, const std::string& text) {
   if (!out) throw InputError(path, "cannot open output file for writing");
   out << text;
   if (!out) throw InputError(path, "writing the output file failed");
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open the " + what);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, "reading the " + what + " failed");
+  return text.str();
+}
+
+nlohmann::json read_json_file(const std::string& path, const std::string& what) {
+  const std::string text = read_text_file(path, what);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+void write_viewer(const std::string& path, const TriangleMesh& mesh,
+                  const Segmentation& segmentation, const ViewerInput& input) {
+  if (path == "-") throw InputError(path, "the viewer page needs a file name");
+  write_output(path,
+               viewer_html(mesh, segmentation, input, load_viewer_scripts(default_three_js_dir())));
 }
 
 }  // namespace quadgrasp::cli

@@ -11,6 +11,7 @@
 
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/report.hpp"
+#include "quadgrasp/output/viewer_html.hpp"
 
 namespace quadgrasp::cli {
 
@@ -56,6 +57,17 @@ void print_warnings(const std::vector<std::string>& warnings);
 /// Throws InputError if the file cannot be written.
 void write_output(const std::string& path, const std::string& text);
 
+/// The text of the file at path; throws InputError naming it as `what` ("grasps file").
+std::string read_text_file(const std::string& path, const std::string& what);
+
+/// The JSON in the file at path; throws InputError for an unreadable file or invalid JSON.
+nlohmann::json read_json_file(const std::string& path, const std::string& what);
+
+/// Writes the viewer page (quadgrasp/output/viewer_html.hpp) to path, three.js read from
+/// default_three_js_dir(). Throws InputError for "-", a missing three.js or an unwritable file.
+void write_viewer(const std::string& path, const TriangleMesh& mesh,
+                  const Segmentation& segmentation, const ViewerInput& input);
+
 /// A command: its name registers it; run() is called after parsing and returns the exit status.
 using CommandRunner = std::function<int()>;
 
@@ -66,5 +78,6 @@ void register_segment_command(CLI::App& app, std::vector<CommandRunner>& runners
 void register_candidates_command(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners);
+void register_view_command(CLI::App& app, std::vector<CommandRunner>& runners);
 
 }  // namespace quadgrasp::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::register_candidates_command(app, runners);
   cli::register_validate_command(app, runners);
   cli::register_plan_command(app, runners);
+  cli::register_view_command(app, runners);
 
   try {
     app.parse(argc, argv);
