@@ -25,7 +25,6 @@ foreach(dir ${QUADGRASP_TEST_DIRS})
 endforeach()
 
 # The viewer page in headless Chromium (skipped, exit 77, where chromium is absent).
-find_package(Python3 COMPONENTS Interpreter)
 add_test(NAME viewer.headless_chromium
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/check_viewer.py
     $<TARGET_FILE:quadgrasp_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer)

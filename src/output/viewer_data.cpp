@@ -246,9 +246,14 @@ nlohmann::json viewer_data(const TriangleMesh& mesh, const Segmentation& segment
       throw InputError(source, "the plan was made for a mesh of " +
                                    std::to_string(mesh_report["faces"].get<int>()) +
                                    " faces, this mesh has " + std::to_string(mesh.face_count()));
-    // The plan's gripper JSON is YAML too, so the gripper reader validates it.
-    const Gripper gripper =
-        parse_gripper_yaml(field(plan, "gripper", "plan", source).dump(), source, "plan");
+    // The plan's gripper JSON is YAML too, so the gripper reader validates it; a bad one is
+    // the plan file's fault.
+    Gripper gripper;
+    try {
+      gripper = parse_gripper_yaml(field(plan, "gripper", "plan", source).dump(), source, "plan");
+    } catch (const ConfigError& e) {
+      throw InputError(source, std::string("the plan's gripper: ") + e.what());
+    }
     data["gripper"] = gripper.name;
     const nlohmann::json& list = field(plan, "grasps", "plan", source);
     if (!list.is_array()) throw InputError(source, "\"grasps\" is not an array");
