@@ -9,7 +9,7 @@
   // Colours (0xRRGGBB) of the selected grasp's parts, of the other grasps, of contacts.
   var PAD_COLOR = 0x1ccc33, FINGER_COLOR = 0x8ce699, PALM_COLOR = 0x9bd9a5;
   var FRAME_MARGIN = 1.1;  // the framing sphere's radius, times this, fills the picture
-  var OTHER_COLOR = 0x999999, OTHER_OPACITY = 0.18, PALM_OPACITY = 0.55;
+  var OTHER_COLOR = 0x999999, OTHER_OPACITY = 0.1, PALM_OPACITY = 0.55;
   var CONTACT_COLOR = 0xff00cc, SUPPORT_COLOR = 0xc8b48c, RAW_COLOR = 0xb4b4b4;
   // The legend's swatch per class: the hue surface_colors gives the type at full value.
   var CATEGORY = [
@@ -192,10 +192,12 @@
     render();
   }
 
-  // The radius (m) of a sphere about `target` holding the object and the grasp's boxes.
+  // The radius (m) of a sphere about `target` holding the object and the grasp's fingers and
+  // pads (the palm, often far wider than the object, may run out of the picture).
   function framingRadius(target, g) {
     var r = target.distanceTo(center) + 0.5 * extent, corner = new THREE.Vector3();
     (g ? g.boxes : []).forEach(function (b) {
+      if (b.part === 'palm') return;
       var m = new THREE.Matrix4().fromArray(b.matrix);
       for (var i = 0; i < 8; ++i) {
         corner.set(i & 1 ? b.half[0] : -b.half[0], i & 2 ? b.half[1] : -b.half[1],
@@ -264,7 +266,7 @@
     if (g.alternatives !== undefined) rows.push(['alternatives', format(g.alternatives)]);
     if (g.verdict) rows.push(['validation', g.verdict]);
     g.contacts.forEach(function (k, i) {
-      rows.push(['contact ' + (i + 1), 'surface ' + format(k.surface) + ', ' + format(k.pressure)]);
+      rows.push(['contact ' + (i + 1), 'surface ' + format(k.surface) + ', pressure model ' + format(k.pressure)]);
       rows.push(['  position', k.position.map(function (p) { return (1000 * p).toFixed(1); }).join(', ') + ' mm']);
       rows.push(['  normal', k.normal.map(function (p) { return p.toFixed(3); }).join(', ')]);
       if (k.normal_force !== undefined) rows.push(['  force', format(k.normal_force) + ' N']);
