@@ -146,13 +146,12 @@
   controls.screenSpacePanning = true;
   controls.addEventListener('change', render);
 
-  function partStyle(material, part, selected, visible) {
+  function partStyle(material, part, selected) {
     material.transparent = !selected || part === 'palm';
     material.opacity = selected ? (part === 'palm' ? PALM_OPACITY : 1) : OTHER_OPACITY;
     material.depthWrite = selected && part !== 'palm';
     material.color.setHex(!selected ? OTHER_COLOR
         : part.indexOf('pad') === 0 ? PAD_COLOR : part === 'palm' ? PALM_COLOR : FINGER_COLOR);
-    return visible;
   }
 
   var selected = -1;
