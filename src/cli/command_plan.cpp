@@ -89,15 +89,8 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     double mass = 0.0;
     std::string out;
     std::string scene;
-    const nlohmann::json plan_json = to_json(plan, report, gripper);
-    if (!options->html.empty()) {
-      ViewerInput view;
-      view.title = std::filesystem::path(report.load.file).filename().string();
-      view.plan = plan_json;
-      view.top = options->top;
-      write_viewer(options->html, object.mesh(), plan.segmentation, view);
-    }
-    write_output(options->out, dump_json(plan_json), options->limits.max_output_mb);
+    std::string html;
+    WorkLimits limits;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -153,20 +146,15 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       if (options->scene == "-") throw InputError(options->scene, "--scene needs a file name");
       write_plan_scene(options->scene, object.mesh(), plan, gripper, options->top);
     }
-<<<<<<< HEAD
     const nlohmann::json plan_json = to_json(plan, report, gripper);
     if (!options->html.empty()) {
       ViewerInput view;
       view.title = std::filesystem::path(report.load.file).filename().string();
       view.plan = plan_json;
       view.top = options->top;
-      write_viewer(options->html, loaded.mesh, plan.segmentation, view);
+      write_viewer(options->html, object.mesh(), plan.segmentation, view);
     }
-    write_output(options->out, dump_json(plan_json));
-=======
-    write_output(options->out, dump_json(to_json(plan, report, gripper)),
-                 options->limits.max_output_mb);
->>>>>>> main
+    write_output(options->out, dump_json(plan_json), options->limits.max_output_mb);
     std::cerr << summary(plan, options->top);
     return static_cast<int>(plan.feasible_count() > 0 ? kExitOk : kExitNoGrasp);
   });
