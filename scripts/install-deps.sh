@@ -8,6 +8,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
+  libjs-three chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -42,15 +42,6 @@ struct Options {
   double max_rotation_deg = 15.0;
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the grasps file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "reading the grasps file failed");
-  return text.str();
-}
-
 std::string summary(const std::vector<GraspValidation>& results, const ValidationScene& scene,
                     int tests, double seconds, int jobs) {
   std::ostringstream s;
@@ -114,8 +105,9 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
       ->check(non_negative_finite());
   command->add_option("--shake-amplitude", s.shake_amplitude, "Shake amplitude, m (default 0.02)")
       ->check(non_negative_finite());
-  command->add_option("--shake-angle-deg,--shake-angle", o->shake_angle_deg,
-                      "Shake angle, degrees (default 5)")
+  command
+      ->add_option("--shake-angle-deg,--shake-angle", o->shake_angle_deg,
+                   "Shake angle, degrees (default 5)")
       ->check(non_negative_finite());
   command->add_option("--shake-frequency", s.shake_frequency, "Shake frequency, Hz (default 2)")
       ->check(positive_finite());
@@ -144,7 +136,8 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
     Gripper gripper = load_gripper(o->gripper);
     std::vector<GraspPose> grasps;
     if (!o->grasps.empty()) {
-      for (const PlanEntry& p : read_planned_grasps(read_text(o->grasps), o->grasps))
+      for (const PlanEntry& p :
+           read_planned_grasps(read_text_file(o->grasps, "grasps file"), o->grasps))
         if (p.feasible) grasps.push_back(p.pose);
       std::stable_sort(grasps.begin(), grasps.end(),
                        [](const GraspPose& a, const GraspPose& b) { return a.rank < b.rank; });
