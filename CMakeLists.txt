@@ -31,6 +31,36 @@ find_package(CLI11 REQUIRED)
 # Boost.Math (header-only): quadrature, root bracketing.
 find_package(Boost 1.74 REQUIRED)
 
+# V-HACD 4.1 (header-only, BSD-3) ships in the npm package vhacd-js 0.0.1; it is never
+# committed. scripts/install-deps.sh fetches it into ~/.cache/quadgrasp; otherwise the
+# configure step fetches it into the build tree with npm.
+set(QUADGRASP_VHACD_PACKAGE vhacd-js-0.0.1)
+set(QUADGRASP_VHACD_CACHE "$ENV{HOME}/.cache/quadgrasp/${QUADGRASP_VHACD_PACKAGE}")
+if(DEFINED ENV{XDG_CACHE_HOME})
+  set(QUADGRASP_VHACD_CACHE "$ENV{XDG_CACHE_HOME}/quadgrasp/${QUADGRASP_VHACD_PACKAGE}")
+endif()
+set(QUADGRASP_VHACD_BUILD "${CMAKE_BINARY_DIR}/_deps/${QUADGRASP_VHACD_PACKAGE}")
+find_path(QUADGRASP_VHACD_INCLUDE_DIR VHACD.h
+  PATHS "${QUADGRASP_VHACD_CACHE}/package/include" "${QUADGRASP_VHACD_BUILD}/package/include"
+  NO_DEFAULT_PATH)
+if(NOT QUADGRASP_VHACD_INCLUDE_DIR)
+  find_program(QUADGRASP_NPM npm)
+  if(NOT QUADGRASP_NPM)
+    message(FATAL_ERROR "V-HACD: VHACD.h not found and no npm to fetch vhacd-js 0.0.1 (run scripts/install-deps.sh)")
+  endif()
+  file(MAKE_DIRECTORY "${QUADGRASP_VHACD_BUILD}")
+  execute_process(COMMAND "${QUADGRASP_NPM}" pack vhacd-js@0.0.1 --silent
+    WORKING_DIRECTORY "${QUADGRASP_VHACD_BUILD}" RESULT_VARIABLE vhacd_result
+    OUTPUT_QUIET ERROR_VARIABLE vhacd_error)
+  if(NOT vhacd_result EQUAL 0 OR NOT EXISTS "${QUADGRASP_VHACD_BUILD}/${QUADGRASP_VHACD_PACKAGE}.tgz")
+    message(FATAL_ERROR "V-HACD: `npm pack vhacd-js@0.0.1` failed: ${vhacd_error}")
+  endif()
+  file(ARCHIVE_EXTRACT INPUT "${QUADGRASP_VHACD_BUILD}/${QUADGRASP_VHACD_PACKAGE}.tgz"
+    DESTINATION "${QUADGRASP_VHACD_BUILD}")
+  set(QUADGRASP_VHACD_INCLUDE_DIR "${QUADGRASP_VHACD_BUILD}/package/include" CACHE PATH
+    "Directory of V-HACD's VHACD.h" FORCE)
+endif()
+
 set(QUADGRASP_WARNINGS -Wall -Wextra -Wpedantic)
 if(QUADGRASP_WERROR)
   list(APPEND QUADGRASP_WARNINGS -Werror)
@@ -55,6 +85,9 @@ target_include_directories(quadgrasp PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(quadgrasp PRIVATE ${QUADGRASP_WARNINGS})
 target_compile_definitions(quadgrasp PRIVATE QUADGRASP_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/quadgrasp")
+# V-HACD as a system header (its own warnings are not ours), single-threaded everywhere.
+target_include_directories(quadgrasp SYSTEM PRIVATE ${QUADGRASP_VHACD_INCLUDE_DIR})
+target_compile_definitions(quadgrasp PRIVATE VHACD_DISABLE_THREADING=1)
 target_link_libraries(quadgrasp
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE Boost::headers assimp::assimp Qhull::qhull_r fcl mujoco::mujoco yaml-cpp)

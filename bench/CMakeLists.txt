@@ -1,8 +1,13 @@
 find_package(benchmark REQUIRED)
-file(GLOB QUADGRASP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB QUADGRASP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 add_executable(quadgrasp_bench ${QUADGRASP_BENCH_SOURCES})
 target_compile_options(quadgrasp_bench PRIVATE ${QUADGRASP_WARNINGS})
 target_compile_definitions(quadgrasp_bench PRIVATE
   QUADGRASP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   QUADGRASP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 target_link_libraries(quadgrasp_bench PRIVATE quadgrasp benchmark::benchmark benchmark::benchmark_main)
+
+# The decomposition measurements of docs/validation.md (a report, not a benchmark).
+add_executable(quadgrasp_decomposition_report ${CMAKE_CURRENT_SOURCE_DIR}/decomposition_report.cpp)
+target_compile_options(quadgrasp_decomposition_report PRIVATE ${QUADGRASP_WARNINGS})
+target_link_libraries(quadgrasp_decomposition_report PRIVATE quadgrasp)

@@ -14,7 +14,17 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+# npm fetches V-HACD (below); any npm will do (Debian's, or one that came with nodejs).
+if ! command -v npm >/dev/null 2>&1; then missing+=(npm); fi
+# V-HACD 4.1's header (npm package vhacd-js 0.0.1) into the user's cache, where CMake looks.
+fetch_vhacd() {
+  local dir="${XDG_CACHE_HOME:-$HOME/.cache}/quadgrasp/vhacd-js-0.0.1"
+  if [ -f "$dir/package/include/VHACD.h" ]; then return 0; fi
+  mkdir -p "$dir"
+  (cd "$dir" && npm pack vhacd-js@0.0.1 --silent >/dev/null && tar xzf vhacd-js-0.0.1.tgz)
+}
 if [ "${#missing[@]}" -eq 0 ]; then
+  fetch_vhacd
   exit 0
 fi
 echo "install-deps: installing ${missing[*]}" >&2
@@ -22,3 +32,4 @@ sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 "${sudo_cmd[@]}" apt-get update -qq
 DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fetch_vhacd

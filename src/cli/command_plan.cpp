@@ -10,6 +10,7 @@
 #include "common.hpp"
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/gripper/load.hpp"
+#include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/plan_json.hpp"
@@ -131,7 +132,9 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       if (options->scene == "-") throw InputError(options->scene, "--scene needs a file name");
       write_plan_scene(options->scene, loaded.mesh, plan, gripper, options->top);
     }
-    write_output(options->out, dump_json(to_json(plan, report, gripper)));
+    nlohmann::json result = to_json(plan, report, gripper);
+    result["binding"] = plan_binding(report, mesh_hash(loaded.mesh), gripper);
+    write_output(options->out, dump_json(result));
     std::cerr << summary(plan, options->top);
     return static_cast<int>(plan.feasible_count() > 0 ? kExitOk : kExitNoGrasp);
   });

@@ -8,11 +8,13 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "common.hpp"
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/gripper/load.hpp"
+#include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/validation_json.hpp"
 #include "quadgrasp/plan/plan.hpp"
@@ -36,6 +38,9 @@ struct Options {
   double mass = -1.0;
   int jobs = 1;
   std::string out;
+  std::string protocol = "shake";
+  std::string decomposition_cache;
+  bool force = false;
   ValidationSettings settings;
 };
 
@@ -69,8 +74,13 @@ std::string summary(const std::vector<GraspValidation>& results, const Validatio
     << (seconds > 0 ? tests / seconds : 0.0) << " tests/s on " << jobs << " job(s))\n";
   s << "object: " << scene.object_mass() << " kg, grip force " << scene.grip_force()
     << " N, hull/mesh volume " << scene.convexity().volume_ratio
-    << (scene.convexity().concave ? " (concave: hull-based results only where hull and mesh agree)"
-                                  : " (convex)")
+    << (scene.convexity().concave
+            ? " (concave: " + std::to_string(scene.coarse_parts()) + " convex parts" +
+                  (scene.refined_parts() > 0
+                       ? ", refined " + std::to_string(scene.refined_parts())
+                       : std::string()) +
+                  "; results only where the parts are the mesh under the pads)"
+            : std::string(" (convex: the mesh itself)"))
     << "\n";
   for (const GraspValidation& v : results) {
     std::map<std::string, int> counts;
@@ -88,7 +98,8 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
   auto o = std::make_shared<Options>();
   ValidationSettings& s = o->settings;
   CLI::App* command = app.add_subcommand(
-      "validate", "Test planned grasps in MuJoCo: close, lift 10 cm, shake, judge held/slipped");
+      "validate",
+      "Test planned grasps in MuJoCo: close, lift 10 cm, shake or tug, judge held/slipped");
   add_mesh_options(*command, o->mesh);
   command->add_option("--grasps", o->grasps,
                       "Grasps to test: the JSON `quadgrasp plan` writes (default: plan the "
@@ -117,6 +128,18 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
   command->add_option("--jobs,-j", o->jobs, "Simulation threads (default 1)")
       ->check(CLI::PositiveNumber);
   command->add_option("--out,-o", o->out, "Write the JSON to this file instead of stdout");
+  command
+      ->add_option("--protocol", o->protocol,
+                   "shake (lift and shake), tug (lift, hold, five tugs) or both (default shake)")
+      ->check(CLI::IsMember({"shake", "tug", "both"}));
+  command->add_option("--tug-factor", s.tug_factor, "Tug force over the object's weight (default 1)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--decomposition-cache", o->decomposition_cache,
+                      "Keep concave objects' convex decompositions in this directory (one file "
+                      "per mesh and settings), so later runs do not decompose again");
+  command->add_flag("--force", o->force,
+                    "Validate --grasps even when the plan was made for another mesh, unit, "
+                    "scale or gripper");
   // Test parameters (documented defaults in ValidationSettings).
   command->add_option("--timestep", s.timestep, "Simulation step, s (default 0.001)")
       ->check(CLI::PositiveNumber);
@@ -140,11 +163,13 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--max-displacement", s.max_displacement,
-                   "Held: object moved less than this in the hand, m (default 0.01)")
+                   "Held: object moved less than this on the pads, m (default a quarter of "
+                   "the smaller pad side)")
       ->check(CLI::PositiveNumber);
   command
       ->add_option("--max-rotation", s.max_rotation_deg,
-                   "Held: object turned less than this in the hand, degrees (default 15)")
+                   "Held: object turned less than this on the pads, degrees (default "
+                   "atan(friction)/2)")
       ->check(CLI::PositiveNumber);
 
   runners.push_back([command, o]() {
@@ -152,8 +177,11 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
     // The gripper first: a bad gripper file fails fast, before any mesh or simulation work.
     Gripper gripper = load_gripper(o->gripper);
     std::vector<GraspPose> grasps;
+    std::optional<PlanBinding> binding;
     if (!o->grasps.empty()) {
-      for (const PlanEntry& p : read_planned_grasps(read_text(o->grasps), o->grasps))
+      const std::string text = read_text(o->grasps);
+      binding = read_plan_binding(text, o->grasps);
+      for (const PlanEntry& p : read_planned_grasps(text, o->grasps))
         if (p.feasible) grasps.push_back(p.pose);
       std::stable_sort(grasps.begin(), grasps.end(),
                        [](const GraspPose& a, const GraspPose& b) { return a.rank < b.rank; });
@@ -173,6 +201,24 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
       print_warnings({"the mesh is not watertight: its mass and inertia are estimates"});
     if (!(context.mesh.mass.mass > 0.0))
       throw InputError(context.mesh.load.file, "the mesh encloses no volume: cannot simulate it");
+    if (!o->grasps.empty()) {
+      // A plan is only valid for the mesh, unit, scale and gripper it was made for.
+      if (!binding) {
+        print_warnings({o->grasps + " records no mesh or gripper binding: not checked"});
+      } else if (const std::vector<std::string> differences =
+                     binding_differences(*binding, binding_of(context.mesh, mesh_hash(loaded.mesh), gripper));
+                 !differences.empty()) {
+        std::string list;
+        for (const std::string& d : differences) list += (list.empty() ? "" : "; ") + d;
+        if (!o->force) {
+          std::cerr << "quadgrasp: error: " << o->grasps
+                    << " was planned for other inputs: " << list
+                    << " (use the plan's inputs, or --force)\n";
+          return static_cast<int>(kExitUsage);
+        }
+        print_warnings({"--force: " + o->grasps + " was planned for other inputs: " + list});
+      }
+    }
     const MassProperties mass = object_mass(context.mesh, o->mesh.density, o->mass);
     if (o->grasps.empty()) {
       PlanOptions plan_options;
@@ -195,9 +241,12 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
     }
     ValidationSettings settings = o->settings;
     settings.grip_force = o->grip_force;
+    settings.protocol = parse_protocol(o->protocol);
 
     const auto start = std::chrono::steady_clock::now();
-    const ValidationScene scene = build_validation_scene(loaded.mesh, mass, gripper, settings);
+    const ValidationScene scene = build_validation_scene(
+        loaded.mesh, mass, gripper, settings,
+        std::make_shared<DecompositionCache>(o->decomposition_cache));
     const std::vector<GraspValidation> results =
         validate_grasps(scene, grasps, o->directions, o->jobs);
     const double seconds =
@@ -210,6 +259,10 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
     context.convexity.hull_planes.clear();
     context.settings = settings;
     context.grasps_source = o->grasps.empty() ? "plan" : o->grasps;
+    context.held_displacement = scene.held_displacement();
+    context.held_rotation_deg = scene.held_rotation_deg();
+    context.coarse_parts = scene.coarse_parts();
+    context.refined_parts = scene.refined_parts();
     int tests = 0;
     for (const GraspValidation& v : results) tests += static_cast<int>(v.directions.size());
     std::cerr << summary(results, scene, tests, seconds, o->jobs);

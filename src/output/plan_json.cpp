@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "quadgrasp/gripper/hash.hpp"
 #include "quadgrasp/output/candidates_json.hpp"
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/segmentation_json.hpp"
@@ -99,6 +100,15 @@ nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& 
                  {"rating_s", plan.timing.rating_s},
                  {"total_s", plan.timing.total_s}};
   return j;
+}
+
+nlohmann::json plan_binding(const MeshReport& mesh, std::uint64_t mesh_hash,
+                            const Gripper& gripper) {
+  return {{"mesh_hash", hex_hash(mesh_hash)},
+          {"unit", to_string(mesh.load.unit)},
+          {"scale_to_metres", mesh.load.scale_to_metres},
+          {"gripper", gripper.name},
+          {"gripper_hash", hex_hash(gripper_hash(gripper))}};
 }
 
 }  // namespace quadgrasp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "quadgrasp/core/error.hpp"
+#include "quadgrasp/gripper/hash.hpp"
 #include "quadgrasp/output/candidates_json.hpp"
 #include "quadgrasp/output/json.hpp"
 
@@ -21,7 +22,12 @@ nlohmann::json to_json(const DirectionResult& r) {
   j["reason"] = r.reason;
   j["displacement"] = r.displacement;
   j["rotation_deg"] = r.rotation_deg;
+  j["protocol"] = to_string(r.protocol);
   j["closed_width"] = r.closed_width ? nlohmann::json(*r.closed_width) : nlohmann::json(nullptr);
+  j["contact_width"] =
+      r.contact_width ? nlohmann::json(*r.contact_width) : nlohmann::json(nullptr);
+  j["collision_model"] = r.collision_model;
+  j["pad_part_distance"] = r.pad_part_distance;
   j["simulated_time"] = r.simulated_time;
   return j;
 }
@@ -31,6 +37,8 @@ nlohmann::json to_json(const GraspValidation& v) {
   for (const DirectionResult& r : v.directions) directions.push_back(to_json(r));
   return {{"rank", v.rank},
           {"held_fraction", v.held_fraction},
+          {"shake_held_fraction", v.shake_held_fraction},
+          {"tug_held_fraction", v.tug_held_fraction},
           {"torsion_radius", {v.torsion_radius[0], v.torsion_radius[1]}},
           {"directions", directions}};
 }
@@ -60,7 +68,11 @@ nlohmann::json to_json(const ValidationSettings& s) {
           {"max_rotation_deg", s.max_rotation_deg},
           {"lost_distance", s.lost_distance},
           {"concave_volume_ratio", s.concave_volume_ratio},
-          {"hull_tolerance", s.hull_tolerance}};
+          {"part_tolerance", s.part_tolerance},
+          {"protocol", to_string(s.protocol)},
+          {"tug_hold_duration", s.tug_hold_duration},
+          {"tug_duration", s.tug_duration},
+          {"tug_factor", s.tug_factor}};
 }
 
 nlohmann::json validation_to_json(const std::vector<GraspValidation>& grasps,
@@ -71,7 +83,11 @@ nlohmann::json validation_to_json(const std::vector<GraspValidation>& grasps,
                  {"mesh_volume", c.convexity.mesh_volume},
                  {"hull_volume", c.convexity.hull_volume},
                  {"hull_volume_ratio", c.convexity.volume_ratio},
-                 {"concave", c.convexity.concave}};
+                 {"concave", c.convexity.concave},
+                 {"coarse_parts", c.coarse_parts},
+                 {"refined_parts", c.refined_parts}};
+  j["held_limits"] = {{"displacement", c.held_displacement},
+                      {"rotation_deg", c.held_rotation_deg}};
   j["gripper"] = to_json(c.gripper);
   j["settings"] = to_json(c.settings);
   j["grasps_source"] = c.grasps_source;
@@ -79,6 +95,54 @@ nlohmann::json validation_to_json(const std::vector<GraspValidation>& grasps,
   for (const GraspValidation& v : grasps) list.push_back(to_json(v));
   j["grasps"] = list;
   return j;
+}
+
+std::optional<PlanBinding> read_plan_binding(const std::string& text, const std::string& file) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(file, std::string("not valid JSON: ") + e.what());
+  }
+  if (!root.is_object() || !root.contains("binding")) return std::nullopt;
+  const nlohmann::json& b = root["binding"];
+  auto text_field = [&](const char* key) {
+    if (!b.is_object() || !b.contains(key) || !b[key].is_string())
+      throw InputError(file, std::string("\"binding\".\"") + key + "\" must be a string");
+    return b[key].get<std::string>();
+  };
+  PlanBinding out;
+  out.mesh_hash = text_field("mesh_hash");
+  out.unit = text_field("unit");
+  out.gripper = text_field("gripper");
+  out.gripper_hash = text_field("gripper_hash");
+  if (!b.contains("scale_to_metres") || !b["scale_to_metres"].is_number())
+    throw InputError(file, "\"binding\".\"scale_to_metres\" must be a number");
+  out.scale_to_metres = b["scale_to_metres"].get<double>();
+  return out;
+}
+
+PlanBinding binding_of(const MeshReport& mesh, std::uint64_t mesh_hash, const Gripper& gripper) {
+  return {hex_hash(mesh_hash), to_string(mesh.load.unit), mesh.load.scale_to_metres, gripper.name,
+          hex_hash(gripper_hash(gripper))};
+}
+
+std::vector<std::string> binding_differences(const PlanBinding& plan, const PlanBinding& in) {
+  constexpr double kScaleTolerance = 1e-12;  // relative: both are the same computed factor
+  std::vector<std::string> out;
+  if (plan.unit != in.unit) out.push_back("the unit (plan " + plan.unit + ", now " + in.unit + ")");
+  if (std::abs(plan.scale_to_metres - in.scale_to_metres) >
+      kScaleTolerance * std::max(std::abs(plan.scale_to_metres), std::abs(in.scale_to_metres)))
+    out.push_back("the scale to metres (plan " + std::to_string(plan.scale_to_metres) + ", now " +
+                  std::to_string(in.scale_to_metres) + ")");
+  if (plan.mesh_hash != in.mesh_hash)
+    out.push_back("the mesh (hash plan " + plan.mesh_hash + ", now " + in.mesh_hash + ")");
+  if (plan.gripper != in.gripper)
+    out.push_back("the gripper (plan " + plan.gripper + ", now " + in.gripper + ")");
+  else if (plan.gripper_hash != in.gripper_hash)
+    out.push_back("the gripper's parameters (hash plan " + plan.gripper_hash + ", now " +
+                  in.gripper_hash + ")");
+  return out;
 }
 
 std::vector<PlanEntry> read_planned_grasps(const std::string& text, const std::string& file) {

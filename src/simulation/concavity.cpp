@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "quadgrasp/core/error.hpp"
 
@@ -149,15 +150,19 @@ ConvexityAnalysis analyse_convexity(const TriangleMesh& mesh, double mesh_volume
   return result;
 }
 
-HullAgreement pad_region_on_hull(const TriangleMesh& mesh, const ConvexityAnalysis& hull,
-                                 const Gripper& gripper, const Eigen::Isometry3d& tcp,
-                                 double opening, double contact_depth, double tolerance) {
+namespace {
+
+// The pads' check over any convex stand-in for the mesh, given as its ray entry function
+// (t >= 0, 0 inside, +inf on a miss).
+template <typename Entry>
+HullAgreement pad_region_check(const TriangleMesh& mesh, Entry entry, const Gripper& gripper,
+                               const Eigen::Isometry3d& tcp, double opening, double contact_depth,
+                               double tolerance, const char* what) {
   HullAgreement result;
   const Eigen::Vector3d x_axis = tcp.linear().col(0);
   for (int side : {-1, 1}) {
     struct Ray {
-      double t_hull;
-      Eigen::Vector3d origin;
+      double t_model, t_mesh;
     };
     std::vector<Ray> rays;
     const Eigen::Vector3d direction = -side * x_axis;  // from the pad toward the object
@@ -166,31 +171,55 @@ HullAgreement pad_region_on_hull(const TriangleMesh& mesh, const ConvexityAnalys
         const double y = gripper.pad_width * (i / (kPadRaysPerSide - 1.0) - 0.5);
         const double z = gripper.pad_height * (j / (kPadRaysPerSide - 1.0) - 0.5);
         const Eigen::Vector3d origin = tcp * Eigen::Vector3d(side * 0.5 * opening, y, z);
-        const std::optional<double> t = ray_hull_entry(hull.hull_planes, origin, direction);
-        if (!t) continue;
-        if (*t <= 0.0) {
+        const double t = entry(origin, direction);
+        if (t <= 0.0) {
           result.agrees = false;
-          result.reason = "concave: a pad starts inside the convex hull";
+          result.reason = std::string("concave: a pad starts inside the ") + what;
           return result;
         }
-        rays.push_back({*t, origin});
+        if (std::isfinite(t)) rays.push_back({t, ray_mesh_hit(mesh, origin, direction)});
       }
     }
     if (rays.empty()) continue;  // this pad meets nothing: the simulation will tell
-    double t_min = kInf;
-    for (const Ray& r : rays) t_min = std::min(t_min, r.t_hull);
+    double model_min = kInf, mesh_min = kInf;
     for (const Ray& r : rays) {
-      if (r.t_hull > t_min + contact_depth) continue;  // hull not pressed by the pad here
-      const double t_mesh = ray_mesh_hit(mesh, r.origin, direction);
-      const double gap = t_mesh - r.t_hull;
+      model_min = std::min(model_min, r.t_model);
+      mesh_min = std::min(mesh_min, r.t_mesh);
+    }
+    for (const Ray& r : rays) {
+      // Where the pad presses the stand-in, or would press the mesh.
+      if (r.t_model > model_min + contact_depth && r.t_mesh > mesh_min + contact_depth) continue;
+      const double gap = std::abs(r.t_mesh - r.t_model);
       result.worst_gap = std::max(result.worst_gap, gap);
       if (gap > tolerance) {
         result.agrees = false;
-        result.reason = "concave: the pad presses the convex hull where the mesh is not";
+        result.reason = std::string("concave: under a pad the ") + what + " is off the mesh";
       }
     }
   }
   return result;
+}
+
+}  // namespace
+
+HullAgreement pad_region_on_hull(const TriangleMesh& mesh, const ConvexityAnalysis& hull,
+                                 const Gripper& gripper, const Eigen::Isometry3d& tcp,
+                                 double opening, double contact_depth, double tolerance) {
+  auto entry = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+    return ray_hull_entry(hull.hull_planes, o, d).value_or(kInf);
+  };
+  return pad_region_check(mesh, entry, gripper, tcp, opening, contact_depth, tolerance,
+                          "convex hull");
+}
+
+HullAgreement pad_region_on_parts(const TriangleMesh& mesh, const ConvexDecomposition& parts,
+                                  const Gripper& gripper, const Eigen::Isometry3d& tcp,
+                                  double opening, double contact_depth, double tolerance) {
+  auto entry = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+    return ray_parts_entry(parts, o, d);
+  };
+  return pad_region_check(mesh, entry, gripper, tcp, opening, contact_depth, tolerance,
+                          "decomposition");
 }
 
 double distance_to_mesh(const TriangleMesh& mesh, const Eigen::Vector3d& point) {

@@ -6,11 +6,12 @@
 #include <cstdint>
 #include <cstring>
 #include <iomanip>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "quadgrasp/core/error.hpp"
+#include "quadgrasp/mesh/hash.hpp"
 #include "scene_impl.hpp"
 
 namespace quadgrasp {
@@ -26,7 +27,6 @@ constexpr int kMaxConstraintRows = 600;       // njmax: 4 rows per contact (cond
 // mjData stack, in mjtNums: MuJoCo 2.2.2's default sizes it from njmax^2 (hundreds of MB);
 // 2M (16 MB) covers the dense solver matrices for njmax x nv here with a wide margin.
 constexpr int kStackSize = 2000000;
-constexpr const char* kObjectFile = "object.stl";
 constexpr const char* kSceneFile = "scene.xml";
 constexpr int kErrorBufferSize = 1000;
 constexpr int kObjectCollisionType = 1;  // contype/conaffinity bits: object vs hand only
@@ -63,8 +63,12 @@ void check_settings(const Gripper& g, const ValidationSettings& s) {
   positive(s.close_duration, "close_duration");
   positive(s.lift_duration, "lift_duration");
   positive(s.shake_frequency, "shake_frequency");
-  positive(s.max_displacement, "max_displacement");
-  positive(s.max_rotation_deg, "max_rotation_deg");
+  // max_displacement and max_rotation_deg: <= 0 selects the default (held_displacement).
+  if (!std::isfinite(s.max_displacement) || !std::isfinite(s.max_rotation_deg))
+    throw ConfigError("validation settings max_displacement and max_rotation_deg must be finite");
+  positive(s.part_tolerance, "part_tolerance");
+  if (!(s.tug_factor >= 0.0) || !(s.tug_duration > 0.0) || !(s.tug_hold_duration >= 0.0))
+    throw ConfigError("validation tug settings: factor and hold >= 0, tug duration > 0");
   positive(g.pad_width, "gripper pad_width");
   positive(g.pad_height, "gripper pad_height");
   positive(g.pad_thickness, "gripper pad_thickness");
@@ -77,21 +81,6 @@ void check_settings(const Gripper& g, const ValidationSettings& s) {
   if (!(g.max_width > g.min_width) || g.min_width < 0.0)
     throw ConfigError("gripper max_width must exceed min_width >= 0");
   if (!(g.friction > 0.0)) throw ConfigError("gripper friction must be positive");
-}
-
-// MuJoCo reports through process-wide hooks: by default warnings are printed to stdout
-// (and to MUJOCO_LOG.TXT) and errors exit the process. The simulation reads warnings from
-// mjData::warning instead, and an error becomes an exception the CLI reports.
-void silent_warning(const char*) {}
-[[noreturn]] void throwing_error(const char* message) {
-  throw std::runtime_error(std::string("MuJoCo: ") + message);
-}
-void install_mujoco_handlers() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mju_user_warning = silent_warning;
-    mju_user_error = throwing_error;
-  });
 }
 
 }  // namespace
@@ -126,7 +115,7 @@ std::string binary_stl(const TriangleMesh& mesh) {
 }
 
 std::string scene_xml(const Gripper& g, const MassProperties& mass, const ValidationSettings& s,
-                      double grip_force) {
+                      double grip_force, const std::vector<std::string>& object_meshes) {
   // Pad softness: the pad's Winkler stiffness K A / h against the object's mass gives a
   // time constant sqrt(m / k); MuJoCo needs it at least a few time steps to stay stable.
   const double pad_stiffness = g.pad_modulus * g.pad_width * g.pad_height / g.pad_thickness;
@@ -158,21 +147,29 @@ std::string scene_xml(const Gripper& g, const MassProperties& mass, const Valida
 
   std::ostringstream x;
   x << "<mujoco model=\"quadgrasp_validation\">\n"
-    << "<compiler angle=\"radian\" exactmeshinertia=\"true\" boundmass=\"0\" boundinertia=\"0\"/>\n"
+    << "<compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" boundinertia=\"0\"/>\n"
     << "<option timestep=\"" << num(s.timestep) << "\" gravity=\"0 0 0\" cone=\"elliptic\" "
     << "impratio=\"" << num(s.impratio) << "\" integrator=\"Euler\" noslip_iterations=\""
     << s.noslip_iterations << "\">\n"
     << "  <flag multiccd=\"enable\"/>\n</option>\n"
     << "<size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows << "\" nstack=\""
     << kStackSize << "\"/>\n"
-    << "<asset><mesh name=\"object\" file=\"" << kObjectFile << "\"/></asset>\n"
+    << "<asset>\n";
+  for (size_t i = 0; i < object_meshes.size(); ++i)
+    x << "<mesh name=\"object_" << i << "\" file=\"" << object_meshes[i] << "\"/>\n";
+  x << "</asset>\n"
     << "<worldbody>\n"
     << "<body name=\"object\">\n<freejoint name=\"object\"/>\n"
     << "<inertial pos=\"" << vec(mass.center_of_mass) << "\" mass=\"" << num(mass.mass)
     << "\" fullinertia=\"" << num(I(0, 0)) << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " "
     << num(I(0, 1)) << " " << num(I(0, 2)) << " " << num(I(1, 2)) << "\"/>\n"
-    << "<geom name=\"object\" type=\"mesh\" mesh=\"object\" " << object_contact << "/>\n"
-    << "</body>\n"
+    ;
+  // One geom per part (MuJoCo collides each as its convex hull); the explicit inertial above
+  // is the mesh's, so the parts' overlaps and gaps never change the object's mass.
+  for (size_t i = 0; i < object_meshes.size(); ++i)
+    x << "<geom name=\"object_" << i << "\" type=\"mesh\" mesh=\"object_" << i << "\" "
+      << object_contact << "/>\n";
+  x << "</body>\n"
     // The hand's frame is the TCP frame (gripper.hpp); the fingers' zero is the widest opening.
     << "<body name=\"hand\">\n<freejoint name=\"hand\"/>\n"
     << "<inertial pos=\"0 0 0\" mass=\"" << num(kHandMass) << "\" diaginertia=\""
@@ -209,64 +206,56 @@ ValidationScene::~ValidationScene() = default;
 const ConvexityAnalysis& ValidationScene::convexity() const { return impl_->convexity; }
 double ValidationScene::object_mass() const { return impl_->object_mass; }
 double ValidationScene::grip_force() const { return impl_->grip_force; }
+double ValidationScene::held_displacement() const { return impl_->max_displacement; }
+double ValidationScene::held_rotation_deg() const { return impl_->max_rotation_deg; }
+int ValidationScene::coarse_parts() const {
+  const auto& parts = impl_->levels[kCoarseLevel].parts;
+  return parts ? static_cast<int>(parts->parts.size()) : 0;
+}
+int ValidationScene::refined_parts() const {
+  const auto& parts = impl_->levels[kRefinedLevel].parts;
+  return parts ? static_cast<int>(parts->parts.size()) : 0;
+}
 
 SimulationState::SimulationState(const ValidationScene& scene) : impl_(std::make_unique<Impl>()) {
-  // An own copy of the model: each test sets its pads' torsional friction in it.
-  impl_->model.reset(mj_copyModel(nullptr, scene.impl().model.get()));
-  if (!impl_->model) throw std::runtime_error("MuJoCo could not copy the model");
-  impl_->data.reset(mj_makeData(impl_->model.get()));
-  if (!impl_->data) throw std::runtime_error("MuJoCo could not allocate the simulation state");
+  impl_->scene = &scene.impl();
+  impl_->ensure(scene.impl().first_level);
 }
 SimulationState::SimulationState(SimulationState&&) noexcept = default;
 SimulationState& SimulationState::operator=(SimulationState&&) noexcept = default;
 SimulationState::~SimulationState() = default;
 
-ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
-                                       const Gripper& gripper, const ValidationSettings& settings) {
-  check_settings(gripper, settings);
-  install_mujoco_handlers();
-  if (mesh.empty()) throw InputError("", "the object mesh is empty");
-  if (!(mass.mass > 0.0) || !(mass.volume > 0.0))
-    throw InputError("", "the object has no positive volume and mass (is the mesh closed?)");
-  auto impl = std::make_unique<ValidationScene::Impl>();
-  impl->grip_force = settings.grip_force >= 0.0 ? settings.grip_force : gripper.grip_force;
-  if (!(impl->grip_force > 0.0)) throw ConfigError("the grip force must be positive");
-  impl->mesh = mesh;
-  impl->gripper = gripper;
-  impl->settings = settings;
-  impl->object_mass = mass.mass;
-  impl->finger_travel = 0.5 * (gripper.max_width - gripper.min_width);
-  impl->default_torsion_radius = default_torsion_radius(gripper, settings);
-  impl->convexity = analyse_convexity(mesh, mass.volume, settings.concave_volume_ratio);
+void SimulationState::Impl::ensure(int level) {
+  const size_t i = static_cast<size_t>(level);
+  if (models[i]) return;
+  // An own copy of the model: each test sets its pads' torsional friction in it.
+  models[i].reset(mj_copyModel(nullptr, scene->level(level).model.get()));
+  if (!models[i]) throw std::runtime_error("MuJoCo could not copy the model");
+  data[i].reset(mj_makeData(models[i].get()));
+  if (!data[i]) throw std::runtime_error("MuJoCo could not allocate the simulation state");
+}
 
-  const std::string xml = scene_xml(gripper, mass, settings, impl->grip_force);
-  const std::string stl = binary_stl(mesh);
-  // mjVFS holds fixed-size name tables (about 2 MB): on the heap, freed by mj_deleteVFS.
-  struct VfsDeleter {
-    void operator()(mjVFS* v) const {
-      mj_deleteVFS(v);
-      delete v;
-    }
-  };
-  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
-  mj_defaultVFS(vfs.get());
-  for (const auto& [name, bytes] : {std::pair{kSceneFile, &xml}, std::pair{kObjectFile, &stl}}) {
-    if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(bytes->size())) != 0)
-      throw std::runtime_error("MuJoCo VFS: cannot add " + std::string(name));
-    const int index = mj_findFileVFS(vfs.get(), name);
-    std::memcpy(vfs->filedata[index], bytes->data(), bytes->size());
-  }
-  char error[kErrorBufferSize] = "";
-  impl->model.reset(mj_loadXML(kSceneFile, vfs.get(), error, kErrorBufferSize));
-  if (!impl->model) throw InputError("", std::string("MuJoCo rejected the object: ") + error);
+void reset_quietly(const mjModel* m, mjData* d) {
+  mj_resetData(m, d);
+  for (int w = 0; w < mjNWARNING; ++w) d->warning[w].number = kArmedWarningCount;
+}
 
-  const mjModel* m = impl->model.get();
-  SceneIds& ids = impl->ids;
+namespace {
+
+TriangleMesh part_mesh(const ConvexPart& part) {
+  TriangleMesh mesh;
+  mesh.vertices = part.vertices;
+  mesh.faces = part.triangles;
+  return mesh;
+}
+
+SceneIds find_ids(const mjModel* m) {
+  SceneIds ids;
   ids.object_body = mj_name2id(m, mjOBJ_BODY, "object");
   ids.hand_body = mj_name2id(m, mjOBJ_BODY, "hand");
-  ids.object_geom = mj_name2id(m, mjOBJ_GEOM, "object");
   ids.pad_left = mj_name2id(m, mjOBJ_GEOM, "pad_left");
   ids.pad_right = mj_name2id(m, mjOBJ_GEOM, "pad_right");
+  ids.palm = mj_name2id(m, mjOBJ_GEOM, "palm");
   auto joint = [&](const char* name, int& qpos, int& qvel) {
     const int j = mj_name2id(m, mjOBJ_JOINT, name);
     qpos = m->jnt_qposadr[j];
@@ -278,6 +267,90 @@ ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassPrope
   joint("finger_right", ids.finger_right_qpos, ids.finger_right_qvel);
   ids.actuator_left = mj_name2id(m, mjOBJ_ACTUATOR, "finger_left");
   ids.actuator_right = mj_name2id(m, mjOBJ_ACTUATOR, "finger_right");
+  return ids;
+}
+
+// Compiles the scene with the object as `meshes` (one geom each), all in a MuJoCo virtual
+// file system, so nothing touches the disk.
+CollisionLevel compile_level(const ValidationScene::Impl& scene,
+                             std::shared_ptr<const ConvexDecomposition> parts) {
+  std::vector<std::pair<std::string, std::string>> files;  // name, bytes
+  std::vector<std::string> names;
+  if (parts) {
+    for (size_t i = 0; i < parts->parts.size(); ++i) {
+      names.push_back("part_" + std::to_string(i) + ".stl");
+      files.emplace_back(names.back(), binary_stl(part_mesh(parts->parts[i])));
+    }
+  } else {
+    names.push_back("object.stl");
+    files.emplace_back(names.back(), binary_stl(scene.mesh));
+  }
+  files.emplace_back(kSceneFile, scene_xml(scene.gripper, scene.mass, scene.settings,
+                                           scene.grip_force, names));
+  // mjVFS holds fixed-size name tables (about 2 MB): on the heap, freed by mj_deleteVFS.
+  struct VfsDeleter {
+    void operator()(mjVFS* v) const {
+      mj_deleteVFS(v);
+      delete v;
+    }
+  };
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  for (const auto& [name, bytes] : files) {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(bytes.size())) != 0)
+      throw std::runtime_error("MuJoCo VFS: cannot add " + name);
+    const int index = mj_findFileVFS(vfs.get(), name.c_str());
+    std::memcpy(vfs->filedata[index], bytes.data(), bytes.size());
+  }
+  char error[kErrorBufferSize] = "";
+  CollisionLevel level;
+  level.parts = std::move(parts);
+  level.model.reset(mj_loadXML(kSceneFile, vfs.get(), error, kErrorBufferSize));
+  if (!level.model) throw InputError("", std::string("MuJoCo rejected the object: ") + error);
+  level.ids = find_ids(level.model.get());
+  return level;
+}
+
+}  // namespace
+
+const CollisionLevel& ValidationScene::Impl::level(int index) const {
+  const size_t i = static_cast<size_t>(index);
+  std::call_once(built[i], [&] {
+    if (index == kHullLevel) {
+      levels[i] = compile_level(*this, nullptr);
+    } else {
+      const DecompositionSettings settings =
+          index == kCoarseLevel ? coarse_decomposition() : refined_decomposition();
+      levels[i] = compile_level(*this, cache->get(mesh, mesh_hash, settings));
+    }
+  });
+  return levels[i];
+}
+
+ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
+                                       const Gripper& gripper, const ValidationSettings& settings,
+                                       std::shared_ptr<DecompositionCache> cache) {
+  check_settings(gripper, settings);
+  if (mesh.empty()) throw InputError("", "the object mesh is empty");
+  if (!(mass.mass > 0.0) || !(mass.volume > 0.0))
+    throw InputError("", "the object has no positive volume and mass (is the mesh closed?)");
+  auto impl = std::make_unique<ValidationScene::Impl>();
+  impl->grip_force = settings.grip_force >= 0.0 ? settings.grip_force : gripper.grip_force;
+  if (!(impl->grip_force > 0.0)) throw ConfigError("the grip force must be positive");
+  impl->mesh = mesh;
+  impl->mesh_hash = mesh_hash(mesh);
+  impl->mass = mass;
+  impl->gripper = gripper;
+  impl->settings = settings;
+  impl->object_mass = mass.mass;
+  impl->finger_travel = 0.5 * (gripper.max_width - gripper.min_width);
+  impl->default_torsion_radius = default_torsion_radius(gripper, settings);
+  impl->max_displacement = held_displacement(gripper, settings);
+  impl->max_rotation_deg = held_rotation_deg(gripper, settings);
+  impl->convexity = analyse_convexity(mesh, mass.volume, settings.concave_volume_ratio);
+  impl->cache = cache ? std::move(cache) : std::make_shared<DecompositionCache>();
+  impl->first_level = impl->convexity.concave ? kCoarseLevel : kHullLevel;
+  impl->level(impl->first_level);  // built now: a bad mesh fails here, not in a worker
   return ValidationScene(std::move(impl));
 }
 

@@ -1,12 +1,16 @@
-// Internal: the compiled MuJoCo model of a validation scene and one simulation state, as
+// Internal: the compiled MuJoCo models of a validation scene and one simulation state, as
 // RAII handles. Only src/simulation/ includes MuJoCo.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
+#include "quadgrasp/simulation/decomposition.hpp"
 #include "quadgrasp/simulation/validate.hpp"
 
 namespace quadgrasp {
@@ -23,7 +27,7 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 /// Ids of what the simulation reads and drives.
 struct SceneIds {
   int object_body = -1, hand_body = -1;
-  int object_geom = -1, pad_left = -1, pad_right = -1;
+  int pad_left = -1, pad_right = -1, palm = -1;
   int object_qpos = -1, object_qvel = -1;  // free joint addresses
   int hand_qpos = -1, hand_qvel = -1;
   int finger_left_qpos = -1, finger_right_qpos = -1;
@@ -31,10 +35,27 @@ struct SceneIds {
   int actuator_left = -1, actuator_right = -1;
 };
 
-struct ValidationScene::Impl {
+/// The object's collision geometry at one level: the mesh itself (a convex object: MuJoCo's
+/// hull of it is the object) or the parts of a convex decomposition.
+struct CollisionLevel {
+  std::shared_ptr<const ConvexDecomposition> parts;  // null: the mesh itself
   ModelPtr model;
   SceneIds ids;
-  TriangleMesh mesh;  // kept for the concave contact checks
+};
+
+/// Collision levels, coarsest first: the mesh itself (MuJoCo's hull of it; a convex object
+/// starts here), the coarse decomposition (a concave object starts here), the refined one.
+/// A grasp moves to the next level when the pads' region or a contact is off the mesh; the
+/// levels past the first are built on the first grasp that needs them.
+inline constexpr int kHullLevel = 0;
+inline constexpr int kCoarseLevel = 1;
+inline constexpr int kRefinedLevel = 2;
+inline constexpr int kLevels = 3;
+
+struct ValidationScene::Impl {
+  TriangleMesh mesh;  // kept for the faithfulness checks
+  std::uint64_t mesh_hash = 0;
+  MassProperties mass;
   Gripper gripper;
   ValidationSettings settings;
   ConvexityAnalysis convexity;
@@ -42,21 +63,42 @@ struct ValidationScene::Impl {
   double grip_force = 0.0;
   double finger_travel = 0.0;           // m per finger, from max_width to min_width
   double default_torsion_radius = 0.0;  // m, for a pad without a planned radius
+  double max_displacement = 0.0;        // m, as judged (settings or the pad default)
+  double max_rotation_deg = 0.0;        // degrees, as judged
+  std::shared_ptr<DecompositionCache> cache;
+  int first_level = kHullLevel;  // kCoarseLevel for a concave object
+  // levels[first_level] is built with the scene, the finer ones on first use (once each).
+  mutable std::array<CollisionLevel, kLevels> levels;
+  mutable std::array<std::once_flag, kLevels> built;
+  /// The level, building it on first use (thread-safe).
+  const CollisionLevel& level(int index) const;
 };
 
 struct SimulationState::Impl {
-  ModelPtr model;  // a copy of the scene's: the pads' torsional friction is set per test
-  DataPtr data;
+  const ValidationScene::Impl* scene = nullptr;
+  // Per level, copies of the scene's model (each test sets its pads' torsional friction)
+  // and their data, made on first use by this state's thread.
+  std::array<ModelPtr, kLevels> models;
+  std::array<DataPtr, kLevels> data;
+  void ensure(int level);
 };
 
 /// The torsion radius for a pad without a planned one (ValidationSettings::torsion_radius).
 double default_torsion_radius(const Gripper& gripper, const ValidationSettings& settings);
 
-/// The MJCF text of the scene (the object mesh is the VFS file "object.stl").
+/// The MJCF text of the scene: the object as one mesh geom per entry of `object_meshes`
+/// (VFS file names), with the mesh's own mass and inertia as an explicit inertial.
 std::string scene_xml(const Gripper& gripper, const MassProperties& mass,
-                      const ValidationSettings& settings, double grip_force);
+                      const ValidationSettings& settings, double grip_force,
+                      const std::vector<std::string>& object_meshes);
 
 /// The mesh as binary STL bytes (MuJoCo 2.2.2 rejects ASCII STL).
 std::string binary_stl(const TriangleMesh& mesh);
+
+/// MuJoCo 2.2.2 prints a warning (stdout and MUJOCO_LOG.TXT) only while its counter is 0:
+/// after mj_resetData every counter is armed at this value, so nothing prints and no
+/// process-wide hook is needed; a count above it means the warning happened.
+inline constexpr int kArmedWarningCount = 1;
+void reset_quietly(const mjModel* m, mjData* d);
 
 }  // namespace quadgrasp

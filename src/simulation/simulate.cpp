@@ -1,6 +1,7 @@
-// One close-lift-shake test (validate.hpp describes the stages).
+// One close-lift-shake or close-lift-tug test (validate.hpp describes the stages).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "scene_impl.hpp"
@@ -28,16 +29,21 @@ double min_jerk(double u) {
   return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
 
-// The test's timeline, in seconds from the start of the close.
+constexpr int kTugCount = 5;
+
+// The test's timeline, in seconds from the start of the close. Tug: no shake; the tugs
+// start after the hold.
 struct Timeline {
+  bool tug;
   double release, lift, hold, shake, settle, end;
-  explicit Timeline(const ValidationSettings& s)
-      : release(s.close_duration),
+  Timeline(const ValidationSettings& s, bool tug_test)
+      : tug(tug_test),
+        release(s.close_duration),
         lift(release + s.release_duration),
         hold(lift + s.lift_duration),
-        shake(hold + s.hold_duration),
-        settle(shake + s.shake_duration),
-        end(settle + s.settle_duration) {}
+        shake(hold + (tug ? s.tug_hold_duration : s.hold_duration)),
+        settle(shake + (tug ? kTugCount * s.tug_duration : s.shake_duration)),
+        end(settle + (tug ? 0.0 : s.settle_duration)) {}
 };
 
 // The prescribed hand motion: lift against gravity, then shake along and across gravity
@@ -49,6 +55,7 @@ struct HandTrajectory {
   Timeline times;
 
   double envelope(double tau) const {
+    if (times.tug) return 0.0;
     const double ramp = std::min(s->shake_ramp, 0.5 * s->shake_duration);
     if (tau <= 0.0 || tau >= s->shake_duration) return 0.0;
     if (ramp <= 0.0) return 1.0;
@@ -85,52 +92,63 @@ struct HandTrajectory {
   }
 };
 
-bool is_hand_geom(const mjModel* m, int geom, const SceneIds& ids) {
-  return m->geom_bodyid[geom] != ids.object_body;
+bool is_object_geom(const mjModel* m, int geom, const SceneIds& ids) {
+  return m->geom_bodyid[geom] == ids.object_body;
 }
 
 struct ContactSummary {
-  bool pad_left = false, pad_right = false;
-  double deepest_hand_penetration = 0.0;  // m, >= 0
+  bool pad_left = false, pad_right = false, palm = false;
+  double deepest_hand_penetration = 0.0;          // m, >= 0
+  double indentation_left = 0.0, indentation_right = 0.0;  // m, deepest per pad, >= 0
 };
 
 ContactSummary summarise_contacts(const mjModel* m, const mjData* d, const SceneIds& ids) {
   ContactSummary c;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& k = d->contact[i];
-    const int other = k.geom1 == ids.object_geom   ? k.geom2
-                      : k.geom2 == ids.object_geom ? k.geom1
-                                                   : -1;
-    if (other < 0 || !is_hand_geom(m, other, ids)) continue;
-    c.pad_left |= other == ids.pad_left;
-    c.pad_right |= other == ids.pad_right;
-    c.deepest_hand_penetration = std::max(c.deepest_hand_penetration, -k.dist);
+    const bool first = is_object_geom(m, k.geom1, ids), second = is_object_geom(m, k.geom2, ids);
+    if (first == second) continue;  // not a hand-object pair
+    const int other = first ? k.geom2 : k.geom1;
+    const double depth = std::max(0.0, -k.dist);
+    if (other == ids.pad_left) {
+      c.pad_left = true;
+      c.indentation_left = std::max(c.indentation_left, depth);
+    }
+    if (other == ids.pad_right) {
+      c.pad_right = true;
+      c.indentation_right = std::max(c.indentation_right, depth);
+    }
+    c.palm |= other == ids.palm;
+    c.deepest_hand_penetration = std::max(c.deepest_hand_penetration, depth);
   }
   return c;
 }
 
-// For a concave object: every hand-object contact must lie on the mesh, not on a hull
-// facet bridging a gap.
-bool contacts_on_mesh(const ValidationScene::Impl& scene, const mjData* d) {
-  const Eigen::Isometry3d object = body_pose(d, scene.ids.object_body);
+// For a decomposed object: the largest distance from a hand-object contact to the mesh,
+// beyond the contact's own depth (a contact on a part bridging a gap lies off the mesh).
+double contacts_off_mesh(const ValidationScene::Impl& scene, const SceneIds& ids,
+                         const mjModel* m, const mjData* d, bool deep_only = false,
+                         double min_depth = 0.0) {
+  const Eigen::Isometry3d object = body_pose(d, ids.object_body);
+  double worst = 0.0;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& k = d->contact[i];
-    if (k.geom1 != scene.ids.object_geom && k.geom2 != scene.ids.object_geom) continue;
+    if (is_object_geom(m, k.geom1, ids) == is_object_geom(m, k.geom2, ids)) continue;
+    if (deep_only && -k.dist <= min_depth) continue;
     const Eigen::Vector3d p = object.inverse() * Eigen::Map<const Eigen::Vector3d>(k.pos);
-    const double allowed = scene.settings.hull_tolerance + std::abs(k.dist);
-    if (distance_to_mesh(scene.mesh, p) > allowed) return false;
+    worst = std::max(worst, distance_to_mesh(scene.mesh, p) - std::abs(k.dist));
   }
-  return true;
+  return worst;
 }
 
 bool unstable(const mjData* d) {
-  return d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||
-         d->warning[mjWARN_BADQVEL].number > 0;
+  return d->warning[mjWARN_BADQACC].number > kArmedWarningCount ||
+         d->warning[mjWARN_BADQPOS].number > kArmedWarningCount ||
+         d->warning[mjWARN_BADQVEL].number > kArmedWarningCount;
 }
 
-double closed_width(const ValidationScene::Impl& scene, const mjData* d) {
-  const double inward =
-      0.5 * (d->qpos[scene.ids.finger_left_qpos] + d->qpos[scene.ids.finger_right_qpos]);
+double closed_width(const ValidationScene::Impl& scene, const SceneIds& ids, const mjData* d) {
+  const double inward = 0.5 * (d->qpos[ids.finger_left_qpos] + d->qpos[ids.finger_right_qpos]);
   return scene.gripper.max_width - 2.0 * inward;
 }
 
@@ -140,16 +158,23 @@ DirectionResult with(DirectionResult r, ValidationOutcome outcome, std::string r
   return r;
 }
 
-}  // namespace
+std::string millimetres(double metres) {
+  const double mm = std::round(metres * 1e4) / 10.0;  // 0.1 mm
+  std::string text = std::to_string(mm);
+  text.erase(text.find('.') + 2);
+  return text + " mm";
+}
 
-DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationState& state,
-                               const GraspPose& grasp, const Eigen::Vector3d& gravity) {
-  const ValidationScene::Impl& scene = scene_handle.impl();
+// The test at one collision level. `off_mesh` is set when a contact lies off the mesh (the
+// caller may retry on a finer level).
+DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLevel& level,
+                         mjModel* m, mjData* d, const GraspPose& grasp, DirectionResult result,
+                         double opening, bool& off_mesh) {
   const ValidationSettings& s = scene.settings;
   const Gripper& g = scene.gripper;
-  const SceneIds& ids = scene.ids;
-  mjModel* m = state.impl().model.get();
-  mjData* d = state.impl().data.get();
+  const SceneIds& ids = level.ids;
+  const bool tug = result.protocol == ValidationProtocol::kTug;
+  off_mesh = false;
   // Each pad's torsional friction from its contact's planned torsion radius (geom
   // friction[1]; the object's is 0, and MuJoCo takes the larger of a pair's two).
   for (int side = 0; side < 2; ++side) {
@@ -159,22 +184,8 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
     m->geom_friction[3 * pad + 1] = g.friction * e;
   }
 
-  DirectionResult result;
-  result.gravity = gravity.normalized();
-  const double planned = grasp.width;
-  if (planned > g.max_width + s.width_tolerance || planned < g.min_width - s.width_tolerance)
-    return with(result, ValidationOutcome::kNotValidated,
-                "the planned width is outside the stroke");
-  const double opening = std::clamp(planned + 2.0 * s.pregrasp_clearance, g.min_width, g.max_width);
-  const bool concave = scene.convexity.concave;
-  if (concave) {
-    const HullAgreement agreement = pad_region_on_hull(
-        scene.mesh, scene.convexity, g, grasp.tcp, opening, s.width_tolerance, s.hull_tolerance);
-    if (!agreement.agrees) return with(result, ValidationOutcome::kNotValidated, agreement.reason);
-  }
-
   // 1. Pre-grasp: the open hand at the TCP pose.
-  mj_resetData(m, d);
+  reset_quietly(m, d);
   const double start = 0.5 * (g.max_width - opening);
   d->qpos[ids.finger_left_qpos] = start;
   d->qpos[ids.finger_right_qpos] = start;
@@ -182,15 +193,23 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
   Eigen::Vector3d across = grasp.tcp.linear().col(1) - up * up.dot(grasp.tcp.linear().col(1));
   if (across.norm() < 0.5)
     across = grasp.tcp.linear().col(0) - up * up.dot(grasp.tcp.linear().col(0));
-  const HandTrajectory hand{grasp.tcp, up, across.normalized(), &s, Timeline(s)};
+  const HandTrajectory hand{grasp.tcp, up, across.normalized(), &s, Timeline(s, tug)};
   hand.apply(0.0, d, ids);
   mj_forward(m, d);
   const ContactSummary pre = summarise_contacts(m, d, ids);
   if (pre.deepest_hand_penetration > s.penetration_tolerance) {
-    return concave ? with(result, ValidationOutcome::kNotValidated,
-                          "concave: the open gripper penetrates the convex hull")
-                   : with(result, ValidationOutcome::kCollision,
-                          "the open gripper penetrates the object");
+    // A penetration counts only where the collision geometry is the mesh.
+    {
+      const double off = contacts_off_mesh(scene, ids, m, d, true, s.penetration_tolerance);
+      if (off > s.part_tolerance) {
+        off_mesh = true;
+        result.pad_part_distance = std::max(result.pad_part_distance, off);
+        return with(result, ValidationOutcome::kNotValidated,
+                    "concave: the open gripper penetrates a part " + millimetres(off) +
+                        " off the mesh");
+      }
+    }
+    return with(result, ValidationOutcome::kCollision, "the open gripper penetrates the object");
   }
 
   // 2. Close on the weightless object.
@@ -205,19 +224,29 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
   hand.apply(d->time, d, ids);
   mj_forward(m, d);
   result.simulated_time = d->time;
-  result.closed_width = closed_width(scene, d);
+  result.closed_width = closed_width(scene, ids, d);
   if (unstable(d))
     return with(result, ValidationOutcome::kNotValidated, "the simulation went unstable");
   const ContactSummary closed = summarise_contacts(m, d, ids);
   if (!closed.pad_left || !closed.pad_right)
     return with(result, ValidationOutcome::kShapeMismatch,
                 "a pad does not touch the object after closing");
-  if (std::abs(*result.closed_width - planned) > s.width_tolerance)
+  {
+    const double off = contacts_off_mesh(scene, ids, m, d);
+    if (off > s.part_tolerance) {
+      off_mesh = true;
+      result.pad_part_distance = std::max(result.pad_part_distance, off);
+      return with(result, ValidationOutcome::kNotValidated,
+                  "concave: a contact lies " + millimetres(off) + " off the mesh");
+    }
+  }
+  // Where the object's surface is: the pads' gap plus how deep each pad sank in, so the
+  // check does not depend on the contact softness.
+  result.contact_width =
+      *result.closed_width + closed.indentation_left + closed.indentation_right;
+  if (std::abs(*result.contact_width - grasp.width) > s.width_tolerance)
     return with(result, ValidationOutcome::kShapeMismatch,
-                "the closed width differs from the planned width");
-  if (concave && !contacts_on_mesh(scene, d))
-    return with(result, ValidationOutcome::kNotValidated,
-                "concave: a contact lies on the convex hull, off the mesh");
+                "the contact width differs from the planned width");
 
   const Eigen::Isometry3d hand0 = body_pose(d, ids.hand_body);
   const Eigen::Isometry3d object0 = body_pose(d, ids.object_body);
@@ -225,16 +254,26 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
   const Eigen::Vector3d com0 =
       hand0.inverse() * Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * ids.object_body);
 
-  // 3-4. Weight, lift, shake, settle.
+  // 3-4. Weight, lift, then shake and settle, or hold and tug.
   const int end_steps = static_cast<int>(std::lround(times.end / s.timestep));
-  const Eigen::Vector3d weight = scene.object_mass * kStandardGravity * result.gravity;
+  const double weight_magnitude = scene.object_mass * kStandardGravity;
+  const Eigen::Vector3d weight = weight_magnitude * result.gravity;
+  const std::vector<Eigen::Vector3d> tugs = tug_directions();
   mjtNum* force = d->xfrc_applied + 6 * ids.object_body;
   bool lost = false;
   for (int k = close_steps; k < end_steps; ++k) {
     const double ramp = s.release_duration > 0.0
                             ? std::clamp((d->time - times.release) / s.release_duration, 0.0, 1.0)
                             : 1.0;
-    for (int i = 0; i < 3; ++i) force[i] = ramp * weight[i];
+    Eigen::Vector3d load = ramp * weight;
+    if (tug && d->time >= times.shake) {
+      const int i = std::min(kTugCount - 1,
+                             static_cast<int>((d->time - times.shake) / s.tug_duration));
+      // In the gripper's frame (z = approach), as it is now.
+      const Eigen::Isometry3d hand_now = body_pose(d, ids.hand_body);
+      load += s.tug_factor * weight_magnitude * (hand_now.linear() * tugs[static_cast<size_t>(i)]);
+    }
+    for (int i = 0; i < 3; ++i) force[i] = load[i];
     hand.apply(d->time, d, ids);
     mj_step(m, d);
     if (k % kLostCheckInterval == 0) {
@@ -252,7 +291,7 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
   if (unstable(d))
     return with(result, ValidationOutcome::kNotValidated, "the simulation went unstable");
 
-  // 5. Judge, relative to the hand.
+  // 5. Judge, relative to the pads (the hand carries them; the fingers only slide along x).
   const Eigen::Isometry3d hand1 = body_pose(d, ids.hand_body);
   const Eigen::Isometry3d relative1 = hand1.inverse() * body_pose(d, ids.object_body);
   const Eigen::Vector3d com1 =
@@ -263,15 +302,93 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
   const ContactSummary after = summarise_contacts(m, d, ids);
   if (lost || !after.pad_left || !after.pad_right)
     return with(result, ValidationOutcome::kDropped, "the object left a pad");
-  if (concave && !contacts_on_mesh(scene, d))
-    return with(result, ValidationOutcome::kNotValidated,
-                "concave: a contact lies on the convex hull, off the mesh");
-  if (result.displacement > s.max_displacement)
-    return with(result, ValidationOutcome::kSlipped, "the object moved in the hand");
-  if (result.rotation_deg > s.max_rotation_deg)
-    return with(result, ValidationOutcome::kSlipped, "the object turned in the hand");
+  {
+    const double off = contacts_off_mesh(scene, ids, m, d);
+    if (off > s.part_tolerance) {
+      off_mesh = true;
+      result.pad_part_distance = std::max(result.pad_part_distance, off);
+      return with(result, ValidationOutcome::kNotValidated,
+                  "concave: a contact lies " + millimetres(off) + " off the mesh");
+    }
+  }
+  if (after.palm)
+    return with(result, ValidationOutcome::kOnPalm, "the object rests on the palm");
+  if (!tug && result.displacement > scene.max_displacement)
+    return with(result, ValidationOutcome::kSlipped, "the object moved on the pads");
+  if (!tug && result.rotation_deg > scene.max_rotation_deg)
+    return with(result, ValidationOutcome::kSlipped, "the object turned on the pads");
   result.result = ValidationOutcome::kHeld;
   return result;
+}
+
+const char* level_name(int index) {
+  return index == kHullLevel ? "mesh" : index == kCoarseLevel ? "coarse" : "refined";
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> tug_directions() {
+  return {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 2, 1).normalized(),
+          Eigen::Vector3d(0, -2, 1).normalized(), Eigen::Vector3d(2, 0, 1).normalized(),
+          Eigen::Vector3d(-2, 0, 1).normalized()};
+}
+
+double held_displacement(const Gripper& g, const ValidationSettings& s) {
+  return s.max_displacement > 0.0 ? s.max_displacement
+                                  : kHeldSlideFraction * std::min(g.pad_width, g.pad_height);
+}
+
+double held_rotation_deg(const Gripper& g, const ValidationSettings& s) {
+  return s.max_rotation_deg > 0.0 ? s.max_rotation_deg : 0.5 * std::atan(g.friction) * kDegrees;
+}
+
+DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationState& state,
+                               const GraspPose& grasp, const Eigen::Vector3d& gravity,
+                               ValidationProtocol protocol) {
+  const ValidationScene::Impl& scene = scene_handle.impl();
+  const ValidationSettings& s = scene.settings;
+  const Gripper& g = scene.gripper;
+  DirectionResult result;
+  result.gravity = gravity.normalized();
+  result.protocol = protocol == ValidationProtocol::kTug ? protocol : ValidationProtocol::kShake;
+  const double planned = grasp.width;
+  if (planned > g.max_width + s.width_tolerance || planned < g.min_width - s.width_tolerance)
+    return with(result, ValidationOutcome::kNotValidated,
+                "the planned width is outside the stroke");
+  const double opening = std::clamp(planned + 2.0 * s.pregrasp_clearance, g.min_width, g.max_width);
+
+  // The coarsest collision level that is the mesh under the pads and at every contact;
+  // past the finest, not_validated with the reason and the distance.
+  DirectionResult last = with(result, ValidationOutcome::kNotValidated, "");
+  for (int index = scene.first_level; index < kLevels; ++index) {
+    const CollisionLevel& level = scene.level(index);
+    DirectionResult attempt = result;
+    const HullAgreement agreement =
+        level.parts ? pad_region_on_parts(scene.mesh, *level.parts, g, grasp.tcp, opening,
+                                          s.width_tolerance, s.part_tolerance)
+                    : pad_region_on_hull(scene.mesh, scene.convexity, g, grasp.tcp, opening,
+                                         s.width_tolerance, s.part_tolerance);
+    attempt.pad_part_distance = agreement.worst_gap;
+    if (!agreement.agrees) {
+      last = with(attempt, ValidationOutcome::kNotValidated,
+                  agreement.reason + " (" +
+                      (std::isfinite(agreement.worst_gap) ? millimetres(agreement.worst_gap)
+                                                          : std::string("no mesh")) +
+                      ", " + level_name(index) + " level)");
+      continue;
+    }
+    state.impl().ensure(index);
+    mjModel* m = state.impl().models[static_cast<size_t>(index)].get();
+    mjData* d = state.impl().data[static_cast<size_t>(index)].get();
+    attempt.collision_model = level_name(index);
+    bool off_mesh = false;
+    DirectionResult r = run_test(scene, level, m, d, grasp, attempt, opening, off_mesh);
+    if (!off_mesh) return r;
+    r.reason += std::string(" (") + level_name(index) + " level)";
+    last = r;
+  }
+  last.collision_model.clear();
+  return last;
 }
 
 }  // namespace quadgrasp

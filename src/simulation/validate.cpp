@@ -7,6 +7,7 @@
 #include <numbers>
 #include <thread>
 
+#include "quadgrasp/core/error.hpp"
 #include "scene_impl.hpp"
 
 namespace quadgrasp {
@@ -25,8 +26,29 @@ std::string to_string(ValidationOutcome outcome) {
       return "shape_mismatch";
     case ValidationOutcome::kNotValidated:
       return "not_validated";
+    case ValidationOutcome::kOnPalm:
+      return "on_palm";
   }
   return "not_validated";
+}
+
+std::string to_string(ValidationProtocol protocol) {
+  switch (protocol) {
+    case ValidationProtocol::kShake:
+      return "shake";
+    case ValidationProtocol::kTug:
+      return "tug";
+    case ValidationProtocol::kBoth:
+      return "both";
+  }
+  return "shake";
+}
+
+ValidationProtocol parse_protocol(const std::string& name) {
+  for (ValidationProtocol p :
+       {ValidationProtocol::kShake, ValidationProtocol::kTug, ValidationProtocol::kBoth})
+    if (to_string(p) == name) return p;
+  throw ConfigError("unknown validation protocol \"" + name + "\" (shake, tug or both)");
 }
 
 int pad_side(const Eigen::Isometry3d& tcp, const Eigen::Vector3d& position) {
@@ -66,7 +88,12 @@ std::vector<GraspValidation> validate_grasps(const ValidationScene& scene,
   struct Test {
     size_t grasp;
     Eigen::Vector3d gravity;
+    ValidationProtocol protocol;
   };
+  const ValidationProtocol chosen = scene.impl().settings.protocol;
+  std::vector<ValidationProtocol> protocols;
+  if (chosen != ValidationProtocol::kTug) protocols.push_back(ValidationProtocol::kShake);
+  if (chosen != ValidationProtocol::kShake) protocols.push_back(ValidationProtocol::kTug);
   std::vector<GraspValidation> out(grasps.size());
   std::vector<Test> tests;
   for (size_t i = 0; i < grasps.size(); ++i) {
@@ -76,7 +103,7 @@ std::vector<GraspValidation> validate_grasps(const ValidationScene& scene,
                                         ? grasps[i].torsion_radius[side]
                                         : scene.impl().default_torsion_radius;
     for (const Eigen::Vector3d& g : gravity_directions(grasps[i].tcp, directions))
-      tests.push_back({i, g});
+      for (ValidationProtocol p : protocols) tests.push_back({i, g, p});
   }
   std::vector<DirectionResult> results(tests.size());
   // Each worker owns one state and takes the next test; results land at the test's index,
@@ -88,7 +115,8 @@ std::vector<GraspValidation> validate_grasps(const ValidationScene& scene,
     try {
       SimulationState state(scene);
       for (size_t k = next++; k < tests.size(); k = next++)
-        results[k] = simulate_grasp(scene, state, grasps[tests[k].grasp], tests[k].gravity);
+        results[k] = simulate_grasp(scene, state, grasps[tests[k].grasp], tests[k].gravity,
+                                    tests[k].protocol);
     } catch (...) {
       const std::lock_guard<std::mutex> lock(failure_mutex);
       if (!failure) failure = std::current_exception();
@@ -104,11 +132,23 @@ std::vector<GraspValidation> validate_grasps(const ValidationScene& scene,
   }
   if (failure) std::rethrow_exception(failure);
   for (size_t k = 0; k < tests.size(); ++k) out[tests[k].grasp].directions.push_back(results[k]);
+  auto held_fraction = [](const std::vector<DirectionResult>& results, auto selected) {
+    int held = 0, count = 0;
+    for (const DirectionResult& r : results) {
+      if (!selected(r)) continue;
+      ++count;
+      held += r.result == ValidationOutcome::kHeld;
+    }
+    return count > 0 ? static_cast<double>(held) / count : 0.0;
+  };
   for (GraspValidation& v : out) {
-    const auto held = std::count_if(
-        v.directions.begin(), v.directions.end(),
-        [](const DirectionResult& r) { return r.result == ValidationOutcome::kHeld; });
-    v.held_fraction = v.directions.empty() ? 0.0 : static_cast<double>(held) / v.directions.size();
+    v.held_fraction = held_fraction(v.directions, [](const DirectionResult&) { return true; });
+    v.shake_held_fraction = held_fraction(v.directions, [](const DirectionResult& r) {
+      return r.protocol == ValidationProtocol::kShake;
+    });
+    v.tug_held_fraction = held_fraction(v.directions, [](const DirectionResult& r) {
+      return r.protocol == ValidationProtocol::kTug;
+    });
   }
   return out;
 }

@@ -135,3 +135,43 @@ TEST(PlanReader, ReadsFieldsAndRejectsInvalidGrasps) {
   EXPECT_THROW(read_planned_grasps(no_width.dump(), "plan.json"), InputError);
   EXPECT_THROW(read_planned_grasps("[1, 2]", "plan.json"), InputError);
 }
+
+TEST(ValidateCli, APlanIsBoundToItsMeshUnitScaleAndGripper) {
+  // `quadgrasp plan` records the loaded mesh's hash, unit, scale and the gripper; validate
+  // refuses other inputs (exit 2, naming what differs) unless --force.
+  const Files f = write_inputs("validate_binding");
+  const std::string plan = f.dir + "/box_plan.json";
+  const qt::CommandResult planned = qt::run_cli("plan '" + f.mesh + "' --out '" + plan + "'");
+  ASSERT_EQ(planned.exit_status, kExitOk) << planned.err;
+  const nlohmann::json binding = nlohmann::json::parse(qt::read_file(plan))["binding"];
+  EXPECT_EQ(binding["gripper"], "franka");
+  EXPECT_EQ(binding["unit"], "m");
+  EXPECT_EQ(binding["mesh_hash"].get<std::string>().size(), 16u);
+  const std::string base = "validate '" + f.mesh + "' --grasps '" + plan + "' --top 1 --directions 1";
+  const qt::CommandResult same = qt::run_cli(base);
+  EXPECT_EQ(same.exit_status, kExitOk) << same.err;
+
+  const qt::CommandResult unit = qt::run_cli(base + " --unit mm");
+  EXPECT_EQ(unit.exit_status, kExitUsage);
+  EXPECT_NE(unit.err.find("the unit (plan m, now mm)"), std::string::npos) << unit.err;
+
+  const qt::CommandResult scale = qt::run_cli(base + " --scale 1.1");
+  EXPECT_EQ(scale.exit_status, kExitUsage);
+  EXPECT_NE(scale.err.find("the scale to metres"), std::string::npos) << scale.err;
+
+  const std::string other = f.dir + "/other.stl";
+  export_mesh(make_box({0.05, 0.06, 0.1}, 2), other, MeshFormat::kStlBinary);
+  const qt::CommandResult mesh = qt::run_cli("validate '" + other + "' --grasps '" + plan +
+                                             "' --top 1 --directions 1");
+  EXPECT_EQ(mesh.exit_status, kExitUsage);
+  EXPECT_NE(mesh.err.find("the mesh (hash plan"), std::string::npos) << mesh.err;
+
+  const qt::CommandResult gripper = qt::run_cli(base + " --gripper robotiq_2f85");
+  EXPECT_EQ(gripper.exit_status, kExitUsage);
+  EXPECT_NE(gripper.err.find("the gripper (plan franka, now robotiq_2f85)"), std::string::npos)
+      << gripper.err;
+
+  const qt::CommandResult forced = qt::run_cli(base + " --gripper robotiq_2f85 --force");
+  EXPECT_EQ(forced.exit_status, kExitOk) << forced.err;
+  EXPECT_NE(forced.err.find("--force"), std::string::npos) << forced.err;
+}

@@ -1,6 +1,8 @@
 // Validating planned grasps: planning inside `validate`, the planned torsion radius per pad.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "quadgrasp/core/error.hpp"
@@ -13,6 +15,7 @@
 #include "quadgrasp/output/validation_json.hpp"
 #include "quadgrasp/plan/plan.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
+#include "quadgrasp/simulation/decomposition.hpp"
 #include "quadgrasp/simulation/validate.hpp"
 #include "test_support.hpp"
 
@@ -20,6 +23,13 @@ using namespace quadgrasp;
 namespace qt = quadgrasp::testing;
 
 namespace {
+
+// One decomposition per mesh for the whole suite (ctest runs each test in its own process).
+std::shared_ptr<DecompositionCache> suite_cache() {
+  static const auto cache = std::make_shared<DecompositionCache>(
+      (std::filesystem::temp_directory_path() / "quadgrasp-test-decompositions").string());
+  return cache;
+}
 
 // The YCB soup can (axis z, centre of mass about (-0.0093, 0.0842, 0.0500), 68 mm wide) and
 // a side grasp across it (approach +y, closing x) `above` metres above its centre of mass.
@@ -85,7 +95,8 @@ TEST(PlanValidate, PlannedTorsionRadiusSetsThePadsTorsionalFriction) {
   const Can can = soup_can();
   ValidationSettings settings;
   settings.grip_force = 20.0;
-  const ValidationScene scene = build_validation_scene(can.mesh, can.mass, Gripper{}, settings);
+  const ValidationScene scene =
+      build_validation_scene(can.mesh, can.mass, Gripper{}, settings, suite_cache());
   GraspPose grasp = side_grasp(can, 0.03);
   const Eigen::Vector3d down = gravity_directions(grasp.tcp, 1).front();
   SimulationState state(scene);
@@ -126,19 +137,19 @@ TEST(PlanValidate, ReadsEachContactsTorsionRadiusFromThePlanJson) {
 
 TEST(PlanValidate, WithoutGraspsTheSoupCansBestPlannedGraspsHold) {
   // validate plans first (franka, the default tolerance) and tests its best grasps. The scan
-  // is out of round (radius 32.75-33.51 mm by azimuth) and its rims stand out of the side, so
-  // the convex hull MuJoCo collides with lies off the mesh along part of the side: a grasp
-  // there is reported not_validated (the hull-based simulation cannot judge it), never as
-  // dropped. Every grasp that is simulated holds in all six directions, and the best three
-  // (side grasps across x and across y, each in two mirror postures, scores within 0.3%)
-  // include a simulated one.
+  // is out of round and its rims stand out of the side, so MuJoCo's convex hull of it lies
+  // off the mesh along part of the side; the can is collided as its convex decomposition,
+  // whose parts follow the cylinder under the pads: the best three (side grasps across x
+  // and y, scores within 0.3%) are all simulated, and hold in all six directions.
   const qt::CommandResult r = qt::run_cli(
-      "validate '" + qt::test_data("ycb/005_tomato_soup_can.stl") + "' --top 3 --jobs 2");
+      "validate '" + qt::test_data("ycb/005_tomato_soup_can.stl") +
+      "' --top 3 --jobs 2 --decomposition-cache '" +
+      (std::filesystem::temp_directory_path() / "quadgrasp-test-decompositions").string() + "'");
   ASSERT_EQ(r.exit_status, kExitOk) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["grasps_source"], "plan");
+  EXPECT_GT(j["object"]["coarse_parts"].get<int>(), 1);
   ASSERT_EQ(j["grasps"].size(), 3u);
-  int simulated = 0;
   for (size_t i = 0; i < 3; ++i) {
     const nlohmann::json& g = j["grasps"][i];
     EXPECT_EQ(g["rank"], static_cast<int>(i) + 1);
@@ -148,19 +159,12 @@ TEST(PlanValidate, WithoutGraspsTheSoupCansBestPlannedGraspsHold) {
       EXPECT_GT(e.get<double>(), 0.002);
       EXPECT_LT(e.get<double>(), 0.01);
     }
-    const std::string first = g["directions"][0]["result"];
-    if (first == "not_validated") {
-      EXPECT_EQ(g["held_fraction"], 0.0);
-      for (const nlohmann::json& d : g["directions"]) {
-        EXPECT_EQ(d["result"], "not_validated");
-        EXPECT_EQ(d["reason"].get<std::string>().rfind("concave", 0), 0u) << d["reason"];
-      }
-      continue;
+    for (const nlohmann::json& d : g["directions"]) {
+      EXPECT_EQ(d["result"], "held") << d["reason"];
+      EXPECT_LE(d["pad_part_distance"].get<double>(), ValidationSettings{}.part_tolerance);
     }
-    ++simulated;
     EXPECT_EQ(g["held_fraction"], 1.0) << r.out;
   }
-  EXPECT_GE(simulated, 1) << r.out;
   EXPECT_NE(r.err.find("validate: planned"), std::string::npos) << r.err;
 }
 

@@ -1,20 +1,31 @@
 // Physics validation: close, lift and shake in MuJoCo on analytic objects and a YCB scan.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cmath>
 
+#include "quadgrasp/core/error.hpp"
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/validation_json.hpp"
+#include "quadgrasp/simulation/decomposition.hpp"
 #include "quadgrasp/simulation/validate.hpp"
 #include "test_support.hpp"
 
 using namespace quadgrasp;
 
 namespace {
+
+// One decomposition per mesh for the whole suite (ctest runs each test in its own process).
+std::shared_ptr<DecompositionCache> suite_cache() {
+  static const auto cache = std::make_shared<DecompositionCache>(
+      (std::filesystem::temp_directory_path() / "quadgrasp-test-decompositions").string());
+  return cache;
+}
 
 // A top-down grasp: approach -Z (TCP z), closing along X, TCP at `position`.
 GraspPose top_down(const Eigen::Vector3d& position, double width, int rank = 1) {
@@ -81,10 +92,92 @@ TEST(Simulation, GripForceFarBelowFrictionNeedDrops) {
   const GraspPose grasp = top_down(kBoxGraspPoint, kBoxSize.x());
   const DirectionResult r = simulate_grasp(scene, state, grasp, grasp.tcp.linear().col(2));
   EXPECT_EQ(r.result, ValidationOutcome::kDropped) << r.reason;
-  EXPECT_GT(r.displacement, ValidationSettings{}.max_displacement);
+  EXPECT_GT(r.displacement, held_displacement(Gripper{}, ValidationSettings{}));
   // It closed properly first: the failure is the grip, not the shape.
   ASSERT_TRUE(r.closed_width.has_value());
   EXPECT_NEAR(*r.closed_width, kBoxSize.x(), 0.001);
+}
+
+TEST(Simulation, TugTestPassesTheCentredBoxAt20NAndFailsItAtHalfANewton) {
+  // Tugs of 1 x the weight (2.45 N) on top of it: at 20 N per pad the friction limit,
+  // 2 mu N = 20 N, is far above 2 m g; at 0.5 N (0.5 N of friction) the box drops.
+  const Object box = solid(make_box(kBoxSize, 2));
+  const GraspPose grasp = top_down(kBoxGraspPoint, kBoxSize.x());
+  ValidationSettings strong = with_force(20.0), weak = with_force(0.5);
+  strong.protocol = weak.protocol = ValidationProtocol::kTug;
+  const ValidationScene held_scene = build_validation_scene(box.mesh, box.mass, Gripper{}, strong);
+  const ValidationScene weak_scene = build_validation_scene(box.mesh, box.mass, Gripper{}, weak);
+  const std::vector<GraspValidation> held = validate_grasps(held_scene, {grasp}, 1);
+  const std::vector<GraspValidation> dropped = validate_grasps(weak_scene, {grasp}, 1);
+  ASSERT_EQ(held[0].directions.size(), 1u);
+  const DirectionResult& h = held[0].directions[0];
+  EXPECT_EQ(h.protocol, ValidationProtocol::kTug);
+  EXPECT_EQ(h.result, ValidationOutcome::kHeld) << h.reason;
+  // close 0.3 + weight 0.1 + lift 0.5 + hold 1 + five tugs of 0.5 s
+  EXPECT_NEAR(h.simulated_time, 4.4, 0.01);
+  EXPECT_LT(h.displacement, 0.005);
+  EXPECT_EQ(held[0].tug_held_fraction, 1.0);
+  EXPECT_EQ(dropped[0].directions[0].result, ValidationOutcome::kDropped)
+      << dropped[0].directions[0].reason;
+  EXPECT_EQ(dropped[0].tug_held_fraction, 0.0);
+}
+
+TEST(Simulation, BothProtocolsRunShakeThenTugPerDirection) {
+  const Object box = solid(make_box(kBoxSize, 2));
+  ValidationSettings s = with_force(20.0);
+  s.protocol = ValidationProtocol::kBoth;
+  const ValidationScene scene = build_validation_scene(box.mesh, box.mass, Gripper{}, s);
+  const std::vector<GraspValidation> v =
+      validate_grasps(scene, {top_down(kBoxGraspPoint, kBoxSize.x())}, 2);
+  ASSERT_EQ(v[0].directions.size(), 4u);
+  EXPECT_EQ(v[0].directions[0].protocol, ValidationProtocol::kShake);
+  EXPECT_EQ(v[0].directions[1].protocol, ValidationProtocol::kTug);
+  EXPECT_EQ(v[0].shake_held_fraction, 1.0);
+  EXPECT_EQ(v[0].tug_held_fraction, 1.0);
+  EXPECT_EQ(parse_protocol("both"), ValidationProtocol::kBoth);
+  EXPECT_THROW(parse_protocol("wiggle"), ConfigError);
+}
+
+TEST(Simulation, ContactWidthDoesNotDependOnPadIndentation) {
+  // At 20 N the pads sink deeper than at 4 N; the contact width (gap + indentation) is the
+  // box's width either way, within 0.2 mm, so the width check cannot flip on indentation.
+  const Object box = solid(make_box(kBoxSize, 2));
+  const GraspPose grasp = top_down(kBoxGraspPoint, kBoxSize.x());
+  double gap[2] = {0, 0};
+  int i = 0;
+  for (double force : {4.0, 20.0}) {
+    const ValidationScene scene =
+        build_validation_scene(box.mesh, box.mass, Gripper{}, with_force(force));
+    SimulationState state(scene);
+    const DirectionResult r = simulate_grasp(scene, state, grasp, grasp.tcp.linear().col(2));
+    ASSERT_TRUE(r.contact_width.has_value()) << r.reason;
+    EXPECT_NEAR(*r.contact_width, kBoxSize.x(), 0.0002);
+    gap[i++] = *r.closed_width;
+  }
+  EXPECT_LT(gap[1], gap[0]);  // the stronger grip squeezes the pads further in
+}
+
+TEST(Simulation, HeldLimitsFollowThePadAndTheFrictionCone) {
+  const Gripper g;  // 20 x 20 mm pads, mu 0.5
+  EXPECT_NEAR(held_displacement(g, ValidationSettings{}), 0.005, 1e-15);
+  EXPECT_NEAR(held_rotation_deg(g, ValidationSettings{}), 0.5 * std::atan(0.5) * 180 / M_PI,
+              1e-12);
+  ValidationSettings s;
+  s.max_displacement = 0.002;
+  EXPECT_EQ(held_displacement(g, s), 0.002);
+}
+
+TEST(Simulation, ObjectSlidingOntoThePalmIsOnPalm) {
+  // The centred grasp (pads over z 0.02 .. 0.04, the palm 2 cm above the box top) with
+  // gravity pulling the box toward the palm: at 1 N (1 N of friction against a 2.45 N
+  // weight) it slides 2 cm and comes to rest on the palm, both pads still on its sides.
+  const Object box = solid(make_box(kBoxSize, 2));
+  const ValidationScene scene =
+      build_validation_scene(box.mesh, box.mass, Gripper{}, with_force(1.0));
+  SimulationState state(scene);
+  const GraspPose grasp = top_down(kBoxGraspPoint, kBoxSize.x());
+  const DirectionResult r = simulate_grasp(scene, state, grasp, -grasp.tcp.linear().col(2));
+  EXPECT_EQ(r.result, ValidationOutcome::kOnPalm) << r.reason << " " << r.displacement;
 }
 
 TEST(Simulation, PenetratingPoseIsCollision) {
@@ -119,7 +212,7 @@ TEST(Simulation, SoupCanSideGraspHolds) {
   const LoadedMesh loaded = load_mesh(quadgrasp::testing::test_data("ycb/005_tomato_soup_can.stl"));
   const Object can = solid(loaded.mesh);
   const ValidationScene scene =
-      build_validation_scene(can.mesh, can.mass, Gripper{}, with_force(20.0));
+      build_validation_scene(can.mesh, can.mass, Gripper{}, with_force(20.0), suite_cache());
   // The can's lids are recessed (hull 12% above the mesh): concave, so the side grasp is
   // only reported because its pads and contacts lie where hull and mesh agree.
   EXPECT_TRUE(scene.convexity().concave);
@@ -156,21 +249,30 @@ TEST(Simulation, SharedTennisBallGraspHolds) {
   }
 }
 
-TEST(Simulation, ConcaveMugRimGraspIsNotValidated) {
-  // The mug's hull is far larger than the mug (open top, handle). A top-down grasp across
-  // its +x wall puts the inner pad inside the hull: MuJoCo would judge a shape that is not
-  // there, so the result is not_validated, reason concave.
+TEST(Simulation, ConcaveMugRimGraspIsJudgedOnlyWhereThePartsAreTheMesh) {
+  // The mug's hull is far larger than the mug (open top, handle): it is decomposed. A
+  // top-down grasp across its +x wall (9 mm) puts the inner pad inside the cavity: it is
+  // simulated only where the parts lie within part_tolerance of the mesh under both pads,
+  // else it is not_validated with the reason and the measured distance. Never a pass on
+  // geometry that is not there.
   const LoadedMesh loaded = load_mesh(quadgrasp::testing::test_data("ycb/025_mug.obj"));
   const Object mug = solid(loaded.mesh);
   const ValidationScene scene =
-      build_validation_scene(mug.mesh, mug.mass, Gripper{}, with_force(20.0));
+      build_validation_scene(mug.mesh, mug.mass, Gripper{}, with_force(20.0), suite_cache());
   EXPECT_TRUE(scene.convexity().concave);
   EXPECT_GT(scene.convexity().volume_ratio, 1.5);
+  EXPECT_GT(scene.coarse_parts(), 1);
   SimulationState state(scene);
   const GraspPose rim = top_down({0.044, 0.0173, 0.075}, 0.009);
   const DirectionResult r = simulate_grasp(scene, state, rim, rim.tcp.linear().col(2));
-  EXPECT_EQ(r.result, ValidationOutcome::kNotValidated);
-  EXPECT_EQ(r.reason.rfind("concave", 0), 0u) << r.reason;
+  if (r.result == ValidationOutcome::kNotValidated) {
+    EXPECT_EQ(r.reason.rfind("concave", 0), 0u) << r.reason;
+    EXPECT_NE(r.reason.find(" mm"), std::string::npos) << r.reason;
+    EXPECT_TRUE(r.collision_model.empty());
+  } else {
+    EXPECT_LE(r.pad_part_distance, ValidationSettings{}.part_tolerance) << r.reason;
+    EXPECT_FALSE(r.collision_model.empty());
+  }
 }
 
 TEST(Simulation, GravityDirectionsStartApproachDownAndSpread) {

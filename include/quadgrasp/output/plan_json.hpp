@@ -10,6 +10,8 @@
 // epsilon null and its contacts carry no pressure.
 #pragma once
 
+#include <cstdint>
+
 #include <nlohmann/json.hpp>
 
 #include "quadgrasp/gripper/gripper.hpp"
@@ -21,5 +23,12 @@ namespace quadgrasp {
 nlohmann::json to_json(const RatedContact& contact);
 nlohmann::json to_json(const PlannedGrasp& grasp, const Gripper& gripper);
 nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& gripper);
+
+/// What a plan is bound to, the plan JSON's "binding": {mesh_hash (hex of mesh/hash.hpp's
+/// hash of the loaded mesh, after unit and scale), unit, scale_to_metres, gripper (name),
+/// gripper_hash (hex, gripper/hash.hpp)}. `validate --grasps` refuses a plan whose binding
+/// differs from its inputs (output/validation_json.hpp).
+nlohmann::json plan_binding(const MeshReport& mesh, std::uint64_t mesh_hash,
+                            const Gripper& gripper);
 
 }  // namespace quadgrasp

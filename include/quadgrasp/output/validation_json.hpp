@@ -8,6 +8,8 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,10 @@ struct ValidationContext {
   ConvexityAnalysis convexity;
   ValidationSettings settings;
   std::string grasps_source;  ///< the plan file the grasps came from
+  double held_displacement = 0.0;  ///< m, the limit judged
+  double held_rotation_deg = 0.0;  ///< degrees, the limit judged
+  int coarse_parts = 0;            ///< convex parts of the coarse decomposition (0: the mesh)
+  int refined_parts = 0;           ///< of the refined one (0: not built)
 };
 
 nlohmann::json to_json(const DirectionResult& result);
@@ -39,6 +45,27 @@ struct PlanEntry {
   GraspPose pose;
   bool feasible = true;
 };
+
+/// What a plan was made for (its "binding" object, output/plan_json.cpp).
+struct PlanBinding {
+  std::string mesh_hash;  ///< hex, mesh/hash.hpp
+  std::string unit;
+  double scale_to_metres = 1.0;
+  std::string gripper;       ///< name
+  std::string gripper_hash;  ///< hex, gripper/hash.hpp
+};
+
+/// The plan's binding; nullopt when the plan has none (written before bindings existed).
+/// Throws InputError naming `file` for a malformed one.
+std::optional<PlanBinding> read_plan_binding(const std::string& text, const std::string& file);
+
+/// The binding of a loaded mesh (its report and mesh_hash) and gripper, as a plan of them
+/// records it.
+PlanBinding binding_of(const MeshReport& mesh, std::uint64_t mesh_hash, const Gripper& gripper);
+
+/// What differs between a plan's binding and the inputs' ("the mesh (hash a != b)", "the
+/// unit (mm != m)", ...); empty when they match. Scales compare to a relative 1e-12.
+std::vector<std::string> binding_differences(const PlanBinding& plan, const PlanBinding& inputs);
 
 /// Parses the JSON text of a `quadgrasp plan` result: grasps[].rank, .tcp.matrix (4x4 rows,
 /// object frame, metres), .width (m), .feasible (default true) and, when present,

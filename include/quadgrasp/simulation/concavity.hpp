@@ -7,6 +7,7 @@
 //    over the pad, meet the hull; where the hull surface is within `contact_depth` of the
 //    nearest hull point (the part of the hull the pad presses), the mesh must be within
 //    `tolerance` behind the hull. A pad that starts inside the hull fails.
+//  - pad_region_on_parts(): the same against the parts of a convex decomposition;
 //  - distance_to_mesh(): each contact point of a simulation must lie on the mesh surface
 //    within a tolerance (checked by the simulation after closing and at the end).
 // Input: mesh (metres, object frame); output: plain values. No state.
@@ -19,6 +20,7 @@
 
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
+#include "quadgrasp/simulation/decomposition.hpp"
 
 namespace quadgrasp {
 
@@ -52,6 +54,13 @@ struct HullAgreement {
 HullAgreement pad_region_on_hull(const TriangleMesh& mesh, const ConvexityAnalysis& hull,
                                  const Gripper& gripper, const Eigen::Isometry3d& tcp,
                                  double opening, double contact_depth, double tolerance);
+
+/// The same check against the union of a decomposition's parts: every ray over a pad where
+/// the pad presses the parts or would press the mesh (within `contact_depth` of the nearest)
+/// must meet parts and mesh within `tolerance` of each other.
+HullAgreement pad_region_on_parts(const TriangleMesh& mesh, const ConvexDecomposition& parts,
+                                  const Gripper& gripper, const Eigen::Isometry3d& tcp,
+                                  double opening, double contact_depth, double tolerance);
 
 /// Distance from a point to the mesh surface (brute force over faces), m.
 double distance_to_mesh(const TriangleMesh& mesh, const Eigen::Vector3d& point);

@@ -1,38 +1,50 @@
-// Physics validation of grasps: a close, lift and shake test in MuJoCo 2.2.2.
+// Physics validation of grasps in MuJoCo 2.2.2: a close-lift-shake test and a tug test.
 //
 // Input: the object (TriangleMesh in metres, object frame; its MassProperties at the chosen
 // density or mass), the Gripper (the same model planning uses: pads, stroke, fingers, grip
 // force, friction, pad softness), grasps (TCP pose in the object frame, planned width) and
-// ValidationSettings. Output: one DirectionResult per grasp and gravity direction.
+// ValidationSettings. Output: one DirectionResult per grasp, gravity direction and protocol.
 //
 // The scene is built once per object (build_validation_scene: an MJCF model whose object
-// mesh is written as binary STL into a MuJoCo virtual file system, so nothing touches the
-// disk) and every test resets one SimulationState (an mjData) per thread.
+// meshes are written as binary STL into a MuJoCo virtual file system, so nothing touches the
+// disk) and every test resets one SimulationState (mjData) per thread.
+//
+// Collision geometry. MuJoCo 2.2.2 collides a mesh geom as its convex hull. A convex object
+// (hull / mesh volume <= concave_volume_ratio) is its own mesh. A concave object is one body
+// with one mesh geom per part of a convex decomposition (decomposition.hpp; coarse level,
+// then a refined level for grasps the coarse parts misrepresent), mass and inertia always
+// the mesh's (explicit inertial). A grasp is simulated on the first level whose parts lie
+// within part_tolerance of the mesh under both pads (rays over each pad, concavity.hpp) and
+// whose contacts lie on the mesh; else `not_validated`, with the reason and the distance.
 //
 // The test, in the object frame (the object starts at rest at the identity pose):
 //  1. pre-grasp: the open gripper at the TCP pose; a hand-object penetration deeper than
-//     penetration_tolerance is `collision`;
+//     penetration_tolerance, on the mesh, is `collision`;
 //  2. close: both fingers (slide joints, coupled by an equality constraint, each driven by a
 //     motor whose force is the grip force) close on the weightless object for close_duration;
-//     both pads must touch and the closed width must be within width_tolerance of the
+//     both pads must touch and the contact width (the fingers' gap plus each pad's
+//     indentation, i.e. where the object's surface is) must be within width_tolerance of the
 //     planned width, else `shape_mismatch`;
 //  3. weight: the object's weight m g along the test's gravity direction is applied (as an
 //     external force at its centre of mass, so one model serves every direction) over
 //     release_duration;
-//  4. lift: the hand rises lift_height against gravity (minimum-jerk profile), then shakes:
-//     shake_amplitude along and across gravity and shake_angle about the grasp axis at
-//     shake_frequency for shake_duration (smooth envelope), then settles;
-//  5. judge: relative to the hand, the object's centre of mass moved less than
-//     max_displacement and it turned less than max_rotation_deg since the close, and both
-//     pads still touch: `held`; a pad lost contact: `dropped`; otherwise `slipped`.
+//  4. lift: the hand rises lift_height against gravity (minimum-jerk profile), then
+//     - shake: shake_amplitude along and across gravity and shake_angle about the grasp axis
+//       at shake_frequency for shake_duration (smooth envelope), then settles;
+//     - tug (as NVIDIA's GraspDataGen): hold tug_hold_duration, then five tugs of
+//       tug_duration each, a force tug_factor x m g along (0,0,1), (0,2,1), (0,-2,1), (2,0,1),
+//       (-2,0,1) normalised, in the TCP frame (z = approach);
+//  5. judge: a pad lost contact: `dropped`; the object touches the palm: `on_palm`; tug:
+//     else `held`; shake: relative to the pads, the object's centre of mass moved less than
+//     max_displacement and it turned less than max_rotation_deg since the close: `held`,
+//     otherwise `slipped`.
 // The hand is driven kinematically: its free joint's position and velocity are prescribed
 // every step, so contacts see the hand's true velocity (a mocap body's motion is invisible
 // to the contact solver's friction).
 //
-// MuJoCo collides a mesh as its convex hull. For an object whose hull is well larger than
-// the mesh (concavity.hpp) a result is only reported when the grasp region and every contact
-// lie where hull and mesh agree; otherwise the result is `not_validated` with reason
-// "concave". Never a hull-based pass on a concave region.
+// No process-wide MuJoCo hook is installed: warnings are read from mjData (reset_quietly in
+// the implementation keeps MuJoCo from printing them) and model errors from mj_loadXML's
+// error buffer.
 #pragma once
 
 #include <Eigen/Core>
@@ -48,12 +60,25 @@
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/quality/rating.hpp"  // kStandardGravity (one definition for both stages)
 #include "quadgrasp/simulation/concavity.hpp"
+#include "quadgrasp/simulation/decomposition.hpp"
 
 namespace quadgrasp {
 
 /// Default torsion radius over the smaller pad side: a uniform line contact across the pad
 /// (a curved surface's contact, the common case) has mean radius L/4 about its centre.
 inline constexpr double kDefaultTorsionFraction = 0.25;
+
+/// Held: the largest centre-of-mass slide relative to the pads, as a fraction of the smaller
+/// pad side. A quarter keeps the contact within the pad's central half, where the planned
+/// contact (centred on the pad) and its torsion radius still describe it; a grasp that does
+/// not slide moves far less (the soft contacts' elastic offset, well under 1 mm).
+inline constexpr double kHeldSlideFraction = 0.25;
+
+enum class ValidationProtocol { kShake, kTug, kBoth };
+
+/// "shake", "tug", "both"; parse_protocol throws ConfigError for another name.
+std::string to_string(ValidationProtocol protocol);
+ValidationProtocol parse_protocol(const std::string& name);
 
 /// Test settings; every field has a documented default (docs/readme/validate.md).
 struct ValidationSettings {
@@ -84,17 +109,31 @@ struct ValidationSettings {
   double shake_duration = 1.5;       ///< s
   double shake_ramp = 0.25;          ///< s, envelope rise and fall within shake_duration
   double settle_duration = 0.2;      ///< s
+  // Tug test.
+  double tug_hold_duration = 1.0;  ///< s, after the lift
+  double tug_duration = 0.5;       ///< s per tug
+  double tug_factor = 1.0;         ///< tug force over the object's weight
+  ValidationProtocol protocol = ValidationProtocol::kShake;
   // Judging.
   double penetration_tolerance = 0.001;  ///< m, pre-grasp
-  double width_tolerance = 0.003;        ///< m, closed vs planned width
-  double max_displacement = 0.010;       ///< m, object CoM relative to the hand
-  double max_rotation_deg = 15.0;        ///< degrees, relative to the hand
+  double width_tolerance = 0.003;        ///< m, contact vs planned width
+  /// m, object CoM relative to the pads; <= 0: kHeldSlideFraction x the smaller pad side.
+  double max_displacement = 0.0;
+  /// degrees, relative to the pads; <= 0: half the friction cone's half-angle,
+  /// atan(friction) / 2 (a planned contact normal tilted that far stays well inside its cone).
+  double max_rotation_deg = 0.0;
   double lost_distance = 0.05;  ///< m, CoM this far from its held place: stop early, dropped
   // Concave objects.
   double concave_volume_ratio = kConcaveVolumeRatio;  ///< hull / mesh volume above: concave
-  double hull_tolerance = 0.0015;                     ///< m, hull and mesh "agree" within this
+  /// m, the parts stand in for the mesh under a pad within this: half the width tolerance,
+  /// so the two pads' geometric error together stays within the width check.
+  double part_tolerance = 0.0015;
   double grip_force = -1.0;  ///< N per finger; < 0: the gripper's grip_force
 };
+
+/// The displacement and rotation limits of `held` for this gripper (settings or defaults).
+double held_displacement(const Gripper& gripper, const ValidationSettings& settings);
+double held_rotation_deg(const Gripper& gripper, const ValidationSettings& settings);
 
 enum class ValidationOutcome {
   kHeld,
@@ -102,10 +141,11 @@ enum class ValidationOutcome {
   kSlipped,
   kCollision,
   kShapeMismatch,
-  kNotValidated
+  kNotValidated,
+  kOnPalm
 };
 
-/// "held", "dropped", "slipped", "collision", "shape_mismatch", "not_validated".
+/// "held", "dropped", "slipped", "collision", "shape_mismatch", "not_validated", "on_palm".
 std::string to_string(ValidationOutcome outcome);
 
 /// A grasp to test: its rank in the plan, TCP pose (object frame, metres), planned width
@@ -131,14 +171,25 @@ struct DirectionResult {
   std::string reason;                  ///< why, for every result but held
   double displacement = 0.0;           ///< m, object CoM relative to the hand since the close
   double rotation_deg = 0.0;           ///< degrees, object relative to the hand since the close
-  std::optional<double> closed_width;  ///< m, after closing (absent before the close)
-  double simulated_time = 0.0;         ///< s of simulated time
+  std::optional<double> closed_width;  ///< m, the fingers' pad gap after closing
+  /// m, closed_width plus both pads' indentation: where the object's surface is (judged).
+  std::optional<double> contact_width;
+  double simulated_time = 0.0;  ///< s of simulated time
+  ValidationProtocol protocol = ValidationProtocol::kShake;  ///< kShake or kTug
+  /// "mesh" (a convex object), "coarse" or "refined" (decomposition parts); empty when the
+  /// grasp was not simulated.
+  std::string collision_model;
+  /// m, the largest distance between the parts and the mesh under the pads (rays over each
+  /// pad) at the level simulated, or at the finest level tried when not_validated.
+  double pad_part_distance = 0.0;
 };
 
 struct GraspValidation {
   int rank = 0;
   std::vector<DirectionResult> directions;
-  double held_fraction = 0.0;  ///< held directions / all directions
+  double held_fraction = 0.0;  ///< held tests / all tests (every protocol run)
+  double shake_held_fraction = 0.0;  ///< over the shake tests (0 when none ran)
+  double tug_held_fraction = 0.0;    ///< over the tug tests (0 when none ran)
   /// m, the torsion radius simulated at each pad ([0] left, [1] right): the planned one, or
   /// the settings' default where the grasp carries none.
   std::array<double, 2> torsion_radius = {0.0, 0.0};
@@ -157,6 +208,12 @@ class ValidationScene {
   const ConvexityAnalysis& convexity() const;
   double object_mass() const;  ///< kg
   double grip_force() const;   ///< N per finger, as simulated
+  double held_displacement() const;  ///< m, the limit judged
+  double held_rotation_deg() const;  ///< degrees, the limit judged
+  /// Convex parts of the coarse / refined decomposition; 0 for a convex object (its mesh)
+  /// or a level not built (the refined one is built for the first grasp that needs it).
+  int coarse_parts() const;
+  int refined_parts() const;
 
  private:
   std::unique_ptr<Impl> impl_;
@@ -176,18 +233,26 @@ class SimulationState {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Builds the scene. `mass` must be the mesh's mass properties (at the density or scaled to
-/// the given mass). Throws InputError when MuJoCo rejects the mesh, ConfigError for invalid
-/// settings or gripper values. Not concurrently with another MuJoCo model compile: MuJoCo
-/// 2.2.2's compiler swaps its process-wide error handlers while it runs. The first call
-/// installs MuJoCo handlers that keep it quiet (warnings are read from mjData, not printed
-/// to stdout or MUJOCO_LOG.TXT) and turn a MuJoCo error into an exception, not an exit.
+/// Builds the scene (a concave object: its coarse decomposition, from `cache` when given, so
+/// scenes of one mesh at several grip forces decompose it once). `mass` must be the mesh's
+/// mass properties (at the density or scaled to the given mass). Throws InputError when
+/// MuJoCo rejects the mesh, ConfigError for invalid settings or gripper values. Not
+/// concurrently with another MuJoCo model compile: MuJoCo 2.2.2's compiler swaps its
+/// process-wide error handlers while it runs (the refined level compiles inside
+/// validate_grasps, under a once-flag of this scene).
 ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
-                                       const Gripper& gripper, const ValidationSettings& settings);
+                                       const Gripper& gripper, const ValidationSettings& settings,
+                                       std::shared_ptr<DecompositionCache> cache = nullptr);
 
-/// Runs one test (see the top of this header), resetting `state` first.
+/// Runs one test (see the top of this header), resetting `state` first. `protocol` is
+/// kShake or kTug.
 DirectionResult simulate_grasp(const ValidationScene& scene, SimulationState& state,
-                               const GraspPose& grasp, const Eigen::Vector3d& gravity);
+                               const GraspPose& grasp, const Eigen::Vector3d& gravity,
+                               ValidationProtocol protocol = ValidationProtocol::kShake);
+
+/// The tug directions (unit, TCP frame): (0,0,1), (0,2,1), (0,-2,1), (2,0,1), (-2,0,1)
+/// normalised.
+std::vector<Eigen::Vector3d> tug_directions();
 
 /// The gravity directions (unit, object frame) of a grasp: first the approach direction
 /// (TCP +z) pointing down, then, for count <= 6, the TCP frame's +y, -y, +x, -x, -z in that
@@ -195,8 +260,9 @@ DirectionResult simulate_grasp(const ValidationScene& scene, SimulationState& st
 /// (in the TCP frame). Deterministic.
 std::vector<Eigen::Vector3d> gravity_directions(const Eigen::Isometry3d& tcp, int count);
 
-/// Tests every grasp in every one of `directions` gravity directions on `jobs` threads (one
-/// SimulationState each). The result is the same for any jobs.
+/// Tests every grasp in every one of `directions` gravity directions with the settings'
+/// protocol (both: shake then tug per direction) on `jobs` threads (one SimulationState
+/// each). The result is the same for any jobs.
 std::vector<GraspValidation> validate_grasps(const ValidationScene& scene,
                                              const std::vector<GraspPose>& grasps, int directions,
                                              int jobs = 1);

@@ -1,0 +1,97 @@
+// Measures convex decompositions of meshes for docs/validation.md: for each mesh and each
+// candidate (the single convex hull MuJoCo 2.2.2 makes of a mesh, V-HACD at the coarse and
+// refined settings, and a cheaper one), the part count, the CPU time (one thread), the parts' volume over the mesh's
+// and the distance between mesh and the parts' union at the mesh's vertices (all of them,
+// and within 10 mm of the planned top-5 grasps' contacts).
+//   quadgrasp_decomposition_report MESH...   (a Markdown table on stdout)
+// QUADGRASP_REPORT_SKIP_REFINED=1 leaves out the refined level (the slowest).
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "quadgrasp/gripper/load.hpp"
+#include "quadgrasp/mesh/load.hpp"
+#include "quadgrasp/mesh/mass.hpp"
+#include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/plan/plan.hpp"
+#include "quadgrasp/simulation/concavity.hpp"
+#include "quadgrasp/simulation/decomposition.hpp"
+
+using namespace quadgrasp;
+
+namespace {
+
+constexpr double kContactRadius = 0.010;  // m, "within 10 mm of each contact"
+constexpr int kTopGrasps = 5;
+
+// The single hull as a one-part decomposition (its planes from Qhull).
+ConvexDecomposition hull_as_parts(const ConvexityAnalysis& hull) {
+  ConvexDecomposition d;
+  ConvexPart part;
+  part.planes = hull.hull_planes;
+  part.volume = hull.hull_volume;
+  d.parts.push_back(part);
+  d.parts_volume = hull.hull_volume;
+  return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::printf("| object | candidate | parts | time s | parts/mesh volume | max mm | mean mm | "
+              "max within 10 mm of contacts, mm |\n|---|---|---|---|---|---|---|---|\n");
+  const Gripper franka = load_gripper("franka");
+  for (int i = 1; i < argc; ++i) {
+    const std::string path = argv[i];
+    const TriangleMesh mesh = load_mesh(path).mesh;
+    const Topology topology = compute_topology(mesh);
+    const MassProperties mass = compute_mass_properties(mesh, topology);
+    std::vector<Eigen::Vector3d> contacts;
+    const Plan plan = plan_grasps(mesh, topology, mass, franka);
+    for (const PlannedGrasp& g : plan.grasps) {
+      if (!g.candidate.feasible() || !g.rating) continue;
+      for (const RatedContact& c : g.rating->contacts) contacts.push_back(c.position);
+      if (contacts.size() >= 2 * kTopGrasps) break;
+    }
+    std::string name = path.substr(0, path.find_last_of('/'));
+    name = name.substr(name.find_last_of('/') + 1);
+    auto row = [&](const std::string& candidate, const ConvexDecomposition& d, double seconds) {
+      const PartDistances all = mesh_part_distances(mesh, d);
+      double near = 0.0;
+      for (const Eigen::Vector3d& c : contacts)
+        near = std::max(near, mesh_part_distances(mesh, d, c, kContactRadius).max);
+      std::printf("| %s | %s | %zu | %.2f | %.3f | %.1f | %.2f | %.1f |\n", name.c_str(),
+                  candidate.c_str(), d.parts.size(), seconds, d.parts_volume / mass.volume,
+                  1e3 * all.max, 1e3 * all.mean, 1e3 * near);
+      std::fflush(stdout);
+    };
+    // CPU time of this single-threaded process: the machine is shared, wall time is not ours.
+    auto cpu_seconds = [](std::clock_t since) {
+      return static_cast<double>(std::clock() - since) / CLOCKS_PER_SEC;
+    };
+    std::clock_t start = std::clock();
+    const ConvexityAnalysis hull = analyse_convexity(mesh, mass.volume);
+    row("convex hull (Qhull)", hull_as_parts(hull), cpu_seconds(start));
+    DecompositionSettings cheap;
+    cheap.max_parts = 16;
+    cheap.resolution = 50000;
+    for (const auto& [label, settings] :
+         {std::pair{std::string("V-HACD"), cheap},
+          std::pair{std::string("V-HACD coarse"), coarse_decomposition()},
+          std::pair{std::string("V-HACD refined"), refined_decomposition()}}) {
+      if (argc > 1 && std::getenv("QUADGRASP_REPORT_SKIP_REFINED") &&
+          settings.resolution == refined_decomposition().resolution)
+        continue;
+      start = std::clock();
+      const ConvexDecomposition d = decompose_convex(mesh, settings);
+      const double seconds = cpu_seconds(start);
+      row(label + " (" + std::to_string(settings.max_parts) + " parts, " +
+              std::to_string(settings.resolution / 1000) + "k voxels)",
+          d, seconds);
+    }
+  }
+  return 0;
+}
