@@ -1,13 +1,13 @@
 // Measures convex decompositions of meshes for docs/validation.md: for each mesh and each
 // candidate (the single convex hull MuJoCo 2.2.2 makes of a mesh, V-HACD at the coarse and
-// refined settings, and a cheaper one), the part count, the CPU time (one thread), the parts' volume over the mesh's
-// and the distance between mesh and the parts' union at the mesh's vertices (all of them,
-// and within 10 mm of the planned top-5 grasps' contacts).
+// refined settings, and a cheaper one), the part count, the CPU time (one thread), the parts'
+// volume over the mesh's and the distance between mesh and the parts' union at the mesh's vertices
+// (all of them, and within 10 mm of the planned top-5 grasps' contacts).
 //   quadgrasp_decomposition_report MESH...   (a Markdown table on stdout)
 // QUADGRASP_REPORT_SKIP_REFINED=1 leaves out the refined level (the slowest).
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -41,8 +41,9 @@ ConvexDecomposition hull_as_parts(const ConvexityAnalysis& hull) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::printf("| object | candidate | parts | time s | parts/mesh volume | max mm | mean mm | "
-              "max within 10 mm of contacts, mm |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| object | candidate | parts | time s | parts/mesh volume | max mm | mean mm | "
+      "max within 10 mm of contacts, mm |\n|---|---|---|---|---|---|---|---|\n");
   const Gripper franka = load_gripper("franka");
   for (int i = 1; i < argc; ++i) {
     const std::string path = argv[i];

@@ -21,11 +21,10 @@ nlohmann::json to_json(const DirectionResult& r) {
   j["result"] = to_string(r.result);
   j["reason"] = r.reason;
   j["displacement"] = r.displacement;
-  j["rotation_deg"] = r.rotation_deg;
+  j["rotation_deg"] = r.rotation * kDegreesPerRadian;
   j["protocol"] = to_string(r.protocol);
   j["closed_width"] = r.closed_width ? nlohmann::json(*r.closed_width) : nlohmann::json(nullptr);
-  j["contact_width"] =
-      r.contact_width ? nlohmann::json(*r.contact_width) : nlohmann::json(nullptr);
+  j["contact_width"] = r.contact_width ? nlohmann::json(*r.contact_width) : nlohmann::json(nullptr);
   j["collision_model"] = r.collision_model;
   j["pad_part_distance"] = r.pad_part_distance;
   j["simulated_time"] = r.simulated_time;
@@ -57,7 +56,7 @@ nlohmann::json to_json(const ValidationSettings& s) {
           {"lift_duration", s.lift_duration},
           {"hold_duration", s.hold_duration},
           {"shake_amplitude", s.shake_amplitude},
-          {"shake_angle_deg", s.shake_angle_deg},
+          {"shake_angle_deg", s.shake_angle * kDegreesPerRadian},
           {"shake_frequency", s.shake_frequency},
           {"shake_duration", s.shake_duration},
           {"shake_ramp", s.shake_ramp},
@@ -65,7 +64,7 @@ nlohmann::json to_json(const ValidationSettings& s) {
           {"penetration_tolerance", s.penetration_tolerance},
           {"width_tolerance", s.width_tolerance},
           {"max_displacement", s.max_displacement},
-          {"max_rotation_deg", s.max_rotation_deg},
+          {"max_rotation_deg", s.max_rotation * kDegreesPerRadian},
           {"lost_distance", s.lost_distance},
           {"concave_volume_ratio", s.concave_volume_ratio},
           {"part_tolerance", s.part_tolerance},
@@ -87,7 +86,7 @@ nlohmann::json validation_to_json(const std::vector<GraspValidation>& grasps,
                  {"coarse_parts", c.coarse_parts},
                  {"refined_parts", c.refined_parts}};
   j["held_limits"] = {{"displacement", c.held_displacement},
-                      {"rotation_deg", c.held_rotation_deg}};
+                      {"rotation_deg", c.held_rotation * kDegreesPerRadian}};
   j["gripper"] = to_json(c.gripper);
   j["settings"] = to_json(c.settings);
   j["grasps_source"] = c.grasps_source;

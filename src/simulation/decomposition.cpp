@@ -5,13 +5,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <string>
-#include <cmath>
-#include <limits>
 
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/core/hash.hpp"
@@ -102,8 +102,8 @@ ConvexDecomposition decompose_convex(const TriangleMesh& mesh,
   p.m_minimumVolumePercentErrorAllowed = settings.volume_error_percent;
   p.m_asyncACD = false;
   std::unique_ptr<VHACD::IVHACD, VhacdDeleter> vhacd(VHACD::CreateVHACD());
-  if (!vhacd->Compute(points.data(), static_cast<uint32_t>(mesh.vertices.size()),
-                      triangles.data(), static_cast<uint32_t>(mesh.faces.size()), p))
+  if (!vhacd->Compute(points.data(), static_cast<uint32_t>(mesh.vertices.size()), triangles.data(),
+                      static_cast<uint32_t>(mesh.faces.size()), p))
     throw InputError("", "the convex decomposition (V-HACD) failed on this mesh");
   ConvexDecomposition out;
   out.settings = settings;
@@ -180,8 +180,10 @@ void write_decomposition(const std::string& path, const ConvexDecomposition& d) 
     out << std::setprecision(17) << kCacheFormat << "\n" << d.parts.size() << "\n";
     for (const ConvexPart& p : d.parts) {
       out << p.vertices.size() << " " << p.triangles.size() << " " << p.volume << "\n";
-      for (const Eigen::Vector3d& v : p.vertices) out << v.x() << " " << v.y() << " " << v.z() << "\n";
-      for (const Eigen::Vector3i& t : p.triangles) out << t[0] << " " << t[1] << " " << t[2] << "\n";
+      for (const Eigen::Vector3d& v : p.vertices)
+        out << v.x() << " " << v.y() << " " << v.z() << "\n";
+      for (const Eigen::Vector3i& t : p.triangles)
+        out << t[0] << " " << t[1] << " " << t[2] << "\n";
     }
     if (!out) return;  // a cache that cannot be written is only slower
   }
@@ -237,8 +239,9 @@ std::shared_ptr<const ConvexDecomposition> DecompositionCache::get(
     entry = slot;
   }
   std::call_once(entry->once, [&] {
-    const std::string file =
-        directory_.empty() ? std::string() : cache_file(directory_, mesh_hash, settings_hash(settings));
+    const std::string file = directory_.empty()
+                                 ? std::string()
+                                 : cache_file(directory_, mesh_hash, settings_hash(settings));
     if (!file.empty()) {
       if (std::optional<ConvexDecomposition> stored = read_decomposition(file, settings)) {
         entry->value = std::make_shared<const ConvexDecomposition>(std::move(*stored));

@@ -63,9 +63,9 @@ void check_settings(const Gripper& g, const ValidationSettings& s) {
   positive(s.close_duration, "close_duration");
   positive(s.lift_duration, "lift_duration");
   positive(s.shake_frequency, "shake_frequency");
-  // max_displacement and max_rotation_deg: <= 0 selects the default (held_displacement).
-  if (!std::isfinite(s.max_displacement) || !std::isfinite(s.max_rotation_deg))
-    throw ConfigError("validation settings max_displacement and max_rotation_deg must be finite");
+  // max_displacement and max_rotation: <= 0 selects the default (held_displacement).
+  if (!std::isfinite(s.max_displacement) || !std::isfinite(s.max_rotation))
+    throw ConfigError("validation settings max_displacement and max_rotation must be finite");
   positive(s.part_tolerance, "part_tolerance");
   if (!(s.tug_factor >= 0.0) || !(s.tug_duration > 0.0) || !(s.tug_hold_duration >= 0.0))
     throw ConfigError("validation tug settings: factor and hold >= 0, tug duration > 0");
@@ -162,8 +162,7 @@ std::string scene_xml(const Gripper& g, const MassProperties& mass, const Valida
     << "<body name=\"object\">\n<freejoint name=\"object\"/>\n"
     << "<inertial pos=\"" << vec(mass.center_of_mass) << "\" mass=\"" << num(mass.mass)
     << "\" fullinertia=\"" << num(I(0, 0)) << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " "
-    << num(I(0, 1)) << " " << num(I(0, 2)) << " " << num(I(1, 2)) << "\"/>\n"
-    ;
+    << num(I(0, 1)) << " " << num(I(0, 2)) << " " << num(I(1, 2)) << "\"/>\n";
   // One geom per part (MuJoCo collides each as its convex hull); the explicit inertial above
   // is the mesh's, so the parts' overlaps and gaps never change the object's mass.
   for (size_t i = 0; i < object_meshes.size(); ++i)
@@ -207,7 +206,7 @@ const ConvexityAnalysis& ValidationScene::convexity() const { return impl_->conv
 double ValidationScene::object_mass() const { return impl_->object_mass; }
 double ValidationScene::grip_force() const { return impl_->grip_force; }
 double ValidationScene::held_displacement() const { return impl_->max_displacement; }
-double ValidationScene::held_rotation_deg() const { return impl_->max_rotation_deg; }
+double ValidationScene::held_rotation() const { return impl_->max_rotation; }
 int ValidationScene::coarse_parts() const {
   const auto& parts = impl_->levels[kCoarseLevel].parts;
   return parts ? static_cast<int>(parts->parts.size()) : 0;
@@ -283,10 +282,10 @@ CollisionLevel compile_level(const ValidationScene::Impl& scene,
     }
   } else {
     names.push_back("object.stl");
-    files.emplace_back(names.back(), binary_stl(scene.mesh));
+    files.emplace_back(names.back(), binary_stl(scene.mesh.mesh()));
   }
-  files.emplace_back(kSceneFile, scene_xml(scene.gripper, scene.mass, scene.settings,
-                                           scene.grip_force, names));
+  files.emplace_back(kSceneFile,
+                     scene_xml(scene.gripper, scene.mass, scene.settings, scene.grip_force, names));
   // mjVFS holds fixed-size name tables (about 2 MB): on the heap, freed by mj_deleteVFS.
   struct VfsDeleter {
     void operator()(mjVFS* v) const {
@@ -321,15 +320,20 @@ const CollisionLevel& ValidationScene::Impl::level(int index) const {
     } else {
       const DecompositionSettings settings =
           index == kCoarseLevel ? coarse_decomposition() : refined_decomposition();
-      levels[i] = compile_level(*this, cache->get(mesh, mesh_hash, settings));
+      levels[i] = compile_level(*this, cache->get(mesh.mesh(), mesh_hash, settings));
     }
   });
   return levels[i];
 }
 
-ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
-                                       const Gripper& gripper, const ValidationSettings& settings,
-                                       std::shared_ptr<DecompositionCache> cache) {
+namespace {
+
+// The scene from the object's parts (the hull already built or built here).
+ValidationScene build_scene(const MeshBvh& surface, const HalfspaceHull* hull,
+                            const MassProperties& mass, const Gripper& gripper,
+                            const ValidationSettings& settings,
+                            std::shared_ptr<DecompositionCache> cache) {
+  const TriangleMesh& mesh = surface.mesh();
   check_settings(gripper, settings);
   if (mesh.empty()) throw InputError("", "the object mesh is empty");
   if (!(mass.mass > 0.0) || !(mass.volume > 0.0))
@@ -337,7 +341,7 @@ ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassPrope
   auto impl = std::make_unique<ValidationScene::Impl>();
   impl->grip_force = settings.grip_force >= 0.0 ? settings.grip_force : gripper.grip_force;
   if (!(impl->grip_force > 0.0)) throw ConfigError("the grip force must be positive");
-  impl->mesh = mesh;
+  impl->mesh = surface;
   impl->mesh_hash = mesh_hash(mesh);
   impl->mass = mass;
   impl->gripper = gripper;
@@ -346,12 +350,28 @@ ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassPrope
   impl->finger_travel = 0.5 * (gripper.max_width - gripper.min_width);
   impl->default_torsion_radius = default_torsion_radius(gripper, settings);
   impl->max_displacement = held_displacement(gripper, settings);
-  impl->max_rotation_deg = held_rotation_deg(gripper, settings);
-  impl->convexity = analyse_convexity(mesh, mass.volume, settings.concave_volume_ratio);
+  impl->max_rotation = held_rotation(gripper, settings);
+  impl->convexity = hull ? analyse_convexity(*hull, mass.volume, settings.concave_volume_ratio)
+                         : analyse_convexity(mesh, mass.volume, settings.concave_volume_ratio);
   impl->cache = cache ? std::move(cache) : std::make_shared<DecompositionCache>();
   impl->first_level = impl->convexity.concave ? kCoarseLevel : kHullLevel;
   impl->level(impl->first_level);  // built now: a bad mesh fails here, not in a worker
   return ValidationScene(std::move(impl));
+}
+
+}  // namespace
+
+ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
+                                       const Gripper& gripper, const ValidationSettings& settings,
+                                       std::shared_ptr<DecompositionCache> cache) {
+  return build_scene(build_mesh_bvh(mesh), nullptr, mass, gripper, settings, std::move(cache));
+}
+
+ValidationScene build_validation_scene(const ObjectModel& object, const Gripper& gripper,
+                                       const ValidationSettings& settings,
+                                       std::shared_ptr<DecompositionCache> cache) {
+  return build_scene(object.surface, &object.hull, scaled_mass_properties(object), gripper,
+                     settings, std::move(cache));
 }
 
 }  // namespace quadgrasp

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/simulation/decomposition.hpp"
 #include "quadgrasp/simulation/validate.hpp"
 
@@ -53,7 +54,7 @@ inline constexpr int kRefinedLevel = 2;
 inline constexpr int kLevels = 3;
 
 struct ValidationScene::Impl {
-  TriangleMesh mesh;  // kept for the faithfulness checks
+  MeshBvh mesh;  // the object's surface, for the faithfulness checks
   std::uint64_t mesh_hash = 0;
   MassProperties mass;
   Gripper gripper;
@@ -64,7 +65,7 @@ struct ValidationScene::Impl {
   double finger_travel = 0.0;           // m per finger, from max_width to min_width
   double default_torsion_radius = 0.0;  // m, for a pad without a planned radius
   double max_displacement = 0.0;        // m, as judged (settings or the pad default)
-  double max_rotation_deg = 0.0;        // degrees, as judged
+  double max_rotation = 0.0;            // rad, as judged
   std::shared_ptr<DecompositionCache> cache;
   int first_level = kHullLevel;  // kCoarseLevel for a concave object
   // levels[first_level] is built with the scene, the finer ones on first use (once each).

@@ -11,7 +11,6 @@ namespace {
 
 constexpr double kDerivativeStep = 1e-6;  // s, central differences of the hand trajectory
 constexpr int kLostCheckInterval = 20;    // steps between early-drop checks
-constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 using RowMatrix3d = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
@@ -71,7 +70,7 @@ struct HandTrajectory {
   double angle(double t) const {
     const double tau = t - times.shake;
     const double phase = 2.0 * std::numbers::pi * s->shake_frequency * tau;
-    return s->shake_angle_deg / kDegrees * envelope(tau) * std::sin(phase);
+    return s->shake_angle * envelope(tau) * std::sin(phase);
   }
   // Writes the hand's free-joint position and velocity (linear in the world frame, angular
   // in the body frame, MuJoCo's convention) at time t.
@@ -98,7 +97,7 @@ bool is_object_geom(const mjModel* m, int geom, const SceneIds& ids) {
 
 struct ContactSummary {
   bool pad_left = false, pad_right = false, palm = false;
-  double deepest_hand_penetration = 0.0;          // m, >= 0
+  double deepest_hand_penetration = 0.0;                   // m, >= 0
   double indentation_left = 0.0, indentation_right = 0.0;  // m, deepest per pad, >= 0
 };
 
@@ -126,9 +125,8 @@ ContactSummary summarise_contacts(const mjModel* m, const mjData* d, const Scene
 
 // For a decomposed object: the largest distance from a hand-object contact to the mesh,
 // beyond the contact's own depth (a contact on a part bridging a gap lies off the mesh).
-double contacts_off_mesh(const ValidationScene::Impl& scene, const SceneIds& ids,
-                         const mjModel* m, const mjData* d, bool deep_only = false,
-                         double min_depth = 0.0) {
+double contacts_off_mesh(const ValidationScene::Impl& scene, const SceneIds& ids, const mjModel* m,
+                         const mjData* d, bool deep_only = false, double min_depth = 0.0) {
   const Eigen::Isometry3d object = body_pose(d, ids.object_body);
   double worst = 0.0;
   for (int i = 0; i < d->ncon; ++i) {
@@ -204,9 +202,9 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
       if (off > s.part_tolerance) {
         off_mesh = true;
         result.pad_part_distance = std::max(result.pad_part_distance, off);
-        return with(result, ValidationOutcome::kNotValidated,
-                    "concave: the open gripper penetrates a part " + millimetres(off) +
-                        " off the mesh");
+        return with(
+            result, ValidationOutcome::kNotValidated,
+            "concave: the open gripper penetrates a part " + millimetres(off) + " off the mesh");
       }
     }
     return with(result, ValidationOutcome::kCollision, "the open gripper penetrates the object");
@@ -242,8 +240,7 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
   }
   // Where the object's surface is: the pads' gap plus how deep each pad sank in, so the
   // check does not depend on the contact softness.
-  result.contact_width =
-      *result.closed_width + closed.indentation_left + closed.indentation_right;
+  result.contact_width = *result.closed_width + closed.indentation_left + closed.indentation_right;
   if (std::abs(*result.contact_width - grasp.width) > s.width_tolerance)
     return with(result, ValidationOutcome::kShapeMismatch,
                 "the contact width differs from the planned width");
@@ -267,8 +264,8 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
                             : 1.0;
     Eigen::Vector3d load = ramp * weight;
     if (tug && d->time >= times.shake) {
-      const int i = std::min(kTugCount - 1,
-                             static_cast<int>((d->time - times.shake) / s.tug_duration));
+      const int i =
+          std::min(kTugCount - 1, static_cast<int>((d->time - times.shake) / s.tug_duration));
       // In the gripper's frame (z = approach), as it is now.
       const Eigen::Isometry3d hand_now = body_pose(d, ids.hand_body);
       load += s.tug_factor * weight_magnitude * (hand_now.linear() * tugs[static_cast<size_t>(i)]);
@@ -297,8 +294,7 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
   const Eigen::Vector3d com1 =
       hand1.inverse() * Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * ids.object_body);
   result.displacement = (com1 - com0).norm();
-  result.rotation_deg =
-      Eigen::AngleAxisd(relative0.linear().transpose() * relative1.linear()).angle() * kDegrees;
+  result.rotation = Eigen::AngleAxisd(relative0.linear().transpose() * relative1.linear()).angle();
   const ContactSummary after = summarise_contacts(m, d, ids);
   if (lost || !after.pad_left || !after.pad_right)
     return with(result, ValidationOutcome::kDropped, "the object left a pad");
@@ -311,11 +307,10 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
                   "concave: a contact lies " + millimetres(off) + " off the mesh");
     }
   }
-  if (after.palm)
-    return with(result, ValidationOutcome::kOnPalm, "the object rests on the palm");
+  if (after.palm) return with(result, ValidationOutcome::kOnPalm, "the object rests on the palm");
   if (!tug && result.displacement > scene.max_displacement)
     return with(result, ValidationOutcome::kSlipped, "the object moved on the pads");
-  if (!tug && result.rotation_deg > scene.max_rotation_deg)
+  if (!tug && result.rotation > scene.max_rotation)
     return with(result, ValidationOutcome::kSlipped, "the object turned on the pads");
   result.result = ValidationOutcome::kHeld;
   return result;
@@ -338,8 +333,8 @@ double held_displacement(const Gripper& g, const ValidationSettings& s) {
                                   : kHeldSlideFraction * std::min(g.pad_width, g.pad_height);
 }
 
-double held_rotation_deg(const Gripper& g, const ValidationSettings& s) {
-  return s.max_rotation_deg > 0.0 ? s.max_rotation_deg : 0.5 * std::atan(g.friction) * kDegrees;
+double held_rotation(const Gripper& g, const ValidationSettings& s) {
+  return s.max_rotation > 0.0 ? s.max_rotation : 0.5 * std::atan(g.friction);
 }
 
 DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationState& state,

@@ -147,7 +147,8 @@ TEST(ValidateCli, APlanIsBoundToItsMeshUnitScaleAndGripper) {
   EXPECT_EQ(binding["gripper"], "franka");
   EXPECT_EQ(binding["unit"], "m");
   EXPECT_EQ(binding["mesh_hash"].get<std::string>().size(), 16u);
-  const std::string base = "validate '" + f.mesh + "' --grasps '" + plan + "' --top 1 --directions 1";
+  const std::string base =
+      "validate '" + f.mesh + "' --grasps '" + plan + "' --top 1 --directions 1";
   const qt::CommandResult same = qt::run_cli(base);
   EXPECT_EQ(same.exit_status, kExitOk) << same.err;
 
@@ -161,8 +162,8 @@ TEST(ValidateCli, APlanIsBoundToItsMeshUnitScaleAndGripper) {
 
   const std::string other = f.dir + "/other.stl";
   export_mesh(make_box({0.05, 0.06, 0.1}, 2), other, MeshFormat::kStlBinary);
-  const qt::CommandResult mesh = qt::run_cli("validate '" + other + "' --grasps '" + plan +
-                                             "' --top 1 --directions 1");
+  const qt::CommandResult mesh =
+      qt::run_cli("validate '" + other + "' --grasps '" + plan + "' --top 1 --directions 1");
   EXPECT_EQ(mesh.exit_status, kExitUsage);
   EXPECT_NE(mesh.err.find("the mesh (hash plan"), std::string::npos) << mesh.err;
 

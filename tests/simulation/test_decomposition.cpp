@@ -40,10 +40,18 @@ struct GroovedBox {
 TriangleMesh grooved_box(const GroovedBox& b) {
   // The outline, counter-clockwise in (x, z), and its three convex pieces (bottom slab,
   // the neck between the grooves, top slab), each listed by outline index.
-  const std::vector<Eigen::Vector2d> outline = {
-      {-b.a, -b.h},       {b.a, -b.h},         {b.a, b.z0 - b.w},         {b.a - b.d, b.z0 - b.w},
-      {b.a - b.d, b.z0 + b.w}, {b.a, b.z0 + b.w}, {b.a, b.h},           {-b.a, b.h},
-      {-b.a, b.z0 + b.w}, {-b.a + b.d, b.z0 + b.w}, {-b.a + b.d, b.z0 - b.w}, {-b.a, b.z0 - b.w}};
+  const std::vector<Eigen::Vector2d> outline = {{-b.a, -b.h},
+                                                {b.a, -b.h},
+                                                {b.a, b.z0 - b.w},
+                                                {b.a - b.d, b.z0 - b.w},
+                                                {b.a - b.d, b.z0 + b.w},
+                                                {b.a, b.z0 + b.w},
+                                                {b.a, b.h},
+                                                {-b.a, b.h},
+                                                {-b.a, b.z0 + b.w},
+                                                {-b.a + b.d, b.z0 + b.w},
+                                                {-b.a + b.d, b.z0 - b.w},
+                                                {-b.a, b.z0 - b.w}};
   const std::vector<std::vector<int>> pieces = {
       {0, 1, 2, 3, 10, 11}, {10, 3, 4, 9}, {8, 9, 4, 5, 6, 7}};
   TriangleMesh mesh;

@@ -14,8 +14,8 @@
 #include "quadgrasp/output/mesh_export.hpp"
 #include "quadgrasp/output/validation_json.hpp"
 #include "quadgrasp/plan/plan.hpp"
-#include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/decomposition.hpp"
+#include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/validate.hpp"
 #include "test_support.hpp"
 
@@ -106,7 +106,7 @@ TEST(PlanValidate, PlannedTorsionRadiusSetsThePadsTorsionalFriction) {
   grasp.torsion_radius = {0.0001, 0.0001};
   const DirectionResult narrow = simulate_grasp(scene, state, grasp, down);
   EXPECT_NE(narrow.result, ValidationOutcome::kHeld);
-  EXPECT_GT(narrow.rotation_deg, 15.0);
+  EXPECT_GT(narrow.rotation, 15.0 / kDegreesPerRadian);
 }
 
 TEST(PlanValidate, ReadsEachContactsTorsionRadiusFromThePlanJson) {

@@ -78,7 +78,7 @@ TEST(Simulation, CentredBoxGraspHoldsInEveryDirection) {
     ASSERT_TRUE(r.closed_width.has_value());
     EXPECT_NEAR(*r.closed_width, kBoxSize.x(), 0.001);
     EXPECT_LT(r.displacement, 0.005);
-    EXPECT_LT(r.rotation_deg, 5.0);
+    EXPECT_LT(r.rotation, 5.0 / kDegreesPerRadian);
     EXPECT_NEAR(r.simulated_time, 2.7, 0.01);  // the whole test ran
   }
 }
@@ -160,8 +160,7 @@ TEST(Simulation, ContactWidthDoesNotDependOnPadIndentation) {
 TEST(Simulation, HeldLimitsFollowThePadAndTheFrictionCone) {
   const Gripper g;  // 20 x 20 mm pads, mu 0.5
   EXPECT_NEAR(held_displacement(g, ValidationSettings{}), 0.005, 1e-15);
-  EXPECT_NEAR(held_rotation_deg(g, ValidationSettings{}), 0.5 * std::atan(0.5) * 180 / M_PI,
-              1e-12);
+  EXPECT_NEAR(held_rotation(g, ValidationSettings{}), 0.5 * std::atan(0.5), 1e-15);  // 13.3 deg
   ValidationSettings s;
   s.max_displacement = 0.002;
   EXPECT_EQ(held_displacement(g, s), 0.002);

@@ -7,8 +7,8 @@
 // no timings.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,9 +25,9 @@ struct ValidationContext {
   double object_mass = 0.0;  ///< kg
   ConvexityAnalysis convexity;
   ValidationSettings settings;
-  std::string grasps_source;  ///< the plan file the grasps came from
+  std::string grasps_source;       ///< the plan file the grasps came from
   double held_displacement = 0.0;  ///< m, the limit judged
-  double held_rotation_deg = 0.0;  ///< degrees, the limit judged
+  double held_rotation = 0.0;      ///< rad, the limit judged
   int coarse_parts = 0;            ///< convex parts of the coarse decomposition (0: the mesh)
   int refined_parts = 0;           ///< of the refined one (0: not built)
 };

@@ -28,9 +28,9 @@
 namespace quadgrasp {
 
 struct DecompositionSettings {
-  int max_parts = 32;                ///< V-HACD m_maxConvexHulls
-  int resolution = 100000;           ///< voxels over the object's bounding box
-  int max_vertices_per_part = 64;    ///< V-HACD m_maxNumVerticesPerCH
+  int max_parts = 32;                 ///< V-HACD m_maxConvexHulls
+  int resolution = 100000;            ///< voxels over the object's bounding box
+  int max_vertices_per_part = 64;     ///< V-HACD m_maxNumVerticesPerCH
   double volume_error_percent = 1.0;  ///< V-HACD m_minimumVolumePercentErrorAllowed
 };
 
@@ -40,7 +40,7 @@ DecompositionSettings coarse_decomposition();
 DecompositionSettings refined_decomposition();
 
 struct ConvexPart {
-  std::vector<Eigen::Vector3d> vertices;  ///< m, object frame (the part is their hull)
+  std::vector<Eigen::Vector3d> vertices;   ///< m, object frame (the part is their hull)
   std::vector<Eigen::Vector3i> triangles;  ///< the hull's faces, outward
   /// Hull facets as planes (n, d): n . x + d <= 0 inside, n unit outward.
   std::vector<Eigen::Vector4d> planes;
@@ -94,8 +94,7 @@ class DecompositionCache {
  public:
   DecompositionCache() = default;
   explicit DecompositionCache(std::string directory);
-  std::shared_ptr<const ConvexDecomposition> get(const TriangleMesh& mesh,
-                                                 std::uint64_t mesh_hash,
+  std::shared_ptr<const ConvexDecomposition> get(const TriangleMesh& mesh, std::uint64_t mesh_hash,
                                                  const DecompositionSettings& settings);
   int decompositions() const;  ///< how many were computed (misses)
 

@@ -36,7 +36,7 @@
 //       (-2,0,1) normalised, in the TCP frame (z = approach);
 //  5. judge: a pad lost contact: `dropped`; the object touches the palm: `on_palm`; tug:
 //     else `held`; shake: relative to the pads, the object's centre of mass moved less than
-//     max_displacement and it turned less than max_rotation_deg since the close: `held`,
+//     max_displacement and it turned less than max_rotation since the close: `held`,
 //     otherwise `slipped`.
 // The hand is driven kinematically: its free joint's position and velocity are prescribed
 // every step, so contacts see the hand's true velocity (a mocap body's motion is invisible
@@ -55,9 +55,11 @@
 #include <string>
 #include <vector>
 
+#include "quadgrasp/core/units.hpp"
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/quality/rating.hpp"  // kStandardGravity (one definition for both stages)
 #include "quadgrasp/simulation/concavity.hpp"
 #include "quadgrasp/simulation/decomposition.hpp"
@@ -104,11 +106,11 @@ struct ValidationSettings {
   double lift_duration = 0.5;        ///< s
   double hold_duration = 0.1;        ///< s, between lift and shake
   double shake_amplitude = 0.02;     ///< m, along gravity and across it
-  double shake_angle_deg = 5.0;      ///< degrees, about the grasp (closing) axis
-  double shake_frequency = 2.0;      ///< Hz
-  double shake_duration = 1.5;       ///< s
-  double shake_ramp = 0.25;          ///< s, envelope rise and fall within shake_duration
-  double settle_duration = 0.2;      ///< s
+  double shake_angle = 5.0 / kDegreesPerRadian;  ///< rad (5 degrees), about the closing axis
+  double shake_frequency = 2.0;                  ///< Hz
+  double shake_duration = 1.5;                   ///< s
+  double shake_ramp = 0.25;      ///< s, envelope rise and fall within shake_duration
+  double settle_duration = 0.2;  ///< s
   // Tug test.
   double tug_hold_duration = 1.0;  ///< s, after the lift
   double tug_duration = 0.5;       ///< s per tug
@@ -119,9 +121,9 @@ struct ValidationSettings {
   double width_tolerance = 0.003;        ///< m, contact vs planned width
   /// m, object CoM relative to the pads; <= 0: kHeldSlideFraction x the smaller pad side.
   double max_displacement = 0.0;
-  /// degrees, relative to the pads; <= 0: half the friction cone's half-angle,
-  /// atan(friction) / 2 (a planned contact normal tilted that far stays well inside its cone).
-  double max_rotation_deg = 0.0;
+  /// rad, relative to the pads; <= 0: half the friction cone's half-angle, atan(friction) / 2
+  /// (a planned contact normal tilted that far stays well inside its cone).
+  double max_rotation = 0.0;
   double lost_distance = 0.05;  ///< m, CoM this far from its held place: stop early, dropped
   // Concave objects.
   double concave_volume_ratio = kConcaveVolumeRatio;  ///< hull / mesh volume above: concave
@@ -133,7 +135,7 @@ struct ValidationSettings {
 
 /// The displacement and rotation limits of `held` for this gripper (settings or defaults).
 double held_displacement(const Gripper& gripper, const ValidationSettings& settings);
-double held_rotation_deg(const Gripper& gripper, const ValidationSettings& settings);
+double held_rotation(const Gripper& gripper, const ValidationSettings& settings);  ///< rad
 
 enum class ValidationOutcome {
   kHeld,
@@ -170,11 +172,11 @@ struct DirectionResult {
   ValidationOutcome result = ValidationOutcome::kNotValidated;
   std::string reason;                  ///< why, for every result but held
   double displacement = 0.0;           ///< m, object CoM relative to the hand since the close
-  double rotation_deg = 0.0;           ///< degrees, object relative to the hand since the close
+  double rotation = 0.0;               ///< rad, object relative to the pads since the close
   std::optional<double> closed_width;  ///< m, the fingers' pad gap after closing
   /// m, closed_width plus both pads' indentation: where the object's surface is (judged).
   std::optional<double> contact_width;
-  double simulated_time = 0.0;  ///< s of simulated time
+  double simulated_time = 0.0;                               ///< s of simulated time
   ValidationProtocol protocol = ValidationProtocol::kShake;  ///< kShake or kTug
   /// "mesh" (a convex object), "coarse" or "refined" (decomposition parts); empty when the
   /// grasp was not simulated.
@@ -187,7 +189,7 @@ struct DirectionResult {
 struct GraspValidation {
   int rank = 0;
   std::vector<DirectionResult> directions;
-  double held_fraction = 0.0;  ///< held tests / all tests (every protocol run)
+  double held_fraction = 0.0;        ///< held tests / all tests (every protocol run)
   double shake_held_fraction = 0.0;  ///< over the shake tests (0 when none ran)
   double tug_held_fraction = 0.0;    ///< over the tug tests (0 when none ran)
   /// m, the torsion radius simulated at each pad ([0] left, [1] right): the planned one, or
@@ -206,10 +208,10 @@ class ValidationScene {
   const Impl& impl() const { return *impl_; }
 
   const ConvexityAnalysis& convexity() const;
-  double object_mass() const;  ///< kg
-  double grip_force() const;   ///< N per finger, as simulated
+  double object_mass() const;        ///< kg
+  double grip_force() const;         ///< N per finger, as simulated
   double held_displacement() const;  ///< m, the limit judged
-  double held_rotation_deg() const;  ///< degrees, the limit judged
+  double held_rotation() const;      ///< rad, the limit judged
   /// Convex parts of the coarse / refined decomposition; 0 for a convex object (its mesh)
   /// or a level not built (the refined one is built for the first grasp that needs it).
   int coarse_parts() const;
@@ -242,6 +244,10 @@ class SimulationState {
 /// validate_grasps, under a once-flag of this scene).
 ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
                                        const Gripper& gripper, const ValidationSettings& settings,
+                                       std::shared_ptr<DecompositionCache> cache = nullptr);
+/// The same for the object: its mesh and BVH, its hull and its mass properties at its mass.
+ValidationScene build_validation_scene(const ObjectModel& object, const Gripper& gripper,
+                                       const ValidationSettings& settings,
                                        std::shared_ptr<DecompositionCache> cache = nullptr);
 
 /// Runs one test (see the top of this header), resetting `state` first. `protocol` is
