@@ -12,6 +12,7 @@
 #include "common.hpp"
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/gripper/load.hpp"
+#include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/output/json.hpp"
@@ -151,7 +152,8 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       if (options->scene == "-") throw InputError(options->scene, "--scene needs a file name");
       write_plan_scene(options->scene, object.mesh(), plan, gripper, options->top);
     }
-    const nlohmann::json plan_json = to_json(plan, report, gripper, json_options);
+    nlohmann::json plan_json = to_json(plan, report, gripper, json_options);
+    plan_json["binding"] = plan_binding(report, mesh_hash(loaded.mesh), gripper);
     if (!options->html.empty()) {
       ViewerInput view;
       view.title = std::filesystem::path(report.load.file).filename().string();

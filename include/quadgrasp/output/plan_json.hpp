@@ -14,6 +14,8 @@
 // URDF link (hand_frame.hpp) in the object frame.
 #pragma once
 
+#include <cstdint>
+
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -37,5 +39,12 @@ nlohmann::json to_json(const PlannedGrasp& grasp, const Gripper& gripper,
                        const PlanJsonOptions& options = {});
 nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& gripper,
                        const PlanJsonOptions& options = {});
+
+/// What a plan is bound to, the plan JSON's "binding": {mesh_hash (hex of mesh/hash.hpp's
+/// hash of the loaded mesh, after unit and scale), unit, scale_to_metres, gripper (name),
+/// gripper_hash (hex, gripper/hash.hpp)}. `validate --grasps` refuses a plan whose binding
+/// differs from its inputs (output/validation_json.hpp).
+nlohmann::json plan_binding(const MeshReport& mesh, std::uint64_t mesh_hash,
+                            const Gripper& gripper);
 
 }  // namespace quadgrasp
