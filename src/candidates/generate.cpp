@@ -4,19 +4,17 @@
 #include <cmath>
 #include <optional>
 
+#include "posture.hpp"
 #include "quadgrasp/candidates/raycast.hpp"
+#include "quadgrasp/candidates/wall.hpp"
 
 namespace quadgrasp {
-namespace {
+namespace detail {
 
 // Below this norm an approach axis orthogonalised against the closing axis is degenerate
 // (the two were parallel).
 constexpr double kDegenerateApproachNorm = 1e-6;
-// m: reference points closer than this give no closing direction.
-constexpr double kCoincidentPoints = 1e-9;
-
-// The object's outward unit normal of a surface at a point on (or near) it. Quadrics:
-// the gradient of the canonical form a x^2 + b y^2 + c z^2 - 1, flipped for concave patches
+// Quadrics: the gradient of the canonical form a x^2 + b y^2 + c z^2 - 1, flipped for concave patches
 // (the object lies outside the quadric there).
 Eigen::Vector3d object_normal(const Surface& s, const Eigen::Vector3d& x) {
   if (s.type == SurfaceType::kPlane) return s.normal;
@@ -27,25 +25,10 @@ Eigen::Vector3d object_normal(const Surface& s, const Eigen::Vector3d& x) {
   return norm > 0.0 ? Eigen::Vector3d(n / norm) : Eigen::Vector3d::Zero();
 }
 
-Eigen::Vector3d reference_point(const Surface& plane) {
-  return plane.boundary_points.empty() ? plane.center : plane.boundary_centroid;
-}
-
-// The hit nearest to parameter t_ref along the line, if any.
-std::optional<LineHit> nearest_hit(const std::vector<LineHit>& hits, double t_ref) {
-  std::optional<LineHit> best;
-  for (const LineHit& h : hits) {
-    if (!best || std::abs(h.t - t_ref) < std::abs(best->t - t_ref)) best = h;
-  }
-  return best;
-}
-
 Contact make_contact(const Surface& s, const Eigen::Vector3d& p) {
   return Contact{s.id, p, object_normal(s, p)};
 }
 
-// The TCP frame from the contacts (or fallback points), the closing direction x and an
-// approach axis; marks degenerate approaches.
 Candidate make_posture(CandidateKind kind, std::vector<int> surfaces, const Eigen::Vector3d& x,
                        const Eigen::Vector3d& approach, const Eigen::Vector3d& minus_x_point,
                        const Eigen::Vector3d& plus_x_point, std::vector<Contact> contacts,
@@ -71,6 +54,29 @@ Candidate make_posture(CandidateKind kind, std::vector<int> surfaces, const Eige
   c.tcp.linear() = r;
   c.tcp.translation() = 0.5 * (minus_x_point + plus_x_point);
   return c;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::make_contact;
+using detail::make_posture;
+
+// m: reference points closer than this give no closing direction.
+constexpr double kCoincidentPoints = 1e-9;
+
+Eigen::Vector3d reference_point(const Surface& plane) {
+  return plane.boundary_points.empty() ? plane.center : plane.boundary_centroid;
+}
+
+// The hit nearest to parameter t_ref along the line, if any.
+std::optional<LineHit> nearest_hit(const std::vector<LineHit>& hits, double t_ref) {
+  std::optional<LineHit> best;
+  for (const LineHit& h : hits) {
+    if (!best || std::abs(h.t - t_ref) < std::abs(best->t - t_ref)) best = h;
+  }
+  return best;
 }
 
 // The postures of a pair: patch a touched near ref_a, patch b near ref_b, the closing line
@@ -164,6 +170,10 @@ std::string to_string(CandidateKind kind) {
       return "cylinder";
     case CandidateKind::kHyperboloid:
       return "hyperboloid";
+    case CandidateKind::kWall:
+      return "wall";
+    case CandidateKind::kAntipodal:
+      return "antipodal";
   }
   return "unknown";
 }
@@ -310,6 +320,10 @@ std::vector<Candidate> generate_candidates(const TriangleMesh& mesh,
   }
   if (options.single_surfaces) {
     for (const Surface& s : surfaces) append(single_surface_candidates(mesh, s, options));
+  }
+  if (options.walls) {
+    for (const Surface& outer : surfaces)
+      for (const Surface& inner : surfaces) append(wall_candidates(mesh, outer, inner, options));
   }
   return out;
 }

@@ -1,5 +1,5 @@
 // `quadgrasp plan [MESH] [--unit U] [--gripper FILE|PRESET] [--tolerance T] [--top K]
-// [--mass KG] [--out FILE] [--scene FILE.glb]`: segment, generate, screen, rate, rank.
+// [--mass KG] [--contacts fitted|mesh] [--out FILE] [--scene FILE.glb]`: segment, generate, screen, rate, rank.
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -86,6 +86,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     double mass = 0.0;
     std::string out;
     std::string scene;
+    std::string contacts = "mesh";
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -104,6 +105,12 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       ->add_option("--mass", options->mass,
                    "Object mass, kg (default: the mesh's volume x --density)")
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--contacts", options->contacts,
+                   "Where the pads touch: mesh (the mesh under each pad; the paper's closed "
+                   "forms where a pad lies wholly on its fitted patch) or fitted (the paper's "
+                   "contacts on the fitted surfaces); default mesh")
+      ->check(CLI::IsMember({"fitted", "mesh"}));
   command->add_option("--out,-o", options->out, "Write the JSON to this file instead of stdout");
   command->add_option("--scene", options->scene,
                       "Also write a GLB scene: the object coloured by surface and the gripper "
@@ -123,6 +130,8 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     PlanOptions plan_options;
     plan_options.segmentation.tolerance = options->tolerance;
     if (options->mass > 0.0) plan_options.mass = options->mass;
+    plan_options.screening.contacts =
+        options->contacts == "fitted" ? ContactModel::kFitted : ContactModel::kMesh;
     Plan plan = plan_grasps(loaded.mesh, topology, report.mass, gripper, plan_options);
     plan.timing.load_s = load_s;
     plan.timing.total_s =

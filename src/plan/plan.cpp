@@ -6,6 +6,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "quadgrasp/quality/mesh_contact.hpp"
+
 namespace quadgrasp {
 namespace {
 
@@ -40,13 +42,24 @@ Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
   plan.timing.segment_s = seconds_since(start);
 
   start = Clock::now();
+  CandidateOptions candidate_options = options.candidates;
+  candidate_options.pad_width = gripper.pad_width;
+  candidate_options.pad_height = gripper.pad_height;
   std::vector<Candidate> candidates = plan_candidates(mesh, plan.segmentation.surfaces, gripper,
-                                                      options.candidates, options.screening);
+                                                      candidate_options, options.screening);
   plan.timing.candidates_s = seconds_since(start);
 
   start = Clock::now();
   const std::vector<Surface>& surfaces = plan.segmentation.surfaces;
-  GraspRater rater(gripper, plan.center_of_mass, plan.torque_scale, plan.mass, options.rating);
+  const ContactModel contact_model = options.screening.contacts;
+  const FaceIndex face_index(mesh);
+  // Screening closed the pads onto the mesh: what stands out of a pad face by more than the
+  // rubber would have collided, so the mesh is looked for no further out than that.
+  const MeshContactContext mesh_contacts =
+      make_mesh_contact_context(mesh, face_index, surfaces, contact_model,
+                                options.segmentation.tolerance, gripper.pad_thickness);
+  GraspRater rater(gripper, plan.center_of_mass, plan.torque_scale, plan.mass, options.rating,
+                   &mesh_contacts);
   plan.grasps.reserve(candidates.size());
   for (Candidate& c : candidates) {
     PlannedGrasp g;
@@ -54,11 +67,14 @@ Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
       std::array<GraspContact, 2> contacts;
       for (size_t i = 0; i < 2; ++i) {
         const Contact& k = c.contacts[i];
-        if (k.surface < 0 || k.surface >= static_cast<int>(surfaces.size()))
+        if (k.surface >= static_cast<int>(surfaces.size()))
           throw std::logic_error("candidate contact names an unknown surface");
-        contacts[i] = GraspContact{&surfaces[static_cast<size_t>(k.surface)], k.position, k.normal};
+        // A contact on no surface (an antipodal sample on an unsegmented face) is rated on the mesh.
+        const Surface* on = k.surface >= 0 ? &surfaces[static_cast<size_t>(k.surface)] : nullptr;
+        contacts[i] = GraspContact{on, k.position, k.normal};
       }
-      g.rating = rater.rate(contacts, pad_frames(gripper, c.tcp, c.width));
+      const double opening = contact_model == ContactModel::kMesh ? c.hand_opening() : c.width;
+      g.rating = rater.rate(contacts, pad_frames(gripper, c.tcp, opening));
     }
     g.candidate = std::move(c);
     plan.grasps.push_back(std::move(g));

@@ -149,6 +149,8 @@ std::string to_string(PressureModel model) {
       return "uniform";
     case PressureModel::kHyperbolicParaboloid:
       return "hyperbolic_paraboloid";
+    case PressureModel::kMesh:
+      return "mesh";
   }
   return "uniform";
 }
@@ -193,6 +195,8 @@ ContactPressure winkler_pressure(PressureModel model, const Eigen::Matrix2d& hes
       n.clipped = true;  // a saddle's region is unbounded: the pad always bounds it
       return n;
     }
+    case PressureModel::kMesh:
+      throw std::invalid_argument("the mesh pressure model needs the mesh (mesh_contact.hpp)");
   }
   return uniform(pad, stiffness, force);
 }

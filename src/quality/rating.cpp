@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "quadgrasp/quality/curvature.hpp"
+#include "quadgrasp/quality/mesh_contact.hpp"
 #include "quadgrasp/quality/weight.hpp"
 
 namespace quadgrasp {
@@ -34,6 +35,7 @@ std::array<PadFrame, 2> pad_frames(const Gripper& gripper, const Eigen::Isometry
     p.center = tcp * Eigen::Vector3d(side * 0.5 * opening, 0.0, 0.0);
     p.axis_u = tcp.linear().col(1).normalized();
     p.axis_v = tcp.linear().col(2).normalized();
+    p.closing = -side * tcp.linear().col(0).normalized();
     p.half_u = 0.5 * gripper.pad_width;
     p.half_v = 0.5 * gripper.pad_height;
   }
@@ -171,17 +173,23 @@ ContactKey contact_key(const GraspContact& contact, const PadFrame& pad) {
 }
 
 GraspRater::GraspRater(const Gripper& gripper, const Eigen::Vector3d& center_of_mass,
-                       double torque_scale, double mass, const RatingOptions& options)
+                       double torque_scale, double mass, const RatingOptions& options,
+                       const MeshContactContext* mesh)
     : gripper_(gripper),
       center_of_mass_(center_of_mass),
       torque_scale_(torque_scale),
       mass_(mass),
-      options_(options) {}
+      options_(options),
+      mesh_(mesh) {}
 
 const RatedContact& GraspRater::contact(const GraspContact& c, const PadFrame& pad,
                                         const ContactKey& key) {
   auto it = contacts_.find(key);
-  if (it == contacts_.end()) it = contacts_.emplace(key, rate_contact(c, pad, gripper_)).first;
+  if (it == contacts_.end())
+    it = contacts_
+             .emplace(key, mesh_ ? rate_contact_on_mesh(c, pad, gripper_, *mesh_)
+                                 : rate_contact(c, pad, gripper_))
+             .first;
   return it->second;
 }
 

@@ -6,11 +6,13 @@
 #include <fcl/narrowphase/collision_object.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
 
+#include "quadgrasp/candidates/antipodal.hpp"
 #include "quadgrasp/candidates/raycast.hpp"
 
 namespace quadgrasp {
@@ -43,6 +45,7 @@ struct CollisionModel::Impl {
   double cell_size = 1.0;
   int cells = 1;
   std::vector<std::vector<int>> grid;  // cell (i, j) -> faces, at i * cells + j
+  std::shared_ptr<const FaceIndex> faces;  // for the gap under the pads
 
   Eigen::Vector2d project(const Eigen::Vector3d& p) const { return {u.dot(p), v.dot(p)}; }
   int cell_index(double coordinate, int axis) const {
@@ -121,6 +124,7 @@ CollisionModel build_collision_model(const TriangleMesh& mesh) {
   auto impl = std::make_shared<CollisionModel::Impl>();
   impl->mesh = mesh;
   impl->bounds = bounding_box(mesh);
+  impl->faces = std::make_shared<const FaceIndex>(mesh);
   build_parity_grid(*impl);
   std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
   std::vector<fcl::Triangle> triangles;
@@ -191,6 +195,52 @@ double surface_deviation(const Candidate& c, const std::vector<Surface>& surface
   return deviation;
 }
 
+Rejection opening_test(double width, const Gripper& gripper, const ScreeningOptions& options) {
+  if (width < gripper.min_width) return Rejection::kTooNarrow;
+  if (width + options.width_margin > gripper.max_width) return Rejection::kTooWide;
+  return Rejection::kNone;
+}
+
+// Closes both pads onto the mesh under them (see the header); false when a pad sees no mesh.
+bool close_on_mesh(Candidate& c, const CollisionModel& object, const Gripper& gripper,
+                   const ScreeningOptions& options, double surface_deviation) {
+  const CollisionModel::Impl& m = object.impl();
+  const Eigen::Matrix3d axes = c.tcp.linear();
+  const double behind =
+      std::max(0.0, 0.5 * (gripper.max_width - options.width_margin - c.width));
+  std::array<double, 2> touch{};
+  std::array<Eigen::Vector3d, 2> point, normal;
+  for (int i = 0; i < 2; ++i) {
+    const double side = i == 0 ? -1.0 : 1.0;
+    PadPlane pad;
+    pad.center = c.tcp * Eigen::Vector3d(side * 0.5 * c.width, 0.0, 0.0);
+    pad.axis_u = axes.col(1);
+    pad.axis_v = axes.col(2);
+    pad.closing = -side * axes.col(0);
+    pad.half_u = 0.5 * gripper.pad_width;
+    pad.half_v = 0.5 * gripper.pad_height;
+    const GapField g = pad_gap_field(m.mesh, *m.faces, pad, behind, gripper.pad_thickness);
+    size_t k = 0;
+    for (size_t n = 0; n < g.gap.size(); ++n)
+      if (g.gap[n] < g.gap[k]) k = n;
+    if (g.face.empty() || g.face[k] < 0) return false;
+    const Eigen::Vector2d uv = g.cell_center(static_cast<int>(k / static_cast<size_t>(g.nv)),
+                                             static_cast<int>(k % static_cast<size_t>(g.nv)));
+    touch[static_cast<size_t>(i)] = g.gap[k];
+    point[static_cast<size_t>(i)] =
+        pad.center + uv.x() * pad.axis_u + uv.y() * pad.axis_v + g.gap[k] * pad.closing;
+    normal[static_cast<size_t>(i)] = face_normal(m.mesh, g.face[k]);
+  }
+  c.width -= touch[0] + touch[1];
+  c.tcp.translation() += 0.5 * (touch[0] - touch[1]) * axes.col(0);
+  for (size_t i = 0; i < 2 && i < c.contacts.size(); ++i)
+    if (std::abs(touch[i]) > surface_deviation) {
+      c.contacts[i].position = point[i];
+      c.contacts[i].normal = normal[i];
+    }
+  return true;
+}
+
 }  // namespace
 
 Candidate screen_candidate(Candidate c, const CollisionModel& object, const Gripper& gripper,
@@ -198,13 +248,13 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
   c.screened = true;
   c.closing_width = c.width;
   if (c.rejection != Rejection::kNone) return c;
-  if (c.width < gripper.min_width) {
-    c.rejection = Rejection::kTooNarrow;
-    return c;
-  }
-  if (c.width + options.width_margin > gripper.max_width) {
-    c.rejection = Rejection::kTooWide;
-    return c;
+  c.rejection = opening_test(c.width, gripper, options);
+  if (c.rejection != Rejection::kNone) return c;
+  if (options.contacts == ContactModel::kMesh &&
+      close_on_mesh(c, object, gripper, options, surface_deviation)) {
+    c.closing_width = c.width;
+    c.rejection = opening_test(c.width, gripper, options);
+    if (c.rejection != Rejection::kNone) return c;
   }
   c.colliding_parts = colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance);
   if (!c.colliding_parts.empty() && only_pads(c.colliding_parts)) {
@@ -236,8 +286,23 @@ std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
                                        const CandidateOptions& candidate_options,
                                        const ScreeningOptions& screening_options) {
   const CollisionModel object = build_collision_model(mesh);
-  return screen_candidates(generate_candidates(mesh, surfaces, candidate_options), object, gripper,
-                           screening_options, surfaces);
+  std::vector<Candidate> out = screen_candidates(generate_candidates(mesh, surfaces,
+                                                                    candidate_options),
+                                                 object, gripper, screening_options, surfaces);
+  const bool any = std::any_of(out.begin(), out.end(), [](const Candidate& c) { return c.feasible(); });
+  if (any || !candidate_options.antipodal) return out;
+  std::vector<int> face_surface(static_cast<size_t>(mesh.face_count()), -1);
+  for (const Surface& s : surfaces)
+    for (int f : s.faces)
+      if (f >= 0 && f < mesh.face_count()) face_surface[static_cast<size_t>(f)] = s.id;
+  AntipodalOptions sampling = candidate_options.antipodal_sampling;
+  sampling.friction = gripper.friction;
+  sampling.min_width = gripper.min_width;
+  sampling.max_width = gripper.max_width - screening_options.width_margin;
+  std::vector<Candidate> more = screen_candidates(antipodal_candidates(mesh, face_surface, sampling),
+                                                  object, gripper, screening_options, surfaces);
+  out.insert(out.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  return out;
 }
 
 }  // namespace quadgrasp

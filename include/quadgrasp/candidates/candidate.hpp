@@ -15,8 +15,9 @@
 
 namespace quadgrasp {
 
-/// Which generator made the posture: the paper's surface pairs, or the single-surface
-/// baseline (grasps across one quadric).
+/// Which generator made the posture: the paper's surface pairs, the single-surface
+/// baseline (grasps across one quadric), thin walls (wall.hpp) or antipodal pairs sampled on
+/// the mesh (antipodal.hpp).
 enum class CandidateKind {
   kEllipsoidPlane,
   kCylinderPlane,
@@ -24,9 +25,12 @@ enum class CandidateKind {
   kEllipsoid,
   kCylinder,
   kHyperboloid,
+  kWall,
+  kAntipodal,
 };
 
-/// "ellipsoid-plane", "cylinder-plane", "plane-plane", "ellipsoid", "cylinder", "hyperboloid".
+/// "ellipsoid-plane", "cylinder-plane", "plane-plane", "ellipsoid", "cylinder", "hyperboloid",
+/// "wall", "antipodal".
 std::string to_string(CandidateKind kind);
 
 /// Why a posture is not realisable. Pair tests (set by generation): off_surface (the

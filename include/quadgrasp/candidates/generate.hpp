@@ -33,6 +33,7 @@
 
 #include <vector>
 
+#include "quadgrasp/candidates/antipodal.hpp"
 #include "quadgrasp/candidates/candidate.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/surfaces/surface.hpp"
@@ -56,6 +57,16 @@ struct CandidateOptions {
   int cylinder_positions = 3;
   bool pairs = true;            ///< generate the paper's pair postures
   bool single_surfaces = true;  ///< generate the single-surface baseline
+  bool walls = true;            ///< generate thin-wall (rim) postures (wall.hpp)
+  /// Points around each rim of a wall pair.
+  int wall_azimuths = 8;
+  /// m, the pad's extent along the TCP's y (width) and z (height): where a rim grasp's pad goes.
+  double pad_width = 0.02;
+  double pad_height = 0.02;
+  /// Antipodal pairs sampled on the mesh (antipodal.hpp) when no surface posture survives
+  /// screening (screening/screen.hpp, plan_candidates); friction and widths from the gripper.
+  bool antipodal = true;
+  AntipodalOptions antipodal_sampling;
 };
 
 /// The 8 postures of one ellipsoid-plane or cylinder-plane pair (empty when a cylinder's
@@ -75,7 +86,8 @@ std::vector<Candidate> single_surface_candidates(const TriangleMesh& mesh, const
                                                  const CandidateOptions& options = {});
 
 /// All of the above over every pair (in surface order: plane-plane, then quadric-plane,
-/// each by ascending ids) and every single surface.
+/// each by ascending ids), every single surface, then every wall pair (wall.hpp; outer by
+/// ascending id, then inner).
 std::vector<Candidate> generate_candidates(const TriangleMesh& mesh,
                                            const std::vector<Surface>& surfaces,
                                            const CandidateOptions& options = {});

@@ -30,7 +30,7 @@ namespace quadgrasp {
 struct PlanOptions {
   SegmentationOptions segmentation;
   CandidateOptions candidates;
-  ScreeningOptions screening;
+  ScreeningOptions screening;  ///< screening.contacts also chooses the rating's contact model
   RatingOptions rating;
   /// kg; unset: the mesh's volume x density (mass properties).
   std::optional<double> mass;

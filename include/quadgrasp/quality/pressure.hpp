@@ -30,9 +30,16 @@
 
 namespace quadgrasp {
 
-enum class PressureModel { kParaboloid, kParabolicCylinder, kUniform, kHyperbolicParaboloid };
+/// kMesh: sampled from the mesh under the pad (quality/mesh_contact.hpp), no fitted shape.
+enum class PressureModel {
+  kParaboloid,
+  kParabolicCylinder,
+  kUniform,
+  kHyperbolicParaboloid,
+  kMesh
+};
 
-/// "paraboloid", "parabolic_cylinder", "uniform", "hyperbolic_paraboloid".
+/// "paraboloid", "parabolic_cylinder", "uniform", "hyperbolic_paraboloid", "mesh".
 std::string to_string(PressureModel model);
 
 /// Curvatures below this (1/m, a radius of a kilometre) count as flat when a model has to be

@@ -47,6 +47,7 @@ struct PadFrame {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();   ///< centre of the pad's contact face, m
   Eigen::Vector3d axis_u = Eigen::Vector3d::UnitY();  ///< unit, along the pad's width (TCP y)
   Eigen::Vector3d axis_v = Eigen::Vector3d::UnitZ();  ///< unit, along its height (TCP z)
+  Eigen::Vector3d closing = Eigen::Vector3d::UnitX();  ///< unit, toward the object (+-TCP x)
   double half_u = 0.01;                               ///< m, pad_width / 2
   double half_v = 0.01;                               ///< m, pad_height / 2
 };
@@ -142,10 +143,15 @@ ContactKey contact_key(const GraspContact& contact, const PadFrame& pad);
 /// per planning run. Results are the same as rate_grasp's (up to the sign of the contact
 /// axes, which the pressure and the wrench space do not depend on for an even number of
 /// azimuths).
+struct MeshContactContext;
+
 class GraspRater {
  public:
+  /// mesh: when given (not owned; outlives the rater), contacts are rated on the mesh under
+  /// the pads (mesh_contact.hpp, rate_contact_on_mesh), else by the fitted closed forms.
   GraspRater(const Gripper& gripper, const Eigen::Vector3d& center_of_mass, double torque_scale,
-             double mass, const RatingOptions& options = {});
+             double mass, const RatingOptions& options = {},
+             const MeshContactContext* mesh = nullptr);
 
   GraspRating rate(const std::array<GraspContact, 2>& contacts,
                    const std::array<PadFrame, 2>& pads);
@@ -162,6 +168,7 @@ class GraspRater {
   double torque_scale_;
   double mass_;
   RatingOptions options_;
+  const MeshContactContext* mesh_ = nullptr;
   std::map<ContactKey, RatedContact> contacts_;
   std::map<std::pair<ContactKey, ContactKey>, GraspRating> grasps_;
   std::size_t requests_ = 0;

@@ -20,6 +20,12 @@
 //    (and at most the pad thickness: a bump deeper than the rubber is not a face contact),
 //    to the smallest collision-free opening (bisection to touch_resolution). That opening is
 //    Candidate::closing_width; the contacts stay on the fitted surfaces.
+//  With contacts = mesh (the default), before the collision test each pad closes onto the
+//  mesh under it (candidates/pad_gap.hpp): the opening becomes the distance between the two
+//  first touches (a pad on a recessed lid closes onto the rim around it), the TCP moves to
+//  their midpoint along the closing axis, and a contact whose touch stands out of its fitted
+//  surface by more than the surface's max_error moves to the touch (normal of the touched
+//  face). width is then that opening; the opening tests run again on it.
 // The approach path (fingers open, moving in along z) is not tested.
 #pragma once
 
@@ -28,6 +34,7 @@
 
 #include "quadgrasp/candidates/candidate.hpp"
 #include "quadgrasp/candidates/generate.hpp"
+#include "quadgrasp/candidates/pad_gap.hpp"
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/surfaces/surface.hpp"
@@ -57,6 +64,8 @@ struct ScreeningOptions {
   double contact_allowance = 0.001;
   /// m: how finely the closing search locates the opening at which the pads touch.
   double touch_resolution = 0.0001;
+  /// Where the pads touch: the fitted surfaces (the paper's) or the mesh under the pads.
+  ContactModel contacts = ContactModel::kMesh;
 };
 
 /// Names of the gripper boxes that intersect the object at this TCP pose (object frame) and
@@ -80,7 +89,9 @@ std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
                                          const std::vector<Surface>& surfaces = {});
 
 /// The whole stage from (mesh, surfaces, gripper): generate every posture, then screen it,
-/// building the collision model once.
+/// building the collision model once. When none is feasible and candidate_options.antipodal,
+/// antipodal pairs sampled on the mesh (candidates/antipodal.hpp; the gripper's friction and
+/// opening) are generated and screened too, after the others.
 std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
                                        const std::vector<Surface>& surfaces, const Gripper& gripper,
                                        const CandidateOptions& candidate_options = {},

@@ -1,0 +1,37 @@
+// Antipodal pairs sampled on the mesh: the generator of Dex-Net and GPD, for objects whose
+// surfaces give no pair (a further generator, not the paper's).
+//
+// Input: the mesh (object frame, metres), the surface id of each face (-1 where none), and
+// AntipodalOptions. Output: postures of kind antipodal. Sampling, deterministic: `points`
+// points spread over the surface by area (point k at the (k + 1/2)/points quantile of the
+// cumulative face area; inside its face by the square-root barycentric map of that quantile
+// and the golden-ratio sequence). From each, the line along the inward face normal to the
+// first face it leaves the object through (the far side); the pair is kept when it is at most
+// max_width apart and the far side's outward normal lies inside the friction cone about the
+// line (angle <= atan(mu); the near side is on the line's axis by construction). At most
+// max_pairs pairs, in sample order; for each, `approaches` approach directions evenly spaced
+// about the closing axis (from Eigen's unitOrthogonal of the closing axis). Contacts: the two
+// sample points with their face normals; the left (-x) pad on the sampled point.
+#pragma once
+
+#include <vector>
+
+#include "quadgrasp/candidates/candidate.hpp"
+#include "quadgrasp/mesh/mesh.hpp"
+
+namespace quadgrasp {
+
+struct AntipodalOptions {
+  int points = 256;       ///< surface samples
+  int max_pairs = 64;     ///< pairs kept
+  int approaches = 8;     ///< approach directions per pair
+  double friction = 0.5;  ///< mu: the friction cone's half-angle is atan(mu)
+  double max_width = 0.08;  ///< m, the widest pair kept (the gripper's opening)
+  double min_width = 0.0;   ///< m
+};
+
+std::vector<Candidate> antipodal_candidates(const TriangleMesh& mesh,
+                                            const std::vector<int>& face_surface,
+                                            const AntipodalOptions& options = {});
+
+}  // namespace quadgrasp

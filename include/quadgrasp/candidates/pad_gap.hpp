@@ -1,0 +1,86 @@
+// The gap between a pad's face and the mesh under it: the distance from the face to the
+// first mesh face met along the closing direction, sampled on a regular grid of parallel
+// rays over the pad rectangle. All rays are parallel, so the grid is cast as an orthographic
+// depth raster (each triangle projected on the pad's plane writes the rays it covers), which
+// costs O(faces under the pad + rays) instead of rays x faces.
+//
+// Inputs: the mesh (object frame, metres) with a FaceIndex built once, the pad's face
+// (centre, in-plane axes, closing direction toward the object), the window of the pad
+// rectangle to sample, the grid size and the depth range. Output: a GapField value.
+// Only faces turned toward the pad (outward normal against the closing direction) are seen:
+// the first surface a closing pad meets.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "quadgrasp/mesh/mesh.hpp"
+
+namespace quadgrasp {
+
+/// Where grasp contacts come from: the fitted surfaces alone (the paper's closed forms), or
+/// the mesh under the pads (closed forms kept where the pad lies wholly on its fitted patch).
+enum class ContactModel { kFitted, kMesh };
+
+/// "fitted", "mesh".
+const char* to_string(ContactModel model);
+
+/// Faces binned by their bounding boxes in a uniform grid over the mesh's bounding box,
+/// built once per mesh. Immutable.
+class FaceIndex {
+ public:
+  explicit FaceIndex(const TriangleMesh& mesh);
+  /// Faces whose bounding box meets the box [lo, hi], ascending, each once.
+  std::vector<int> query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
+
+ private:
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  double cell_ = 1.0;
+  Eigen::Vector3i cells_ = Eigen::Vector3i::Ones();
+  std::vector<std::vector<int>> bins_;
+  std::vector<Eigen::Vector3d> face_lo_, face_hi_;
+  Eigen::Vector3i cell_of(const Eigen::Vector3d& p) const;
+};
+
+/// A pad's contact face in the object frame.
+struct PadPlane {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();    ///< m, centre of the pad face
+  Eigen::Vector3d axis_u = Eigen::Vector3d::UnitY();   ///< unit, in the face
+  Eigen::Vector3d axis_v = Eigen::Vector3d::UnitZ();   ///< unit, in the face
+  Eigen::Vector3d closing = Eigen::Vector3d::UnitX();  ///< unit, from the pad toward the object
+  double half_u = 0.01;                                ///< m
+  double half_v = 0.01;                                ///< m
+};
+
+/// The sampled gap. Ray (i, j) starts at center + u_i axis_u + v_j axis_v, u_i = u0 + (i+1/2) du,
+/// v_j = v0 + (j+1/2) dv; gap is the signed distance along `closing` to the first face
+/// (negative: the mesh stands out of the face plane), +infinity where none in range.
+struct GapField {
+  int nu = 0, nv = 0;
+  double u0 = 0.0, v0 = 0.0, du = 0.0, dv = 0.0;  ///< m
+  std::vector<double> gap;                        ///< m, index i * nv + j
+  std::vector<int> face;                          ///< the face hit, -1 where none
+
+  double cell_area() const { return du * dv; }
+  Eigen::Vector2d cell_center(int i, int j) const {
+    return {u0 + (i + 0.5) * du, v0 + (j + 0.5) * dv};
+  }
+  int hits() const;
+  double min_gap() const;  ///< +infinity when nothing was hit
+};
+
+/// Samples the gap over the window [u_lo, u_hi] x [v_lo, v_hi] (pad coordinates, m) on an
+/// nu x nv grid, seeing faces with gap in [-behind, ahead] (m). Throws std::invalid_argument
+/// for an empty window or grid.
+GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
+                       const Eigen::Vector2d& window_lo, const Eigen::Vector2d& window_hi,
+                       int nu, int nv, double behind, double ahead);
+
+/// The whole pad rectangle at the default resolution.
+GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
+                       double behind, double ahead);
+
+/// Rays per pad side in pad_gap_field's default: 32 x 32 rays, cells of 0.6 mm on a 20 mm pad.
+inline constexpr int kPadGapRays = 32;
+
+}  // namespace quadgrasp

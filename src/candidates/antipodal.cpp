@@ -1,0 +1,95 @@
+#include "quadgrasp/candidates/antipodal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <optional>
+
+#include "posture.hpp"
+#include "quadgrasp/candidates/raycast.hpp"
+
+namespace quadgrasp {
+namespace {
+
+// m: a line does not leave through the face it starts on, nor one this close to its start.
+constexpr double kSelfHit = 1e-6;
+// The golden-ratio conjugate, for the second, well-spread coordinate inside a face.
+constexpr double kGoldenFraction = 0.6180339887498949;
+
+struct Sample {
+  Eigen::Vector3d point;
+  int face;
+};
+
+std::vector<Sample> sample_surface(const TriangleMesh& mesh, int count) {
+  std::vector<double> cumulative(static_cast<size_t>(mesh.face_count()));
+  double total = 0.0;
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    total += face_area(mesh, f);
+    cumulative[static_cast<size_t>(f)] = total;
+  }
+  std::vector<Sample> out;
+  if (!(total > 0.0)) return out;
+  for (int k = 0; k < count; ++k) {
+    const double at = (k + 0.5) / count * total;
+    const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), at);
+    const int f = static_cast<int>(std::min<std::ptrdiff_t>(it - cumulative.begin(),
+                                                            mesh.face_count() - 1));
+    const double before = f > 0 ? cumulative[static_cast<size_t>(f - 1)] : 0.0;
+    const double span = cumulative[static_cast<size_t>(f)] - before;
+    const double s = span > 0.0 ? std::clamp((at - before) / span, 0.0, 1.0) : 0.5;
+    const double t = std::fmod((k + 1) * kGoldenFraction, 1.0);
+    const auto c = mesh.corners(f);
+    const double r = std::sqrt(s);
+    out.push_back({(1.0 - r) * c[0] + r * (1.0 - t) * c[1] + r * t * c[2], f});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Candidate> antipodal_candidates(const TriangleMesh& mesh,
+                                            const std::vector<int>& face_surface,
+                                            const AntipodalOptions& options) {
+  std::vector<Candidate> out;
+  std::vector<int> all(static_cast<size_t>(mesh.face_count()));
+  std::iota(all.begin(), all.end(), 0);
+  const double cone = std::cos(std::atan(std::max(options.friction, 0.0)));
+  auto surface_of = [&](int f) {
+    return f >= 0 && static_cast<size_t>(f) < face_surface.size()
+               ? face_surface[static_cast<size_t>(f)]
+               : -1;
+  };
+  int pairs = 0;
+  for (const Sample& s : sample_surface(mesh, std::max(options.points, 0))) {
+    if (pairs >= options.max_pairs) break;
+    const Eigen::Vector3d n = face_normal(mesh, s.face);
+    if (n.isZero()) continue;
+    const Eigen::Vector3d x = -n;  // inward
+    std::optional<LineHit> far;
+    for (const LineHit& h : intersect_line(mesh, all, s.point, x)) {
+      if (h.t <= kSelfHit || h.face == s.face) continue;
+      if (face_normal(mesh, h.face).dot(x) <= 0.0) continue;  // entering again: not the far side
+      far = h;
+      break;
+    }
+    if (!far || far->t > options.max_width || far->t < options.min_width) continue;
+    const Eigen::Vector3d far_normal = face_normal(mesh, far->face);
+    if (far_normal.dot(x) < cone) continue;  // outside the friction cone
+    ++pairs;
+    const int a = surface_of(s.face), b = surface_of(far->face);
+    const std::vector<Contact> contacts = {Contact{a, s.point, n},
+                                           Contact{b, far->point, far_normal}};
+    const Eigen::Vector3d r0 = x.unitOrthogonal(), r1 = x.cross(r0);
+    for (int k = 0; k < options.approaches; ++k) {
+      const double phi = 2.0 * std::numbers::pi * k / options.approaches;
+      const Eigen::Vector3d approach = std::cos(phi) * r0 + std::sin(phi) * r1;
+      out.push_back(detail::make_posture(CandidateKind::kAntipodal, {a, b}, x, approach, s.point,
+                                         far->point, contacts, Rejection::kNone));
+    }
+  }
+  return out;
+}
+
+}  // namespace quadgrasp

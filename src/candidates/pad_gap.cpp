@@ -1,0 +1,165 @@
+#include "quadgrasp/candidates/pad_gap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace quadgrasp {
+namespace {
+
+// Bins per axis at most, so the index stays small for any mesh.
+constexpr int kMaxBinsPerAxis = 64;
+// A ray on a shared edge counts for both triangles (the nearer wins): barycentric slack.
+constexpr double kEdgeSlack = 1e-12;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+const char* to_string(ContactModel model) {
+  return model == ContactModel::kFitted ? "fitted" : "mesh";
+}
+
+FaceIndex::FaceIndex(const TriangleMesh& mesh) {
+  const int n = mesh.face_count();
+  face_lo_.resize(static_cast<size_t>(n));
+  face_hi_.resize(static_cast<size_t>(n));
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
+  for (int f = 0; f < n; ++f) {
+    Eigen::Vector3d a = Eigen::Vector3d::Constant(kInfinity), b = -a;
+    for (const Eigen::Vector3d& p : mesh.corners(f)) {
+      a = a.cwiseMin(p);
+      b = b.cwiseMax(p);
+    }
+    face_lo_[static_cast<size_t>(f)] = a;
+    face_hi_[static_cast<size_t>(f)] = b;
+    lo = lo.cwiseMin(a);
+    hi = hi.cwiseMax(b);
+  }
+  if (n == 0) lo = hi = Eigen::Vector3d::Zero();
+  origin_ = lo;
+  const Eigen::Vector3d extent = (hi - lo).cwiseMax(1e-12);
+  // About one face per bin on a surface mesh: cells ~ extent / sqrt(faces).
+  const double per_axis = std::clamp(std::sqrt(static_cast<double>(std::max(n, 1))), 1.0,
+                                     static_cast<double>(kMaxBinsPerAxis));
+  cell_ = extent.maxCoeff() / per_axis;
+  for (int k = 0; k < 3; ++k)
+    cells_[k] = std::clamp(static_cast<int>(std::ceil(extent[k] / cell_)), 1, kMaxBinsPerAxis);
+  bins_.assign(static_cast<size_t>(cells_.prod()), {});
+  for (int f = 0; f < n; ++f) {
+    const Eigen::Vector3i a = cell_of(face_lo_[static_cast<size_t>(f)]);
+    const Eigen::Vector3i b = cell_of(face_hi_[static_cast<size_t>(f)]);
+    for (int x = a.x(); x <= b.x(); ++x)
+      for (int y = a.y(); y <= b.y(); ++y)
+        for (int z = a.z(); z <= b.z(); ++z)
+          bins_[static_cast<size_t>((x * cells_.y() + y) * cells_.z() + z)].push_back(f);
+  }
+}
+
+Eigen::Vector3i FaceIndex::cell_of(const Eigen::Vector3d& p) const {
+  Eigen::Vector3i c;
+  for (int k = 0; k < 3; ++k)
+    c[k] = std::clamp(static_cast<int>(std::floor((p[k] - origin_[k]) / cell_)), 0, cells_[k] - 1);
+  return c;
+}
+
+std::vector<int> FaceIndex::query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
+  std::vector<int> out;
+  const Eigen::Vector3i a = cell_of(lo), b = cell_of(hi);
+  for (int x = a.x(); x <= b.x(); ++x)
+    for (int y = a.y(); y <= b.y(); ++y)
+      for (int z = a.z(); z <= b.z(); ++z)
+        for (int f : bins_[static_cast<size_t>((x * cells_.y() + y) * cells_.z() + z)]) {
+          const Eigen::Vector3d& fl = face_lo_[static_cast<size_t>(f)];
+          const Eigen::Vector3d& fh = face_hi_[static_cast<size_t>(f)];
+          if ((fl.array() <= hi.array()).all() && (fh.array() >= lo.array()).all())
+            out.push_back(f);
+        }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+int GapField::hits() const {
+  return static_cast<int>(std::count_if(face.begin(), face.end(), [](int f) { return f >= 0; }));
+}
+
+double GapField::min_gap() const {
+  double g = kInfinity;
+  for (double x : gap) g = std::min(g, x);
+  return g;
+}
+
+GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
+                       const Eigen::Vector2d& window_lo, const Eigen::Vector2d& window_hi, int nu,
+                       int nv, double behind, double ahead) {
+  if (nu <= 0 || nv <= 0 || !((window_hi - window_lo).array() > 0.0).all())
+    throw std::invalid_argument("pad gap window or grid is empty");
+  GapField g;
+  g.nu = nu;
+  g.nv = nv;
+  g.u0 = window_lo.x();
+  g.v0 = window_lo.y();
+  g.du = (window_hi.x() - window_lo.x()) / nu;
+  g.dv = (window_hi.y() - window_lo.y()) / nv;
+  g.gap.assign(static_cast<size_t>(nu) * static_cast<size_t>(nv), kInfinity);
+  g.face.assign(g.gap.size(), -1);
+  // The prism the rays sweep, as an axis-aligned box for the index.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
+  for (double u : {window_lo.x(), window_hi.x()})
+    for (double v : {window_lo.y(), window_hi.y()})
+      for (double t : {-behind, ahead}) {
+        const Eigen::Vector3d p = pad.center + u * pad.axis_u + v * pad.axis_v + t * pad.closing;
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+  for (int f : index.query(lo, hi)) {
+    if (face_area_vector(mesh, f).dot(pad.closing) >= 0.0) continue;  // turned away
+    const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
+    std::array<Eigen::Vector3d, 3> q;  // (u, v, t) in the pad's frame
+    for (size_t k = 0; k < 3; ++k) {
+      const Eigen::Vector3d d = corners[k] - pad.center;
+      q[k] = Eigen::Vector3d(d.dot(pad.axis_u), d.dot(pad.axis_v), d.dot(pad.closing));
+    }
+    const double t_min = std::min({q[0].z(), q[1].z(), q[2].z()});
+    const double t_max = std::max({q[0].z(), q[1].z(), q[2].z()});
+    if (t_max < -behind || t_min > ahead) continue;
+    const Eigen::Vector2d e1 = (q[1] - q[0]).head<2>(), e2 = (q[2] - q[0]).head<2>();
+    const double det = e1.x() * e2.y() - e1.y() * e2.x();
+    if (det == 0.0) continue;  // edge-on to the rays
+    const double u_lo = std::min({q[0].x(), q[1].x(), q[2].x()});
+    const double u_hi = std::max({q[0].x(), q[1].x(), q[2].x()});
+    const double v_lo = std::min({q[0].y(), q[1].y(), q[2].y()});
+    const double v_hi = std::max({q[0].y(), q[1].y(), q[2].y()});
+    const int i0 = std::max(0, static_cast<int>(std::ceil((u_lo - g.u0) / g.du - 0.5)));
+    const int i1 = std::min(nu - 1, static_cast<int>(std::floor((u_hi - g.u0) / g.du - 0.5)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil((v_lo - g.v0) / g.dv - 0.5)));
+    const int j1 = std::min(nv - 1, static_cast<int>(std::floor((v_hi - g.v0) / g.dv - 0.5)));
+    for (int i = i0; i <= i1; ++i) {
+      for (int j = j0; j <= j1; ++j) {
+        const Eigen::Vector2d x = g.cell_center(i, j) - q[0].head<2>();
+        const double b1 = (x.x() * e2.y() - x.y() * e2.x()) / det;
+        const double b2 = (e1.x() * x.y() - e1.y() * x.x()) / det;
+        if (b1 < -kEdgeSlack || b2 < -kEdgeSlack || b1 + b2 > 1.0 + kEdgeSlack) continue;
+        const double t = q[0].z() + b1 * (q[1].z() - q[0].z()) + b2 * (q[2].z() - q[0].z());
+        if (t < -behind || t > ahead) continue;
+        const size_t k = static_cast<size_t>(i) * static_cast<size_t>(nv) + static_cast<size_t>(j);
+        if (t < g.gap[k]) {
+          g.gap[k] = t;
+          g.face[k] = f;
+        }
+      }
+    }
+  }
+  return g;
+}
+
+GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
+                       double behind, double ahead) {
+  return pad_gap_field(mesh, index, pad, Eigen::Vector2d(-pad.half_u, -pad.half_v),
+                       Eigen::Vector2d(pad.half_u, pad.half_v), kPadGapRays, kPadGapRays, behind,
+                       ahead);
+}
+
+}  // namespace quadgrasp

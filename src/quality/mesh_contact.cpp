@@ -1,0 +1,363 @@
+#include "quadgrasp/quality/mesh_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include "quadgrasp/quality/curvature.hpp"
+
+namespace quadgrasp {
+namespace {
+
+// A contact region narrower than this fraction of the sampled window (either side) is
+// sampled again on a window around it, at most kMaxRefinements times, so that it keeps
+// about kPadGapRays * kRefineFraction samples across.
+constexpr double kRefineFraction = 0.5;
+constexpr int kMaxRefinements = 2;
+// Relative slack on "inside the closed form's contact region" (its gap below delta).
+constexpr double kRegionSlack = 1e-9;
+
+struct Region {
+  int i_lo = 0, i_hi = -1, j_lo = 0, j_hi = -1;  // cells with p > 0 (inclusive)
+};
+
+size_t cell(const GapField& g, int i, int j) {
+  return static_cast<size_t>(i) * static_cast<size_t>(g.nv) + static_cast<size_t>(j);
+}
+
+// delta with sum_i max(0, delta - h_i) = volume over the sorted gaps h (exact: the sum is
+// piecewise linear in delta).
+double solve_delta(const std::vector<double>& sorted_h, double volume) {
+  double sum = 0.0;
+  for (size_t m = 0; m < sorted_h.size(); ++m) {
+    sum += sorted_h[m];
+    const double delta = (volume + sum) / static_cast<double>(m + 1);
+    if (m + 1 == sorted_h.size() || delta <= sorted_h[m + 1]) return delta;
+  }
+  return 0.0;
+}
+
+// Slope of the gap at cell (i, j) along one grid axis (step di, dj): the one-sided
+// differences' minmod (the smaller when they agree in sign, else 0), so a step (a rim's edge)
+// reads as flat on its flat side; 0 where a neighbour has no hit.
+double slope(const GapField& g, int i, int j, int di, int dj, double step) {
+  const double c = g.gap[cell(g, i, j)];
+  auto at = [&](int k) {
+    const int a = i + k * di, b = j + k * dj;
+    return a < 0 || b < 0 || a >= g.nu || b >= g.nv
+               ? std::numeric_limits<double>::infinity()
+               : g.gap[cell(g, a, b)];
+  };
+  const double lo = at(-1), hi = at(1);
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return 0.0;
+  const double back = (c - lo) / step, ahead = (hi - c) / step;
+  if (back * ahead <= 0.0) return 0.0;
+  return std::abs(back) < std::abs(ahead) ? back : ahead;
+}
+
+// The area where the gap is below delta: each cell's share under the gap's linear model in
+// the cell (exact for a gap linear across the cell along one axis), so the region's border
+// is located within a cell rather than rounded to whole cells.
+double contact_area(const GapField& g, double g_min, double delta) {
+  double cells = 0.0;
+  for (int i = 0; i < g.nu; ++i)
+    for (int j = 0; j < g.nv; ++j) {
+      const double h = g.gap[cell(g, i, j)] - g_min;
+      if (!std::isfinite(h)) continue;
+      const double spread = std::abs(slope(g, i, j, 1, 0, g.du)) * g.du +
+                            std::abs(slope(g, i, j, 0, 1, g.dv)) * g.dv;
+      if (spread > 0.0)
+        cells += std::clamp(0.5 + (delta - h) / spread, 0.0, 1.0);
+      else
+        cells += h < delta ? 1.0 : 0.0;
+    }
+  return cells * g.cell_area();
+}
+
+ContactPressure solve_gaps(const GapField& g, double stiffness, double force, Region& region) {
+  const double g_min = g.min_gap();
+  if (!std::isfinite(g_min)) throw std::invalid_argument("no mesh under the pad");
+  std::vector<double> h;
+  for (double x : g.gap)
+    if (std::isfinite(x)) h.push_back(x - g_min);
+  std::sort(h.begin(), h.end());
+  const double delta = solve_delta(h, force / (stiffness * g.cell_area()));
+  ContactPressure p;
+  p.model = PressureModel::kMesh;
+  p.closed_form = false;
+  p.stiffness = stiffness;
+  p.force = force;
+  p.delta = delta;
+  p.peak_pressure = stiffness * delta;
+  double weight = 0.0;
+  Eigen::Vector2d first = Eigen::Vector2d::Zero();
+  region = Region{g.nu, -1, g.nv, -1};
+  for (int i = 0; i < g.nu; ++i)
+    for (int j = 0; j < g.nv; ++j) {
+      const double w = delta - (g.gap[cell(g, i, j)] - g_min);
+      if (!(w > 0.0)) continue;
+      weight += w;
+      first += w * g.cell_center(i, j);
+      region.i_lo = std::min(region.i_lo, i);
+      region.i_hi = std::max(region.i_hi, i);
+      region.j_lo = std::min(region.j_lo, j);
+      region.j_hi = std::max(region.j_hi, j);
+    }
+  p.center = first / weight;
+  double distance = 0.0;
+  for (int i = region.i_lo; i <= region.i_hi; ++i)
+    for (int j = region.j_lo; j <= region.j_hi; ++j) {
+      const double w = delta - (g.gap[cell(g, i, j)] - g_min);
+      if (w > 0.0) distance += w * (g.cell_center(i, j) - p.center).norm();
+    }
+  p.torsion_radius = distance / weight;
+  p.area = contact_area(g, g_min, delta);
+  p.semi_axes = Eigen::Vector2d(0.5 * (region.i_hi - region.i_lo + 1) * g.du,
+                                0.5 * (region.j_hi - region.j_lo + 1) * g.dv);
+  p.clipped = region.i_lo == 0 || region.j_lo == 0 || region.i_hi == g.nu - 1 ||
+              region.j_hi == g.nv - 1;
+  return p;
+}
+
+struct Sampled {
+  GapField full;   // the whole pad
+  GapField field;  // the last window sampled
+  ContactPressure pressure;
+};
+
+std::optional<Sampled> sample(const TriangleMesh& mesh, const FaceIndex& index,
+                              const PadPlane& pad, double stiffness, double force, double behind,
+                              double ahead) {
+  Sampled s;
+  s.full = pad_gap_field(mesh, index, pad, behind, ahead);
+  if (s.full.hits() == 0) return std::nullopt;
+  s.field = s.full;
+  Region region;
+  s.pressure = solve_gaps(s.field, stiffness, force, region);
+  for (int step = 0; step < kMaxRefinements; ++step) {
+    const GapField& g = s.field;
+    const double width = (region.i_hi - region.i_lo + 3) * g.du;
+    const double height = (region.j_hi - region.j_lo + 3) * g.dv;
+    if (width >= kRefineFraction * g.nu * g.du && height >= kRefineFraction * g.nv * g.dv) break;
+    // One cell beyond the region each side: the region's true border lies there.
+    const Eigen::Vector2d lo(std::max(-pad.half_u, g.u0 + (region.i_lo - 1) * g.du),
+                             std::max(-pad.half_v, g.v0 + (region.j_lo - 1) * g.dv));
+    const Eigen::Vector2d hi(std::min(pad.half_u, g.u0 + (region.i_hi + 2) * g.du),
+                             std::min(pad.half_v, g.v0 + (region.j_hi + 2) * g.dv));
+    GapField finer =
+        pad_gap_field(mesh, index, pad, lo, hi, kPadGapRays, kPadGapRays, behind, ahead);
+    if (finer.hits() == 0) break;
+    s.field = std::move(finer);
+    s.pressure = solve_gaps(s.field, stiffness, force, region);
+  }
+  return s;
+}
+
+MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, const Sampled& s) {
+  const GapField& g = s.field;
+  MeshPressure m;
+  m.pressure = s.pressure;
+  m.touch_gap = g.min_gap();
+  size_t touch = 0;
+  for (size_t k = 0; k < g.gap.size(); ++k)
+    if (g.gap[k] < g.gap[touch]) touch = k;
+  const int ti = static_cast<int>(touch / static_cast<size_t>(g.nv));
+  const int tj = static_cast<int>(touch % static_cast<size_t>(g.nv));
+  m.first_touch_uv = g.cell_center(ti, tj);
+  auto point = [&](const Eigen::Vector2d& uv, double gap) -> Eigen::Vector3d {
+    return pad.center + uv.x() * pad.axis_u + uv.y() * pad.axis_v + gap * pad.closing;
+  };
+  m.first_touch = point(m.first_touch_uv, m.touch_gap);
+  Eigen::Vector3d cop = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+  double weight = 0.0;
+  for (int i = 0; i < g.nu; ++i)
+    for (int j = 0; j < g.nv; ++j) {
+      const size_t k = cell(g, i, j);
+      const double w = s.pressure.delta - (g.gap[k] - m.touch_gap);
+      if (!(w > 0.0)) continue;
+      weight += w;
+      cop += w * point(g.cell_center(i, j), g.gap[k]);
+      normal += w * face_normal(mesh, g.face[k]);
+      m.faces.push_back(g.face[k]);
+    }
+  m.center_of_pressure = cop / weight;
+  m.normal = normal.norm() > 0.0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d(-pad.closing);
+  m.pressure.center -= m.first_touch_uv;
+  std::sort(m.faces.begin(), m.faces.end());
+  m.faces.erase(std::unique(m.faces.begin(), m.faces.end()), m.faces.end());
+  return m;
+}
+
+// Tangent axes at a normal from the pad's axes (Gram-Schmidt, u first, u x v = n).
+void tangents(const Eigen::Vector3d& n, const Eigen::Vector3d& pad_u, Eigen::Vector3d& u,
+              Eigen::Vector3d& v) {
+  u = pad_u - pad_u.dot(n) * n;
+  u = u.norm() > 1e-9 ? Eigen::Vector3d(u.normalized()) : n.unitOrthogonal();
+  v = n.cross(u);
+}
+
+// The pad rectangle in the (u, v) tangent coordinates about `origin`.
+PadRectangle pad_rectangle(const PadFrame& pad, const Eigen::Vector3d& origin,
+                           const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  const Eigen::Vector3d offset = pad.center - origin;
+  const double ou = offset.dot(u), ov = offset.dot(v);
+  return PadRectangle{ou - pad.half_u, ou + pad.half_u, ov - pad.half_v, ov + pad.half_v};
+}
+
+RatedContact from_mesh(const MeshPressure& m, const GraspContact& contact, const PadFrame& pad) {
+  RatedContact r;
+  if (contact.surface) {
+    r.surface_id = contact.surface->id;
+    r.surface_type = contact.surface->type;
+  }
+  r.position = m.first_touch;
+  r.normal = m.normal;
+  tangents(r.normal, pad.axis_u, r.tangent_u, r.tangent_v);
+  r.pad = pad_rectangle(pad, r.position, r.tangent_u, r.tangent_v);
+  r.pressure = m.pressure;
+  r.center_of_pressure = m.center_of_pressure;
+  const Eigen::Vector3d offset = r.center_of_pressure - r.position;
+  r.pressure.center = Eigen::Vector2d(offset.dot(r.tangent_u), offset.dot(r.tangent_v));
+  return r;
+}
+
+double fit_distance(const Surface& s, const Eigen::Vector3d& x) {
+  const double gradient = s.quadric.gradient(x).norm();
+  return gradient > 0.0 ? std::abs(s.quadric.value(x)) / gradient
+                        : std::numeric_limits<double>::infinity();
+}
+
+// The gap of the closed form's local shape at tangent coordinates y (the parts the model uses).
+double model_gap(const RatedContact& r, const LocalShape& shape, const Eigen::Vector2d& y) {
+  switch (r.pressure.model) {
+    case PressureModel::kUniform:
+      return 0.0;
+    case PressureModel::kParabolicCylinder: {
+      const Eigen::Vector2d d1 = shape.directions.col(0);
+      const double across = d1.dot(y);
+      return 0.5 * shape.curvatures(0) * across * across;
+    }
+    default:
+      return 0.5 * y.dot(shape.hessian * y);
+  }
+}
+
+// Whether the closed form's contact region lies wholly on the fitted patch: every sample in it
+// hits the patch's faces within the fit tolerance, and the pad first touches the mesh where
+// it touches the fit.
+bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, const Sampled& s,
+                   const PadPlane& plane, const PadFrame& pad, const MeshContactContext& ctx) {
+  const Surface& surface = *contact.surface;
+  const double fit_gap = (contact.position - plane.center).dot(plane.closing);
+  if (std::abs(s.full.min_gap() - fit_gap) > ctx.fit_tolerance) return false;
+  const LocalShape shape =
+      surface_local_shape(surface, fitted.position, fitted.normal, pad.axis_u, pad.axis_v);
+  const GapField& g = s.full;
+  const double delta = fitted.pressure.delta * (1.0 + kRegionSlack);
+  for (int i = 0; i < g.nu; ++i)
+    for (int j = 0; j < g.nv; ++j) {
+      const Eigen::Vector2d uv = g.cell_center(i, j);
+      const Eigen::Vector3d p = plane.center + uv.x() * plane.axis_u + uv.y() * plane.axis_v;
+      const Eigen::Vector3d d = p - fitted.position;
+      const Eigen::Vector2d y(d.dot(shape.tangent_u), d.dot(shape.tangent_v));
+      if (!(model_gap(fitted, shape, y) < delta)) continue;  // outside the closed form's region
+      const size_t k = cell(g, i, j);
+      const int f = g.face[k];
+      if (f < 0 || ctx.face_surface[static_cast<size_t>(f)] != surface.id) return false;
+      if (fit_distance(surface, p + g.gap[k] * plane.closing) > ctx.fit_tolerance) return false;
+    }
+  return true;
+}
+
+// A plane's uniform pressure acts only where the plane's faces lie under the pad.
+void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPlane& plane,
+                      const MeshContactContext& ctx, double behind, double ahead) {
+  GapField g = pad_gap_field(*ctx.mesh, *ctx.index, plane, behind, ahead);
+  int covered = 0;
+  for (size_t k = 0; k < g.gap.size(); ++k) {
+    const bool on = g.face[k] >= 0 && ctx.face_surface[static_cast<size_t>(g.face[k])] ==
+                                          plane_surface.id;
+    g.gap[k] = on ? 0.0 : std::numeric_limits<double>::infinity();
+    covered += on ? 1 : 0;
+  }
+  if (covered == static_cast<int>(g.gap.size()) || covered == 0) return;
+  Region region;
+  ContactPressure p = solve_gaps(g, r.pressure.stiffness, r.pressure.force, region);
+  p.model = PressureModel::kUniform;
+  p.clipped = true;
+  const Eigen::Vector3d cop_on_pad =
+      plane.center + p.center.x() * plane.axis_u + p.center.y() * plane.axis_v;
+  r.center_of_pressure = cop_on_pad - (cop_on_pad - r.position).dot(r.normal) * r.normal;
+  const Eigen::Vector3d offset = r.center_of_pressure - r.position;
+  p.center = Eigen::Vector2d(offset.dot(r.tangent_u), offset.dot(r.tangent_v));
+  r.pressure = p;
+}
+
+}  // namespace
+
+MeshContactContext make_mesh_contact_context(const TriangleMesh& mesh, const FaceIndex& index,
+                                             const std::vector<Surface>& surfaces,
+                                             ContactModel model, double fit_tolerance,
+                                             double behind) {
+  MeshContactContext c;
+  c.mesh = &mesh;
+  c.index = &index;
+  c.model = model;
+  c.fit_tolerance = fit_tolerance;
+  c.behind = behind;
+  c.face_surface.assign(static_cast<size_t>(mesh.face_count()), -1);
+  for (const Surface& s : surfaces)
+    for (int f : s.faces)
+      if (f >= 0 && f < mesh.face_count()) c.face_surface[static_cast<size_t>(f)] = s.id;
+  return c;
+}
+
+ContactPressure winkler_on_gaps(const GapField& field, double stiffness, double force) {
+  Region region;
+  return solve_gaps(field, stiffness, force, region);
+}
+
+PadPlane pad_plane(const PadFrame& pad) {
+  return PadPlane{pad.center, pad.axis_u, pad.axis_v, pad.closing, pad.half_u, pad.half_v};
+}
+
+std::optional<MeshPressure> mesh_pressure(const TriangleMesh& mesh, const FaceIndex& index,
+                                          const PadPlane& pad, double stiffness, double force,
+                                          double behind, double ahead) {
+  if (!(stiffness > 0.0) || !(force > 0.0))
+    throw std::invalid_argument("pad stiffness and grip force must be positive");
+  const std::optional<Sampled> s = sample(mesh, index, pad, stiffness, force, behind, ahead);
+  if (!s) return std::nullopt;
+  return to_mesh_pressure(mesh, pad, *s);
+}
+
+RatedContact rate_contact_on_mesh(const GraspContact& contact, const PadFrame& pad,
+                                  const Gripper& gripper, const MeshContactContext& ctx) {
+  if (ctx.mesh == nullptr || ctx.index == nullptr)
+    throw std::invalid_argument("mesh contact context has no mesh");
+  const PadPlane plane = pad_plane(pad);
+  const double stiffness = gripper.pad_modulus / gripper.pad_thickness;
+  const double ahead = gripper.pad_thickness;
+  const Surface* s = contact.surface;
+  if (ctx.model == ContactModel::kFitted && s != nullptr) {
+    RatedContact r = rate_contact(contact, pad, gripper);
+    if (s != nullptr && s->type == SurfaceType::kPlane)
+      uniform_on_patch(r, *s, plane, ctx, ctx.behind, ahead);
+    return r;
+  }
+  const std::optional<Sampled> sampled =
+      sample(*ctx.mesh, *ctx.index, plane, stiffness, gripper.grip_force, ctx.behind, ahead);
+  if (!sampled) {
+    if (s == nullptr) throw std::invalid_argument("no surface and no mesh under the pad");
+    return rate_contact(contact, pad, gripper);  // nothing under the pad: the fit
+  }
+  if (s != nullptr && is_graspable(s->type)) {
+    RatedContact fitted = rate_contact(contact, pad, gripper);
+    if (lies_on_patch(contact, fitted, *sampled, plane, pad, ctx)) return fitted;
+  }
+  return from_mesh(to_mesh_pressure(*ctx.mesh, plane, *sampled), contact, pad);
+}
+
+}  // namespace quadgrasp

@@ -1,0 +1,99 @@
+// Issue 13 end to end on generated objects: the recessed-lid can is taken across its height on
+// its rims (contacts from the mesh under the pads), an open cup by its rim across the wall
+// (wall pairs), and the contact model switch.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "quadgrasp/gripper/load.hpp"
+#include "quadgrasp/mesh/mass.hpp"
+#include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/plan/plan.hpp"
+#include "revolved.hpp"
+#include "test_support.hpp"
+
+using namespace quadgrasp;
+
+namespace {
+
+// Can of issue 13: 84 mm across (wider than the Franka's 80 mm), 34 mm high, lids recessed
+// 3 mm inside 3 mm rims.
+constexpr double kCanDiameter = 0.084, kCanHeight = 0.034, kRim = 0.003, kRecess = 0.003;
+constexpr double kWidthTolerance = 5e-4;  // m: a ray cell and the mesh's flat rim faces
+constexpr double kCanMass = 0.3;          // kg
+
+Plan plan_mesh(const TriangleMesh& mesh, double mass, ContactModel contacts) {
+  const Topology topology = compute_topology(mesh);
+  const MassProperties props = compute_mass_properties(mesh, topology);
+  PlanOptions options;
+  options.mass = mass;
+  options.screening.contacts = contacts;
+  return plan_grasps(mesh, topology, props, load_gripper("franka"), options);
+}
+
+}  // namespace
+
+TEST(MeshContactsPlan, RecessedCanIsTakenAcrossItsHeightOnTheRims) {
+  const TriangleMesh can = quadgrasp::testing::make_recessed_can(kCanDiameter, kCanHeight, kRim, kRecess);
+  const Plan plan = plan_mesh(can, kCanMass, ContactModel::kMesh);
+  ASSERT_GT(plan.feasible_count(), 0);
+  int across_height = 0;
+  for (const PlannedGrasp& g : plan.grasps) {
+    if (!g.candidate.feasible()) continue;
+    const Candidate& c = g.candidate;
+    // Every feasible grasp closes along the can's axis (across it, 84 mm, does not fit).
+    EXPECT_GT(std::abs(c.tcp.linear().col(0).z()), std::cos(0.01));
+    EXPECT_NEAR(c.width, kCanHeight, kWidthTolerance);
+    ASSERT_EQ(c.contacts.size(), 2u);
+    for (const Contact& k : c.contacts) {
+      const double r = k.position.head<2>().norm();
+      EXPECT_GE(r, 0.5 * kCanDiameter - kRim - kWidthTolerance);  // on the rim, not the lid
+      EXPECT_LE(r, 0.5 * kCanDiameter + kWidthTolerance);
+      EXPECT_TRUE(std::abs(k.position.z()) < kWidthTolerance ||
+                  std::abs(k.position.z() - kCanHeight) < kWidthTolerance);
+    }
+    ASSERT_TRUE(g.rating);
+    for (const RatedContact& rc : g.rating->contacts) {
+      EXPECT_EQ(rc.pressure.model, PressureModel::kMesh);
+      // The pressure acts on the 3 mm rim under the pad, not the pad's 3.6 cm^2.
+      EXPECT_LT(rc.pressure.area, 0.5 * 0.02 * 0.018);
+    }
+    ++across_height;
+  }
+  EXPECT_GT(across_height, 0);
+}
+
+TEST(MeshContactsPlan, RecessedCanWithFittedContactsHasNoGrasp) {
+  // The paper's contacts aim the pads at the lid centres (28 mm), where the rims stop them.
+  const TriangleMesh can = quadgrasp::testing::make_recessed_can(kCanDiameter, kCanHeight, kRim, kRecess);
+  const Plan plan = plan_mesh(can, kCanMass, ContactModel::kFitted);
+  for (const PlannedGrasp& g : plan.grasps)
+    if (g.candidate.feasible()) {
+      EXPECT_EQ(g.candidate.kind, CandidateKind::kAntipodal);
+    }
+}
+
+TEST(MeshContactsPlan, OpenCupGetsARimGraspAcrossTheWall) {
+  constexpr double kRadius = 0.04, kHeight = 0.09, kWall = 0.0025, kBase = 0.004;
+  const TriangleMesh cup = quadgrasp::testing::make_open_cup(kRadius, kHeight, kWall, kBase);
+  const Plan plan = plan_mesh(cup, 0.2, ContactModel::kMesh);
+  int walls = 0;
+  for (const PlannedGrasp& g : plan.grasps) {
+    const Candidate& c = g.candidate;
+    if (c.kind != CandidateKind::kWall || !c.feasible()) continue;
+    ++walls;
+    // A flat pad on the concave inner wall touches it at its two edges: the opening is the
+    // wall plus the inner circle's sagitta over half the pad's side (at most 10 mm).
+    const double ri = kRadius - kWall;
+    const double sagitta = ri - std::sqrt(ri * ri - 0.01 * 0.01);
+    EXPECT_GE(c.width, kWall - kWidthTolerance);
+    EXPECT_LE(c.width, kWall + sagitta + kWidthTolerance);
+    // Closing along the wall's normal (radial), the contacts near the rim.
+    const Eigen::Vector3d radial(c.tcp.translation().x(), c.tcp.translation().y(), 0.0);
+    EXPECT_GT(std::abs(c.tcp.linear().col(0).dot(radial.normalized())), std::cos(0.05));
+    EXPECT_GT(c.tcp.translation().z(), kHeight - 0.02);
+    ASSERT_TRUE(g.rating);
+    EXPECT_TRUE(g.rating->force_closure);
+  }
+  EXPECT_GT(walls, 0);
+}

@@ -1,0 +1,201 @@
+// Contacts from the mesh under the pad: the sampled Winkler pressure against the closed
+// forms on analytic meshes (within 2%), the choice between them, and a small flat tip.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+#include "quadgrasp/candidates/pad_gap.hpp"
+#include "quadgrasp/mesh/primitives.hpp"
+#include "quadgrasp/quality/mesh_contact.hpp"
+#include "quadgrasp/quality/pressure.hpp"
+
+using namespace quadgrasp;
+
+namespace {
+
+constexpr double kAgreement = 0.02;  // mesh-sampled vs closed form, relative (issue 13)
+constexpr double kStiffness = 1.0e6 / 0.003;  // K/h of the default pad, Pa/m
+constexpr double kForce = 20.0;               // N
+
+double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+// A 20 x 20 mm pad whose face touches the mesh at `touch`, closing along -outward.
+PadPlane pad_at(const Eigen::Vector3d& touch, const Eigen::Vector3d& outward,
+                const Eigen::Vector3d& u) {
+  PadPlane p;
+  p.center = touch;
+  p.closing = -outward.normalized();
+  p.axis_u = u.normalized();
+  p.axis_v = p.closing.cross(p.axis_u).normalized();
+  p.half_u = p.half_v = 0.01;
+  return p;
+}
+
+void expect_agrees(const MeshPressure& m, const ContactPressure& closed) {
+  EXPECT_LT(rel(m.pressure.delta, closed.delta), kAgreement);
+  EXPECT_LT(rel(m.pressure.area, closed.area), kAgreement);
+  EXPECT_LT(rel(m.pressure.torsion_radius, closed.torsion_radius), kAgreement);
+}
+
+}  // namespace
+
+TEST(MeshContact, SphereAgreesWithParaboloid) {
+  const double r = 0.03;
+  const TriangleMesh mesh = make_ellipsoid(Eigen::Vector3d::Constant(r), 256, 128);
+  const FaceIndex index(mesh);
+  const PadPlane pad = pad_at({r, 0.0, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  ASSERT_TRUE(m);
+  const ContactPressure closed =
+      winkler_pressure(PressureModel::kParaboloid, Eigen::Matrix2d::Identity() / r,
+                       PadRectangle{-0.01, 0.01, -0.01, 0.01}, kStiffness, kForce);
+  ASSERT_TRUE(closed.closed_form);
+  expect_agrees(*m, closed);
+  EXPECT_NEAR(m->center_of_pressure.y(), 0.0, 1e-4);
+  EXPECT_NEAR(m->center_of_pressure.z(), 0.0, 1e-4);
+  EXPECT_GT(m->normal.x(), std::cos(0.01));
+  EXPECT_FALSE(m->pressure.clipped);
+}
+
+TEST(MeshContact, CylinderAgreesWithParabolicCylinder) {
+  const double r = 0.025;
+  const TriangleMesh mesh = make_elliptic_cylinder(r, r, 0.08, 512, 8);
+  const FaceIndex index(mesh);
+  // u across the axis, v along it (z).
+  const PadPlane pad = pad_at({r, 0.0, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  ASSERT_TRUE(m);
+  Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
+  h(0, 0) = 1.0 / r;
+  const ContactPressure closed = winkler_pressure(PressureModel::kParabolicCylinder, h,
+                                                  PadRectangle{-0.01, 0.01, -0.01, 0.01},
+                                                  kStiffness, kForce);
+  ASSERT_TRUE(closed.closed_form);
+  expect_agrees(*m, closed);
+}
+
+TEST(MeshContact, PlaneAgreesWithUniform) {
+  const TriangleMesh mesh = make_box(Eigen::Vector3d(0.06, 0.06, 0.06), 6);
+  const FaceIndex index(mesh);
+  const PadPlane pad =
+      pad_at({0.03, 0.004, -0.002}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  ASSERT_TRUE(m);
+  const ContactPressure closed =
+      winkler_pressure(PressureModel::kUniform, Eigen::Matrix2d::Zero(),
+                       PadRectangle{-0.01, 0.01, -0.01, 0.01}, kStiffness, kForce);
+  expect_agrees(*m, closed);
+  EXPECT_NEAR(m->center_of_pressure.y(), 0.004, 1e-6);
+}
+
+TEST(MeshContact, PadOverAnEdgeCarriesTheForceOnTheHalfThatTouches) {
+  // The pad's centre on the box's edge: half the pad on the face, the force on that half.
+  const TriangleMesh mesh = make_box(Eigen::Vector3d(0.06, 0.06, 0.06), 6);
+  const FaceIndex index(mesh);
+  const PadPlane pad =
+      pad_at({0.03, 0.03, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  ASSERT_TRUE(m);
+  EXPECT_LT(rel(m->pressure.area, 2e-4), kAgreement);  // 10 x 20 mm
+  EXPECT_LT(rel(m->pressure.delta, kForce / (kStiffness * 2e-4)), kAgreement);
+  EXPECT_NEAR(m->center_of_pressure.y(), 0.025, 2e-4);
+  EXPECT_LT(rel(m->pressure.torsion_radius, torsion_radius_uniform_rectangle(0.005, 0.01)),
+            kAgreement);
+}
+
+TEST(MeshContact, RecessedFaceTouchesTheRimFirst) {
+  // A 3 mm step: the pad over it touches the raised part only.
+  const TriangleMesh low = make_box(Eigen::Vector3d(0.04, 0.04, 0.04), 4);
+  TriangleMesh mesh = low;
+  const TriangleMesh step = make_box(Eigen::Vector3d(0.01, 0.04, 0.04), 4);
+  const int offset = mesh.vertex_count();
+  for (const Eigen::Vector3d& v : step.vertices) mesh.vertices.push_back(v + Eigen::Vector3d(0.022, 0.015, 0.0));
+  for (const Eigen::Vector3i& f : step.faces) mesh.faces.push_back(f + Eigen::Vector3i::Constant(offset));
+  // The step's top face is at x = 0.027 over y in [-0.005, 0.035]; the box's face at x = 0.02.
+  const FaceIndex index(mesh);
+  const PadPlane pad =
+      pad_at({0.02, 0.0, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  ASSERT_TRUE(m);
+  EXPECT_NEAR(m->touch_gap, -0.007, 1e-9);
+  EXPECT_NEAR(m->center_of_pressure.x(), 0.027, 1e-9);
+  EXPECT_LT(rel(m->pressure.area, 0.015 * 0.02), kAgreement);  // y in [-0.005, 0.01]
+}
+
+namespace {
+
+// The end face of a 10 x 10 mm bar along x (the "1 cm^2 flat tip") as a fitted plane.
+struct Tip {
+  TriangleMesh mesh = make_box(Eigen::Vector3d(0.06, 0.01, 0.01), 4);
+  Surface plane;
+  Tip() {
+    plane.id = 0;
+    plane.type = SurfaceType::kPlane;
+    plane.normal = Eigen::Vector3d::UnitX();
+    plane.offset = 0.03;
+    plane.quadric.b = plane.normal;
+    plane.quadric.c = -plane.offset;
+    for (int f = 0; f < mesh.face_count(); ++f)
+      if (face_normal(mesh, f).x() > 0.99) plane.faces.push_back(f);
+  }
+};
+
+Gripper pad_gripper() {
+  Gripper g;
+  g.pad_width = g.pad_height = 0.02;
+  g.pad_thickness = 0.003;
+  g.pad_modulus = 1.0e6;
+  g.grip_force = kForce;
+  return g;
+}
+
+PadFrame tip_pad() {
+  PadFrame p;
+  p.center = Eigen::Vector3d(0.03, 0.0, 0.0);
+  p.axis_u = Eigen::Vector3d::UnitY();
+  p.axis_v = Eigen::Vector3d::UnitZ();
+  p.closing = -Eigen::Vector3d::UnitX();
+  p.half_u = p.half_v = 0.01;
+  return p;
+}
+
+}  // namespace
+
+TEST(MeshContact, SmallFlatTipIsRatedAsTheTipNotThePad) {
+  const Tip tip;
+  const FaceIndex index(tip.mesh);
+  const Gripper gripper = pad_gripper();
+  const GraspContact contact{&tip.plane, Eigen::Vector3d(0.03, 0.0, 0.0), Eigen::Vector3d::UnitX()};
+  for (ContactModel model : {ContactModel::kFitted, ContactModel::kMesh}) {
+    SCOPED_TRACE(to_string(model));
+    const MeshContactContext ctx =
+        make_mesh_contact_context(tip.mesh, index, {tip.plane}, model, 0.0015, 0.003);
+    const RatedContact r = rate_contact_on_mesh(contact, tip_pad(), gripper, ctx);
+    EXPECT_LT(rel(r.pressure.area, 1e-4), kAgreement);  // 1 cm^2, not the pad's 4 cm^2
+    EXPECT_LT(rel(r.pressure.torsion_radius, torsion_radius_uniform_rectangle(0.005, 0.005)),
+              kAgreement);
+    EXPECT_NEAR(r.center_of_pressure.y(), 0.0, 1e-6);
+    EXPECT_EQ(r.pressure.model,
+              model == ContactModel::kFitted ? PressureModel::kUniform : PressureModel::kMesh);
+  }
+  // The paper's uniform() on its own rates the whole pad (what the fix replaces).
+  EXPECT_NEAR(rate_contact(contact, tip_pad(), gripper).pressure.area, 4e-4, 1e-12);
+}
+
+TEST(MeshContact, PadWhollyOnItsPlaneKeepsTheClosedForm) {
+  Tip tip;
+  tip.mesh = make_box(Eigen::Vector3d(0.06, 0.04, 0.04), 8);  // the face is bigger than the pad
+  tip.plane.faces.clear();
+  for (int f = 0; f < tip.mesh.face_count(); ++f)
+    if (face_normal(tip.mesh, f).x() > 0.99) tip.plane.faces.push_back(f);
+  const FaceIndex index(tip.mesh);
+  const MeshContactContext ctx = make_mesh_contact_context(tip.mesh, index, {tip.plane},
+                                                           ContactModel::kMesh, 0.0015, 0.003);
+  const GraspContact contact{&tip.plane, Eigen::Vector3d(0.03, 0.0, 0.0), Eigen::Vector3d::UnitX()};
+  const RatedContact r = rate_contact_on_mesh(contact, tip_pad(), pad_gripper(), ctx);
+  EXPECT_EQ(r.pressure.model, PressureModel::kUniform);
+  EXPECT_TRUE(r.pressure.closed_form);
+  EXPECT_NEAR(r.pressure.area, 4e-4, 1e-12);
+}
