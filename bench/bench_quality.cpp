@@ -6,9 +6,11 @@
 
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/load.hpp"
+#include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/report.hpp"
 #include "quadgrasp/mesh/topology.hpp"
 #include "quadgrasp/plan/plan.hpp"
+#include "quadgrasp/quality/mesh_contact.hpp"
 #include "quadgrasp/quality/pressure.hpp"
 #include "quadgrasp/quality/rating.hpp"
 
@@ -126,22 +128,48 @@ void BM_WinklerPressureClippedNumeric(benchmark::State& state) {
 }
 BENCHMARK(BM_WinklerPressureClippedNumeric)->Unit(benchmark::kMicrosecond);
 
-// `quadgrasp plan` on the 16k-face soup can, everything included: load (parse, weld,
-// topology, mass), segment, generate, screen, rate, rank (the franka preset).
-void BM_PlanSoupCan16k(benchmark::State& state) {
-  const std::string path = std::string(QUADGRASP_TEST_DATA_DIR) + "/ycb/005_tomato_soup_can.stl";
+// `quadgrasp plan` on a 16k-face scan, everything included: load (parse, weld, topology,
+// mass), segment, generate, screen, rate, rank (the franka preset). Arg: 0 contacts from the
+// mesh under the pads (the default), 1 the paper's fitted contacts.
+void plan_scan(benchmark::State& state, const std::string& file) {
+  const std::string path = std::string(QUADGRASP_TEST_DATA_DIR) + "/ycb/" + file;
   const Gripper gripper = load_gripper("franka");
+  PlanOptions options;
+  options.screening.contacts = state.range(0) == 0 ? ContactModel::kMesh : ContactModel::kFitted;
   int feasible = 0;
   for (auto _ : state) {
     const LoadedMesh loaded = load_mesh(path);
     const Topology topology = compute_topology(loaded.mesh);
     const MeshReport report = describe_mesh(loaded, topology);
-    const Plan plan = plan_grasps(loaded.mesh, topology, report.mass, gripper);
+    const Plan plan = plan_grasps(loaded.mesh, topology, report.mass, gripper, options);
     feasible = plan.feasible_count();
     benchmark::DoNotOptimize(plan.grasps.data());
   }
   state.counters["feasible"] = feasible;
 }
-BENCHMARK(BM_PlanSoupCan16k)->Unit(benchmark::kMillisecond);
+
+void BM_PlanSoupCan16k(benchmark::State& state) { plan_scan(state, "005_tomato_soup_can.stl"); }
+BENCHMARK(BM_PlanSoupCan16k)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_PlanMug16k(benchmark::State& state) { plan_scan(state, "025_mug.obj"); }
+BENCHMARK(BM_PlanMug16k)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// One contact from the mesh under the pad: the gap raster (32 x 32 rays, refined around a
+// small region) and the Winkler solve, on a 16k-face sphere.
+void BM_MeshPressureSphere16k(benchmark::State& state) {
+  const double r = 0.03;
+  const TriangleMesh mesh = make_ellipsoid(Eigen::Vector3d::Constant(r), 128, 64);
+  const FaceIndex index(mesh);
+  PadPlane pad;
+  pad.center = Eigen::Vector3d(r, 0.0, 0.0);
+  pad.closing = -Eigen::Vector3d::UnitX();
+  pad.axis_u = Eigen::Vector3d::UnitY();
+  pad.axis_v = -Eigen::Vector3d::UnitZ();
+  for (auto _ : state) {
+    const auto m = mesh_pressure(mesh, index, pad, 1e6 / 0.003, 20.0, 0.003, 0.003);
+    benchmark::DoNotOptimize(m->pressure.torsion_radius);
+  }
+}
+BENCHMARK(BM_MeshPressureSphere16k)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -34,8 +34,8 @@ std::vector<Sample> sample_surface(const TriangleMesh& mesh, int count) {
   for (int k = 0; k < count; ++k) {
     const double at = (k + 0.5) / count * total;
     const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), at);
-    const int f = static_cast<int>(std::min<std::ptrdiff_t>(it - cumulative.begin(),
-                                                            mesh.face_count() - 1));
+    const int f =
+        static_cast<int>(std::min<std::ptrdiff_t>(it - cumulative.begin(), mesh.face_count() - 1));
     const double before = f > 0 ? cumulative[static_cast<size_t>(f - 1)] : 0.0;
     const double span = cumulative[static_cast<size_t>(f)] - before;
     const double s = span > 0.0 ? std::clamp((at - before) / span, 0.0, 1.0) : 0.5;

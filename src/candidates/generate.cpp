@@ -14,8 +14,8 @@ namespace detail {
 // Below this norm an approach axis orthogonalised against the closing axis is degenerate
 // (the two were parallel).
 constexpr double kDegenerateApproachNorm = 1e-6;
-// Quadrics: the gradient of the canonical form a x^2 + b y^2 + c z^2 - 1, flipped for concave patches
-// (the object lies outside the quadric there).
+// Quadrics: the gradient of the canonical form a x^2 + b y^2 + c z^2 - 1, flipped for concave
+// patches (the object lies outside the quadric there).
 Eigen::Vector3d object_normal(const Surface& s, const Eigen::Vector3d& x) {
   if (s.type == SurfaceType::kPlane) return s.normal;
   const Eigen::Vector3d local = s.rotation.transpose() * (x - s.center);

@@ -27,8 +27,8 @@ std::pair<double, double> axial_extent(const Surface& s, const Eigen::Vector3d& 
 }
 
 // The hit nearest to parameter t_ref among those with t in [t_lo, t_hi].
-std::optional<LineHit> nearest_between(const std::vector<LineHit>& hits, double t_ref,
-                                       double t_lo, double t_hi) {
+std::optional<LineHit> nearest_between(const std::vector<LineHit>& hits, double t_ref, double t_lo,
+                                       double t_hi) {
   std::optional<LineHit> best;
   for (const LineHit& h : hits) {
     if (h.t < t_lo || h.t > t_hi) continue;
@@ -65,7 +65,8 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
   const double r0 = outer.radii.x(), r1 = outer.radii.y();
   const Eigen::Vector3d e0 = outer.rotation.col(0), e1 = outer.rotation.col(1);
   // The closing line runs from outside the outer wall to inside the inner one.
-  const double reach = 2.0 * (mean_radius(outer) - mean_radius(inner)) + options.on_surface_distance;
+  const double reach =
+      2.0 * (mean_radius(outer) - mean_radius(inner)) + options.on_surface_distance;
   const std::vector<int> ids = {outer.id, inner.id};
   const int n = std::max(options.wall_azimuths, 0);
   for (int end : {1, -1}) {  // the rim at the top (+a end), then the bottom
@@ -85,31 +86,34 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
           std::pair{tangent, 0.5 * options.pad_width},
           std::pair{Eigen::Vector3d(-tangent), 0.5 * options.pad_width}};
       for (const auto& [approach, half] : approaches) {
-        const double level = std::clamp(rim - end * half, lo, hi);
-        const Eigen::Vector3d p = base + level * a;
-        const std::vector<LineHit> outer_hits = intersect_line(mesh, outer.faces, p, normal);
-        const std::vector<LineHit> inner_hits = intersect_line(mesh, inner.faces, p, normal);
-        const std::optional<LineHit> ho = nearest_between(outer_hits, 0.0, -reach, reach);
-        std::optional<LineHit> hi_hit;
-        if (ho) hi_hit = nearest_between(inner_hits, ho->t, ho->t - reach, ho->t);
-        Rejection rejection = Rejection::kNone;
-        Eigen::Vector3d po = p, pi = p - (mean_radius(outer) - mean_radius(inner)) * normal;
-        std::vector<Contact> contacts;
-        if (ho && hi_hit) {
-          po = ho->point;
-          pi = hi_hit->point;
-          contacts = {detail::make_contact(inner, pi), detail::make_contact(outer, po)};
-        } else {
-          rejection = Rejection::kMissedSurface;
-        }
-        for (int sense : {1, -1}) {
-          // sense +1: x outward, the left (-x) pad inside on the inner wall.
-          std::vector<Contact> ordered = contacts;
-          if (sense < 0) std::reverse(ordered.begin(), ordered.end());
-          const Eigen::Vector3d& minus_x = sense > 0 ? pi : po;
-          const Eigen::Vector3d& plus_x = sense > 0 ? po : pi;
-          out.push_back(detail::make_posture(CandidateKind::kWall, ids, sense * normal, approach,
-                                             minus_x, plus_x, ordered, rejection));
+        for (int step = 0; step < kWallLevels; ++step) {
+          // The pad's edge level with the rim, then one pad further in (below a flared lip).
+          const double level = std::clamp(rim - end * (2 * step + 1) * half, lo, hi);
+          const Eigen::Vector3d p = base + level * a;
+          const std::vector<LineHit> outer_hits = intersect_line(mesh, outer.faces, p, normal);
+          const std::vector<LineHit> inner_hits = intersect_line(mesh, inner.faces, p, normal);
+          const std::optional<LineHit> ho = nearest_between(outer_hits, 0.0, -reach, reach);
+          std::optional<LineHit> hi_hit;
+          if (ho) hi_hit = nearest_between(inner_hits, ho->t, ho->t - reach, ho->t);
+          Rejection rejection = Rejection::kNone;
+          Eigen::Vector3d po = p, pi = p - (mean_radius(outer) - mean_radius(inner)) * normal;
+          std::vector<Contact> contacts;
+          if (ho && hi_hit) {
+            po = ho->point;
+            pi = hi_hit->point;
+            contacts = {detail::make_contact(inner, pi), detail::make_contact(outer, po)};
+          } else {
+            rejection = Rejection::kMissedSurface;
+          }
+          for (int sense : {1, -1}) {
+            // sense +1: x outward, the left (-x) pad inside on the inner wall.
+            std::vector<Contact> ordered = contacts;
+            if (sense < 0) std::reverse(ordered.begin(), ordered.end());
+            const Eigen::Vector3d& minus_x = sense > 0 ? pi : po;
+            const Eigen::Vector3d& plus_x = sense > 0 ? po : pi;
+            out.push_back(detail::make_posture(CandidateKind::kWall, ids, sense * normal, approach,
+                                               minus_x, plus_x, ordered, rejection));
+          }
         }
       }
     }

@@ -1,5 +1,6 @@
 // `quadgrasp plan [MESH] [--unit U] [--gripper FILE|PRESET] [--tolerance T] [--top K]
-// [--mass KG] [--contacts fitted|mesh] [--out FILE] [--scene FILE.glb]`: segment, generate, screen, rate, rank.
+// [--mass KG] [--contacts fitted|mesh] [--out FILE] [--scene FILE.glb]`: segment, generate, screen,
+// rate, rank.
 #include <chrono>
 #include <iomanip>
 #include <iostream>

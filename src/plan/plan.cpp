@@ -69,7 +69,8 @@ Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
         const Contact& k = c.contacts[i];
         if (k.surface >= static_cast<int>(surfaces.size()))
           throw std::logic_error("candidate contact names an unknown surface");
-        // A contact on no surface (an antipodal sample on an unsegmented face) is rated on the mesh.
+        // A contact on no surface (an antipodal sample on an unsegmented face) is rated on the
+        // mesh.
         const Surface* on = k.surface >= 0 ? &surfaces[static_cast<size_t>(k.surface)] : nullptr;
         contacts[i] = GraspContact{on, k.position, k.normal};
       }

@@ -16,6 +16,9 @@ namespace {
 // about kPadGapRays * kRefineFraction samples across.
 constexpr double kRefineFraction = 0.5;
 constexpr int kMaxRefinements = 2;
+// The closed form stands for the mesh under the pad where the two gaps agree within this
+// fraction of the indentation (the pressures then agree within it too; issue 13's 2%).
+constexpr double kClosedFormAgreement = 0.02;
 // Relative slack on "inside the closed form's contact region" (its gap below delta).
 constexpr double kRegionSlack = 1e-9;
 
@@ -27,16 +30,36 @@ size_t cell(const GapField& g, int i, int j) {
   return static_cast<size_t>(i) * static_cast<size_t>(g.nv) + static_cast<size_t>(j);
 }
 
-// delta with sum_i max(0, delta - h_i) = volume over the sorted gaps h (exact: the sum is
-// piecewise linear in delta).
-double solve_delta(const std::vector<double>& sorted_h, double volume) {
-  double sum = 0.0;
+// The rubber's compression at gap h for indentation delta: Winkler's max(0, delta - h),
+// at most the rubber's thickness (behind it the finger is rigid).
+double compression(double delta, double h, double rubber) {
+  return std::clamp(delta - h, 0.0, rubber);
+}
+
+// delta with sum_i compression(delta, h_i) = volume over the sorted gaps h: exact while no
+// sample is compressed through (the sum is piecewise linear in delta), else by bisection;
+// when even the whole pad compressed through carries less, the pad is crushed: that delta.
+double solve_delta(const std::vector<double>& sorted_h, double volume, double rubber) {
+  double sum = 0.0, delta = 0.0;
   for (size_t m = 0; m < sorted_h.size(); ++m) {
     sum += sorted_h[m];
-    const double delta = (volume + sum) / static_cast<double>(m + 1);
-    if (m + 1 == sorted_h.size() || delta <= sorted_h[m + 1]) return delta;
+    delta = (volume + sum) / static_cast<double>(m + 1);
+    if (m + 1 == sorted_h.size() || delta <= sorted_h[m + 1]) break;
   }
-  return 0.0;
+  if (delta <= rubber) return delta;
+  auto carried = [&](double d) {
+    double v = 0.0;
+    for (double h : sorted_h) v += compression(d, h, rubber);
+    return v;
+  };
+  double lo = rubber, hi = sorted_h.back() + rubber;
+  if (carried(hi) <= volume) return hi;
+  constexpr int kBisections = 60;  // to a nanometre of any pad's range
+  for (int k = 0; k < kBisections; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (carried(mid) < volume ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 // Slope of the gap at cell (i, j) along one grid axis (step di, dj): the one-sided
@@ -46,9 +69,8 @@ double slope(const GapField& g, int i, int j, int di, int dj, double step) {
   const double c = g.gap[cell(g, i, j)];
   auto at = [&](int k) {
     const int a = i + k * di, b = j + k * dj;
-    return a < 0 || b < 0 || a >= g.nu || b >= g.nv
-               ? std::numeric_limits<double>::infinity()
-               : g.gap[cell(g, a, b)];
+    return a < 0 || b < 0 || a >= g.nu || b >= g.nv ? std::numeric_limits<double>::infinity()
+                                                    : g.gap[cell(g, a, b)];
   };
   const double lo = at(-1), hi = at(1);
   if (!std::isfinite(lo) || !std::isfinite(hi)) return 0.0;
@@ -66,8 +88,8 @@ double contact_area(const GapField& g, double g_min, double delta) {
     for (int j = 0; j < g.nv; ++j) {
       const double h = g.gap[cell(g, i, j)] - g_min;
       if (!std::isfinite(h)) continue;
-      const double spread = std::abs(slope(g, i, j, 1, 0, g.du)) * g.du +
-                            std::abs(slope(g, i, j, 0, 1, g.dv)) * g.dv;
+      const double spread =
+          std::abs(slope(g, i, j, 1, 0, g.du)) * g.du + std::abs(slope(g, i, j, 0, 1, g.dv)) * g.dv;
       if (spread > 0.0)
         cells += std::clamp(0.5 + (delta - h) / spread, 0.0, 1.0);
       else
@@ -76,27 +98,28 @@ double contact_area(const GapField& g, double g_min, double delta) {
   return cells * g.cell_area();
 }
 
-ContactPressure solve_gaps(const GapField& g, double stiffness, double force, Region& region) {
+ContactPressure solve_gaps(const GapField& g, double stiffness, double force, double rubber,
+                           Region& region) {
   const double g_min = g.min_gap();
   if (!std::isfinite(g_min)) throw std::invalid_argument("no mesh under the pad");
   std::vector<double> h;
   for (double x : g.gap)
     if (std::isfinite(x)) h.push_back(x - g_min);
   std::sort(h.begin(), h.end());
-  const double delta = solve_delta(h, force / (stiffness * g.cell_area()));
+  const double delta = solve_delta(h, force / (stiffness * g.cell_area()), rubber);
   ContactPressure p;
   p.model = PressureModel::kMesh;
   p.closed_form = false;
   p.stiffness = stiffness;
   p.force = force;
   p.delta = delta;
-  p.peak_pressure = stiffness * delta;
+  p.peak_pressure = stiffness * std::min(delta, rubber);
   double weight = 0.0;
   Eigen::Vector2d first = Eigen::Vector2d::Zero();
   region = Region{g.nu, -1, g.nv, -1};
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
-      const double w = delta - (g.gap[cell(g, i, j)] - g_min);
+      const double w = compression(delta, g.gap[cell(g, i, j)] - g_min, rubber);
       if (!(w > 0.0)) continue;
       weight += w;
       first += w * g.cell_center(i, j);
@@ -109,15 +132,15 @@ ContactPressure solve_gaps(const GapField& g, double stiffness, double force, Re
   double distance = 0.0;
   for (int i = region.i_lo; i <= region.i_hi; ++i)
     for (int j = region.j_lo; j <= region.j_hi; ++j) {
-      const double w = delta - (g.gap[cell(g, i, j)] - g_min);
+      const double w = compression(delta, g.gap[cell(g, i, j)] - g_min, rubber);
       if (w > 0.0) distance += w * (g.cell_center(i, j) - p.center).norm();
     }
   p.torsion_radius = distance / weight;
   p.area = contact_area(g, g_min, delta);
   p.semi_axes = Eigen::Vector2d(0.5 * (region.i_hi - region.i_lo + 1) * g.du,
                                 0.5 * (region.j_hi - region.j_lo + 1) * g.dv);
-  p.clipped = region.i_lo == 0 || region.j_lo == 0 || region.i_hi == g.nu - 1 ||
-              region.j_hi == g.nv - 1;
+  p.clipped =
+      region.i_lo == 0 || region.j_lo == 0 || region.i_hi == g.nu - 1 || region.j_hi == g.nv - 1;
   return p;
 }
 
@@ -125,17 +148,18 @@ struct Sampled {
   GapField full;   // the whole pad
   GapField field;  // the last window sampled
   ContactPressure pressure;
+  double rubber = 0.0;  // m, the rubber's thickness
 };
 
-std::optional<Sampled> sample(const TriangleMesh& mesh, const FaceIndex& index,
-                              const PadPlane& pad, double stiffness, double force, double behind,
-                              double ahead) {
+std::optional<Sampled> sample(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
+                              double stiffness, double force, double behind, double ahead) {
   Sampled s;
+  s.rubber = ahead;
   s.full = pad_gap_field(mesh, index, pad, behind, ahead);
   if (s.full.hits() == 0) return std::nullopt;
   s.field = s.full;
   Region region;
-  s.pressure = solve_gaps(s.field, stiffness, force, region);
+  s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region);
   for (int step = 0; step < kMaxRefinements; ++step) {
     const GapField& g = s.field;
     const double width = (region.i_hi - region.i_lo + 3) * g.du;
@@ -150,7 +174,7 @@ std::optional<Sampled> sample(const TriangleMesh& mesh, const FaceIndex& index,
         pad_gap_field(mesh, index, pad, lo, hi, kPadGapRays, kPadGapRays, behind, ahead);
     if (finer.hits() == 0) break;
     s.field = std::move(finer);
-    s.pressure = solve_gaps(s.field, stiffness, force, region);
+    s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region);
   }
   return s;
 }
@@ -175,7 +199,7 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
       const size_t k = cell(g, i, j);
-      const double w = s.pressure.delta - (g.gap[k] - m.touch_gap);
+      const double w = compression(s.pressure.delta, g.gap[k] - m.touch_gap, s.rubber);
       if (!(w > 0.0)) continue;
       weight += w;
       cop += w * point(g.cell_center(i, j), g.gap[k]);
@@ -183,7 +207,8 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
       m.faces.push_back(g.face[k]);
     }
   m.center_of_pressure = cop / weight;
-  m.normal = normal.norm() > 0.0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d(-pad.closing);
+  m.normal =
+      normal.norm() > 0.0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d(-pad.closing);
   m.pressure.center -= m.first_touch_uv;
   std::sort(m.faces.begin(), m.faces.end());
   m.faces.erase(std::unique(m.faces.begin(), m.faces.end()), m.faces.end());
@@ -250,8 +275,11 @@ double model_gap(const RatedContact& r, const LocalShape& shape, const Eigen::Ve
 bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, const Sampled& s,
                    const PadPlane& plane, const PadFrame& pad, const MeshContactContext& ctx) {
   const Surface& surface = *contact.surface;
+  // The paper's closed forms are for a pad pressed on a convex patch at the fitted point.
+  if (!surface.convex || !(fitted.pressure.delta > 0.0)) return false;
   const double fit_gap = (contact.position - plane.center).dot(plane.closing);
-  if (std::abs(s.full.min_gap() - fit_gap) > ctx.fit_tolerance) return false;
+  const double agreement = kClosedFormAgreement * fitted.pressure.delta;
+  if (std::abs(s.full.min_gap() - fit_gap) > agreement) return false;
   const LocalShape shape =
       surface_local_shape(surface, fitted.position, fitted.normal, pad.axis_u, pad.axis_v);
   const GapField& g = s.full;
@@ -267,6 +295,9 @@ bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, cons
       const int f = g.face[k];
       if (f < 0 || ctx.face_surface[static_cast<size_t>(f)] != surface.id) return false;
       if (fit_distance(surface, p + g.gap[k] * plane.closing) > ctx.fit_tolerance) return false;
+      // The mesh's gap against the closed form's, relative to the indentation: the pressure
+      // the closed form puts there is off by k times the difference.
+      if (std::abs(g.gap[k] - fit_gap - model_gap(fitted, shape, y)) > agreement) return false;
     }
   return true;
 }
@@ -277,14 +308,15 @@ void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPl
   GapField g = pad_gap_field(*ctx.mesh, *ctx.index, plane, behind, ahead);
   int covered = 0;
   for (size_t k = 0; k < g.gap.size(); ++k) {
-    const bool on = g.face[k] >= 0 && ctx.face_surface[static_cast<size_t>(g.face[k])] ==
-                                          plane_surface.id;
+    const bool on =
+        g.face[k] >= 0 && ctx.face_surface[static_cast<size_t>(g.face[k])] == plane_surface.id;
     g.gap[k] = on ? 0.0 : std::numeric_limits<double>::infinity();
     covered += on ? 1 : 0;
   }
   if (covered == static_cast<int>(g.gap.size()) || covered == 0) return;
   Region region;
-  ContactPressure p = solve_gaps(g, r.pressure.stiffness, r.pressure.force, region);
+  ContactPressure p = solve_gaps(g, r.pressure.stiffness, r.pressure.force,
+                                 std::numeric_limits<double>::infinity(), region);
   p.model = PressureModel::kUniform;
   p.clipped = true;
   const Eigen::Vector3d cop_on_pad =
@@ -312,11 +344,6 @@ MeshContactContext make_mesh_contact_context(const TriangleMesh& mesh, const Fac
     for (int f : s.faces)
       if (f >= 0 && f < mesh.face_count()) c.face_surface[static_cast<size_t>(f)] = s.id;
   return c;
-}
-
-ContactPressure winkler_on_gaps(const GapField& field, double stiffness, double force) {
-  Region region;
-  return solve_gaps(field, stiffness, force, region);
 }
 
 PadPlane pad_plane(const PadFrame& pad) {

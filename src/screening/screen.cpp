@@ -44,7 +44,7 @@ struct CollisionModel::Impl {
   Eigen::Vector2d grid_min = Eigen::Vector2d::Zero();
   double cell_size = 1.0;
   int cells = 1;
-  std::vector<std::vector<int>> grid;  // cell (i, j) -> faces, at i * cells + j
+  std::vector<std::vector<int>> grid;      // cell (i, j) -> faces, at i * cells + j
   std::shared_ptr<const FaceIndex> faces;  // for the gap under the pads
 
   Eigen::Vector2d project(const Eigen::Vector3d& p) const { return {u.dot(p), v.dot(p)}; }
@@ -206,8 +206,7 @@ bool close_on_mesh(Candidate& c, const CollisionModel& object, const Gripper& gr
                    const ScreeningOptions& options, double surface_deviation) {
   const CollisionModel::Impl& m = object.impl();
   const Eigen::Matrix3d axes = c.tcp.linear();
-  const double behind =
-      std::max(0.0, 0.5 * (gripper.max_width - options.width_margin - c.width));
+  const double behind = std::max(0.0, 0.5 * (gripper.max_width - options.width_margin - c.width));
   std::array<double, 2> touch{};
   std::array<Eigen::Vector3d, 2> point, normal;
   for (int i = 0; i < 2; ++i) {
@@ -286,10 +285,11 @@ std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
                                        const CandidateOptions& candidate_options,
                                        const ScreeningOptions& screening_options) {
   const CollisionModel object = build_collision_model(mesh);
-  std::vector<Candidate> out = screen_candidates(generate_candidates(mesh, surfaces,
-                                                                    candidate_options),
-                                                 object, gripper, screening_options, surfaces);
-  const bool any = std::any_of(out.begin(), out.end(), [](const Candidate& c) { return c.feasible(); });
+  std::vector<Candidate> out =
+      screen_candidates(generate_candidates(mesh, surfaces, candidate_options), object, gripper,
+                        screening_options, surfaces);
+  const bool any =
+      std::any_of(out.begin(), out.end(), [](const Candidate& c) { return c.feasible(); });
   if (any || !candidate_options.antipodal) return out;
   std::vector<int> face_surface(static_cast<size_t>(mesh.face_count()), -1);
   for (const Surface& s : surfaces)
@@ -299,8 +299,9 @@ std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
   sampling.friction = gripper.friction;
   sampling.min_width = gripper.min_width;
   sampling.max_width = gripper.max_width - screening_options.width_margin;
-  std::vector<Candidate> more = screen_candidates(antipodal_candidates(mesh, face_surface, sampling),
-                                                  object, gripper, screening_options, surfaces);
+  std::vector<Candidate> more =
+      screen_candidates(antipodal_candidates(mesh, face_surface, sampling), object, gripper,
+                        screening_options, surfaces);
   out.insert(out.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   return out;
 }

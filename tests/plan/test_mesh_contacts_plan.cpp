@@ -21,6 +21,7 @@ namespace {
 constexpr double kCanDiameter = 0.084, kCanHeight = 0.034, kRim = 0.003, kRecess = 0.003;
 constexpr double kWidthTolerance = 5e-4;  // m: a ray cell and the mesh's flat rim faces
 constexpr double kCanMass = 0.3;          // kg
+constexpr double k_rim_radius() { return 0.5 * kCanDiameter - 0.5 * kRim; }
 
 Plan plan_mesh(const TriangleMesh& mesh, double mass, ContactModel contacts) {
   const Topology topology = compute_topology(mesh);
@@ -34,10 +35,11 @@ Plan plan_mesh(const TriangleMesh& mesh, double mass, ContactModel contacts) {
 }  // namespace
 
 TEST(MeshContactsPlan, RecessedCanIsTakenAcrossItsHeightOnTheRims) {
-  const TriangleMesh can = quadgrasp::testing::make_recessed_can(kCanDiameter, kCanHeight, kRim, kRecess);
+  const TriangleMesh can =
+      quadgrasp::testing::make_recessed_can(kCanDiameter, kCanHeight, kRim, kRecess);
   const Plan plan = plan_mesh(can, kCanMass, ContactModel::kMesh);
   ASSERT_GT(plan.feasible_count(), 0);
-  int across_height = 0;
+  int across_height = 0, rim_only = 0;
   for (const PlannedGrasp& g : plan.grasps) {
     if (!g.candidate.feasible()) continue;
     const Candidate& c = g.candidate;
@@ -53,19 +55,28 @@ TEST(MeshContactsPlan, RecessedCanIsTakenAcrossItsHeightOnTheRims) {
                   std::abs(k.position.z() - kCanHeight) < kWidthTolerance);
     }
     ASSERT_TRUE(g.rating);
+    bool on_rim_only = true;
     for (const RatedContact& rc : g.rating->contacts) {
       EXPECT_EQ(rc.pressure.model, PressureModel::kMesh);
-      // The pressure acts on the 3 mm rim under the pad, not the pad's 3.6 cm^2.
-      EXPECT_LT(rc.pressure.area, 0.5 * 0.02 * 0.018);
+      EXPECT_NEAR(rc.position.head<2>().norm(), k_rim_radius(), 0.5 * kRim + kWidthTolerance);
+      // Either the pad carries the force on the rim alone (less than its 3.6 cm^2), or it
+      // compresses its 3 mm of rubber through on the rim and reaches the lid 3 mm below.
+      if (rc.pressure.area >= 0.5 * 0.02 * 0.018) {
+        EXPECT_GT(rc.pressure.delta, kRecess);
+        on_rim_only = false;
+      }
     }
+    rim_only += on_rim_only ? 1 : 0;
     ++across_height;
   }
   EXPECT_GT(across_height, 0);
+  EXPECT_GT(rim_only, 0);
 }
 
 TEST(MeshContactsPlan, RecessedCanWithFittedContactsHasNoGrasp) {
   // The paper's contacts aim the pads at the lid centres (28 mm), where the rims stop them.
-  const TriangleMesh can = quadgrasp::testing::make_recessed_can(kCanDiameter, kCanHeight, kRim, kRecess);
+  const TriangleMesh can =
+      quadgrasp::testing::make_recessed_can(kCanDiameter, kCanHeight, kRim, kRecess);
   const Plan plan = plan_mesh(can, kCanMass, ContactModel::kFitted);
   for (const PlannedGrasp& g : plan.grasps)
     if (g.candidate.feasible()) {

@@ -15,7 +15,7 @@ using namespace quadgrasp;
 
 namespace {
 
-constexpr double kAgreement = 0.02;  // mesh-sampled vs closed form, relative (issue 13)
+constexpr double kAgreement = 0.02;           // mesh-sampled vs closed form, relative (issue 13)
 constexpr double kStiffness = 1.0e6 / 0.003;  // K/h of the default pad, Pa/m
 constexpr double kForce = 20.0;               // N
 
@@ -69,9 +69,9 @@ TEST(MeshContact, CylinderAgreesWithParabolicCylinder) {
   ASSERT_TRUE(m);
   Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
   h(0, 0) = 1.0 / r;
-  const ContactPressure closed = winkler_pressure(PressureModel::kParabolicCylinder, h,
-                                                  PadRectangle{-0.01, 0.01, -0.01, 0.01},
-                                                  kStiffness, kForce);
+  const ContactPressure closed =
+      winkler_pressure(PressureModel::kParabolicCylinder, h, PadRectangle{-0.01, 0.01, -0.01, 0.01},
+                       kStiffness, kForce);
   ASSERT_TRUE(closed.closed_form);
   expect_agrees(*m, closed);
 }
@@ -111,12 +111,13 @@ TEST(MeshContact, RecessedFaceTouchesTheRimFirst) {
   TriangleMesh mesh = low;
   const TriangleMesh step = make_box(Eigen::Vector3d(0.01, 0.04, 0.04), 4);
   const int offset = mesh.vertex_count();
-  for (const Eigen::Vector3d& v : step.vertices) mesh.vertices.push_back(v + Eigen::Vector3d(0.022, 0.015, 0.0));
-  for (const Eigen::Vector3i& f : step.faces) mesh.faces.push_back(f + Eigen::Vector3i::Constant(offset));
+  for (const Eigen::Vector3d& v : step.vertices)
+    mesh.vertices.push_back(v + Eigen::Vector3d(0.022, 0.015, 0.0));
+  for (const Eigen::Vector3i& f : step.faces)
+    mesh.faces.push_back(f + Eigen::Vector3i::Constant(offset));
   // The step's top face is at x = 0.027 over y in [-0.005, 0.035]; the box's face at x = 0.02.
   const FaceIndex index(mesh);
-  const PadPlane pad =
-      pad_at({0.02, 0.0, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+  const PadPlane pad = pad_at({0.02, 0.0, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
   const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
   ASSERT_TRUE(m);
   EXPECT_NEAR(m->touch_gap, -0.007, 1e-9);
@@ -191,8 +192,8 @@ TEST(MeshContact, PadWhollyOnItsPlaneKeepsTheClosedForm) {
   for (int f = 0; f < tip.mesh.face_count(); ++f)
     if (face_normal(tip.mesh, f).x() > 0.99) tip.plane.faces.push_back(f);
   const FaceIndex index(tip.mesh);
-  const MeshContactContext ctx = make_mesh_contact_context(tip.mesh, index, {tip.plane},
-                                                           ContactModel::kMesh, 0.0015, 0.003);
+  const MeshContactContext ctx =
+      make_mesh_contact_context(tip.mesh, index, {tip.plane}, ContactModel::kMesh, 0.0015, 0.003);
   const GraspContact contact{&tip.plane, Eigen::Vector3d(0.03, 0.0, 0.0), Eigen::Vector3d::UnitX()};
   const RatedContact r = rate_contact_on_mesh(contact, tip_pad(), pad_gripper(), ctx);
   EXPECT_EQ(r.pressure.model, PressureModel::kUniform);

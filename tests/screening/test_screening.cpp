@@ -117,13 +117,23 @@ TEST(Screening, PadsClosedOnlyHalfwayIntoTheGrippedFaceCollide) {
   const TriangleMesh box = make_box(kBoxSize, 4);
   const CollisionModel object = build_collision_model(box);
   const Eigen::Isometry3d tcp = across_the_30_mm_side();
-  EXPECT_TRUE(screen_candidate(manual_candidate(tcp, 0.03), object, franka).feasible());
-  const Candidate squeezed = screen_candidate(manual_candidate(tcp, 0.024), object, franka);
+  // The paper's contacts (on the fitted surfaces): the pads are placed at the width.
+  ScreeningOptions fitted;
+  fitted.contacts = ContactModel::kFitted;
+  EXPECT_TRUE(screen_candidate(manual_candidate(tcp, 0.03), object, franka, fitted).feasible());
+  const Candidate squeezed = screen_candidate(manual_candidate(tcp, 0.024), object, franka, fitted);
   EXPECT_EQ(squeezed.rejection, Rejection::kCollision);
   EXPECT_TRUE(has_part(squeezed, "pad_left"));
   EXPECT_TRUE(has_part(squeezed, "pad_right"));
   // Within the allowance (0.5 mm into each face) the pads may indent.
-  EXPECT_TRUE(screen_candidate(manual_candidate(tcp, 0.029), object, franka).feasible());
+  EXPECT_TRUE(screen_candidate(manual_candidate(tcp, 0.029), object, franka, fitted).feasible());
+  // Contacts from the mesh (the default): each pad closes onto the face under it, so the
+  // squeezed posture opens to the box's 30 mm, centred on it.
+  const Candidate closed = screen_candidate(manual_candidate(tcp, 0.024), object, franka);
+  ASSERT_TRUE(closed.feasible()) << to_string(closed.rejection);
+  EXPECT_NEAR(closed.width, 0.03, 1e-12);
+  EXPECT_NEAR(closed.closing_width, 0.03, 1e-12);
+  EXPECT_NEAR((closed.tcp.translation() - tcp.translation()).norm(), 0.0, 1e-12);
 }
 
 TEST(Screening, PadsCloseUntilTheyTouchWithinTheSurfaceDeviation) {
@@ -134,7 +144,8 @@ TEST(Screening, PadsCloseUntilTheyTouchWithinTheSurfaceDeviation) {
   const Gripper franka = load_gripper("franka");
   const CollisionModel object = build_collision_model(make_box(kBoxSize, 4));
   const Eigen::Isometry3d tcp = across_the_30_mm_side();
-  const ScreeningOptions options;
+  ScreeningOptions options;
+  options.contacts = ContactModel::kFitted;  // the paper's contacts; the mesh's: above
   const Candidate rigid = screen_candidate(manual_candidate(tcp, 0.027), object, franka, options);
   EXPECT_EQ(rigid.rejection, Rejection::kCollision);
   EXPECT_DOUBLE_EQ(rigid.closing_width, 0.027);

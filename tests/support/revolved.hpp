@@ -68,13 +68,8 @@ inline TriangleMesh make_recessed_can(double diameter, double height, double rim
 inline TriangleMesh make_open_cup(double radius, double height, double wall, double base,
                                   int slices = 128) {
   const double ri = radius - wall;
-  return make_revolved({{0.0, 0.0},
-                        {radius, 0.0},
-                        {radius, height},
-                        {ri, height},
-                        {ri, base},
-                        {0.0, base}},
-                       slices);
+  return make_revolved(
+      {{0.0, 0.0}, {radius, 0.0}, {radius, height}, {ri, height}, {ri, base}, {0.0, base}}, slices);
 }
 
 }  // namespace quadgrasp::testing

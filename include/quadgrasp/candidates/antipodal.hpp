@@ -22,10 +22,10 @@
 namespace quadgrasp {
 
 struct AntipodalOptions {
-  int points = 256;       ///< surface samples
-  int max_pairs = 64;     ///< pairs kept
-  int approaches = 8;     ///< approach directions per pair
-  double friction = 0.5;  ///< mu: the friction cone's half-angle is atan(mu)
+  int points = 256;         ///< surface samples
+  int max_pairs = 64;       ///< pairs kept
+  int approaches = 8;       ///< approach directions per pair
+  double friction = 0.5;    ///< mu: the friction cone's half-angle is atan(mu)
   double max_width = 0.08;  ///< m, the widest pair kept (the gripper's opening)
   double min_width = 0.0;   ///< m
 };

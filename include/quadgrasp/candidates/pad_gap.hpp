@@ -73,8 +73,8 @@ struct GapField {
 /// nu x nv grid, seeing faces with gap in [-behind, ahead] (m). Throws std::invalid_argument
 /// for an empty window or grid.
 GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
-                       const Eigen::Vector2d& window_lo, const Eigen::Vector2d& window_hi,
-                       int nu, int nv, double behind, double ahead);
+                       const Eigen::Vector2d& window_lo, const Eigen::Vector2d& window_hi, int nu,
+                       int nv, double behind, double ahead);
 
 /// The whole pad rectangle at the default resolution.
 GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,

@@ -2,8 +2,11 @@
 // (candidates/pad_gap.hpp) and the Winkler foundation on it (pressure.hpp; Johnson, "Contact
 // Mechanics", 1985, sec. 5.9): at sample x_i of the pad rectangle, gap h_i above the first
 // touch (h_i = gap_i - min gap),
-//   p_i = k max(0, delta - h_i),  k = K / h_rubber,  sum_i p_i dA = N,
-// solved exactly for delta (the sum is piecewise linear in delta). From the pressures: the
+//   p_i = k min(h_rubber, max(0, delta - h_i)),  k = K / h_rubber,  sum_i p_i dA = N,
+// solved for delta (exactly while no sample is compressed through: the sum is piecewise
+// linear in delta). The rubber compresses at most its thickness, behind which the finger is
+// rigid: a pad meeting the mesh on a sliver (a rim's corner) spreads the force over the part
+// it crushes instead of sinking without bound. From the pressures: the
 // contact area (where p > 0), the centre of pressure (pressure-weighted mean of the touched
 // mesh points), the normal (pressure-weighted mean of the touched faces' outward normals)
 // and the torsion radius e = sum p_i |x_i - c| dA / N (Ciocarlie et al. 2007; pressure.hpp).
@@ -11,10 +14,12 @@
 // small contact keeps a fine grid.
 //
 // rate_contact_on_mesh chooses per contact: the paper's closed form (rate_contact) where the
-// pad lies wholly on its fitted patch (every sample in the closed form's contact region hits
-// the patch's faces, within the fit tolerance of the fitted surface, and the pad first touches
-// the mesh where it touches the fit), the mesh-sampled pressure wherever the pad overhangs the
-// patch, meets a rim or an edge, or the fit is off under the pad.
+// pad lies wholly on its fitted patch (a convex patch or a plane; every sample in the closed
+// form's contact region hits the patch's faces within the fit tolerance of the fitted
+// surface, the mesh's gap there and at the first touch agrees with the closed form's within
+// 2% of its indentation, so their pressures agree within 2%), the mesh-sampled pressure
+// wherever the pad overhangs the patch, meets a rim or an edge, or the fit is off under the
+// pad.
 #pragma once
 
 #include <Eigen/Core>
@@ -63,15 +68,11 @@ struct MeshPressure {
 };
 
 /// The Winkler pressure of the pad on the mesh; none when no mesh face lies under the pad
-/// within [-behind, ahead] of its face (ahead: the rubber thickness). stiffness k > 0,
-/// force > 0.
+/// within [-behind, ahead] of its face (ahead: the rubber thickness, which is also the most
+/// it compresses). stiffness k > 0, force > 0.
 std::optional<MeshPressure> mesh_pressure(const TriangleMesh& mesh, const FaceIndex& index,
                                           const PadPlane& pad, double stiffness, double force,
                                           double behind, double ahead);
-
-/// The pressure of a gap field alone (gaps above its minimum; samples without a hit carry
-/// none). Exposed for tests. Throws std::invalid_argument when nothing was hit.
-ContactPressure winkler_on_gaps(const GapField& field, double stiffness, double force);
 
 /// The pad's face as pad_gap sees it.
 PadPlane pad_plane(const PadFrame& pad);

@@ -44,12 +44,12 @@ inline constexpr double kStandardGravity = 9.80665;  // m/s^2
 
 /// One pad's contact face in the object frame.
 struct PadFrame {
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();   ///< centre of the pad's contact face, m
-  Eigen::Vector3d axis_u = Eigen::Vector3d::UnitY();  ///< unit, along the pad's width (TCP y)
-  Eigen::Vector3d axis_v = Eigen::Vector3d::UnitZ();  ///< unit, along its height (TCP z)
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();    ///< centre of the pad's contact face, m
+  Eigen::Vector3d axis_u = Eigen::Vector3d::UnitY();   ///< unit, along the pad's width (TCP y)
+  Eigen::Vector3d axis_v = Eigen::Vector3d::UnitZ();   ///< unit, along its height (TCP z)
   Eigen::Vector3d closing = Eigen::Vector3d::UnitX();  ///< unit, toward the object (+-TCP x)
-  double half_u = 0.01;                               ///< m, pad_width / 2
-  double half_v = 0.01;                               ///< m, pad_height / 2
+  double half_u = 0.01;                                ///< m, pad_width / 2
+  double half_v = 0.01;                                ///< m, pad_height / 2
 };
 
 /// The two pads' faces for a TCP pose (object frame) and opening (m): [0] the left pad at
