@@ -19,6 +19,9 @@ constexpr int kMaxRefinements = 2;
 // The closed form stands for the mesh under the pad where the two gaps agree within this
 // fraction of the indentation (the pressures then agree within it too; issue 13's 2%).
 constexpr double kClosedFormAgreement = 0.02;
+// Cells within this fraction of the rubber's thickness of the first touch are where a
+// crushed pad presses rigidly.
+constexpr double kRigidTouch = 0.01;
 // Relative slack on "inside the closed form's contact region" (its gap below delta).
 constexpr double kRegionSlack = 1e-9;
 
@@ -30,36 +33,16 @@ size_t cell(const GapField& g, int i, int j) {
   return static_cast<size_t>(i) * static_cast<size_t>(g.nv) + static_cast<size_t>(j);
 }
 
-// The rubber's compression at gap h for indentation delta: Winkler's max(0, delta - h),
-// at most the rubber's thickness (behind it the finger is rigid).
-double compression(double delta, double h, double rubber) {
-  return std::clamp(delta - h, 0.0, rubber);
-}
-
-// delta with sum_i compression(delta, h_i) = volume over the sorted gaps h: exact while no
-// sample is compressed through (the sum is piecewise linear in delta), else by bisection;
-// when even the whole pad compressed through carries less, the pad is crushed: that delta.
-double solve_delta(const std::vector<double>& sorted_h, double volume, double rubber) {
-  double sum = 0.0, delta = 0.0;
+// delta with sum_i max(0, delta - h_i) = volume over the sorted gaps h (exact: the sum is
+// piecewise linear in delta).
+double solve_delta(const std::vector<double>& sorted_h, double volume) {
+  double sum = 0.0;
   for (size_t m = 0; m < sorted_h.size(); ++m) {
     sum += sorted_h[m];
-    delta = (volume + sum) / static_cast<double>(m + 1);
-    if (m + 1 == sorted_h.size() || delta <= sorted_h[m + 1]) break;
+    const double delta = (volume + sum) / static_cast<double>(m + 1);
+    if (m + 1 == sorted_h.size() || delta <= sorted_h[m + 1]) return delta;
   }
-  if (delta <= rubber) return delta;
-  auto carried = [&](double d) {
-    double v = 0.0;
-    for (double h : sorted_h) v += compression(d, h, rubber);
-    return v;
-  };
-  double lo = rubber, hi = sorted_h.back() + rubber;
-  if (carried(hi) <= volume) return hi;
-  constexpr int kBisections = 60;  // to a nanometre of any pad's range
-  for (int k = 0; k < kBisections; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (carried(mid) < volume ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  return 0.0;
 }
 
 // Slope of the gap at cell (i, j) along one grid axis (step di, dj): the one-sided
@@ -98,49 +81,68 @@ double contact_area(const GapField& g, double g_min, double delta) {
   return cells * g.cell_area();
 }
 
+// The pressure over the field, p_k = stiffness * weights[k] (weights: m, the compression).
 ContactPressure solve_gaps(const GapField& g, double stiffness, double force, double rubber,
-                           Region& region) {
+                           Region& region, std::vector<double>& weights) {
   const double g_min = g.min_gap();
   if (!std::isfinite(g_min)) throw std::invalid_argument("no mesh under the pad");
   std::vector<double> h;
   for (double x : g.gap)
     if (std::isfinite(x)) h.push_back(x - g_min);
   std::sort(h.begin(), h.end());
-  const double delta = solve_delta(h, force / (stiffness * g.cell_area()), rubber);
+  const double volume = force / (stiffness * g.cell_area());
+  double delta = solve_delta(h, volume);
+  const bool crushed = delta > rubber;
+  if (crushed) delta = rubber;
+  weights.assign(g.gap.size(), 0.0);
+  double carried = 0.0;
+  int rigid = 0;
+  for (size_t k = 0; k < g.gap.size(); ++k) {
+    weights[k] = std::max(0.0, delta - (g.gap[k] - g_min));
+    carried += weights[k];
+    rigid += g.gap[k] - g_min <= kRigidTouch * rubber ? 1 : 0;
+  }
+  if (crushed) {
+    // The rubber is compressed through where the pad first touches: the finger behind it
+    // presses the object rigidly there and carries what the rubber does not.
+    for (size_t k = 0; k < g.gap.size(); ++k)
+      if (g.gap[k] - g_min <= kRigidTouch * rubber) weights[k] += (volume - carried) / rigid;
+  }
   ContactPressure p;
   p.model = PressureModel::kMesh;
   p.closed_form = false;
   p.stiffness = stiffness;
   p.force = force;
   p.delta = delta;
-  p.peak_pressure = stiffness * std::min(delta, rubber);
-  double weight = 0.0;
+  double weight = 0.0, peak = 0.0;
   Eigen::Vector2d first = Eigen::Vector2d::Zero();
   region = Region{g.nu, -1, g.nv, -1};
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
-      const double w = compression(delta, g.gap[cell(g, i, j)] - g_min, rubber);
+      const double w = weights[cell(g, i, j)];
       if (!(w > 0.0)) continue;
       weight += w;
+      peak = std::max(peak, w);
       first += w * g.cell_center(i, j);
       region.i_lo = std::min(region.i_lo, i);
       region.i_hi = std::max(region.i_hi, i);
       region.j_lo = std::min(region.j_lo, j);
       region.j_hi = std::max(region.j_hi, j);
     }
+  p.peak_pressure = stiffness * peak;
   p.center = first / weight;
   double distance = 0.0;
   for (int i = region.i_lo; i <= region.i_hi; ++i)
     for (int j = region.j_lo; j <= region.j_hi; ++j) {
-      const double w = compression(delta, g.gap[cell(g, i, j)] - g_min, rubber);
+      const double w = weights[cell(g, i, j)];
       if (w > 0.0) distance += w * (g.cell_center(i, j) - p.center).norm();
     }
   p.torsion_radius = distance / weight;
   p.area = contact_area(g, g_min, delta);
   p.semi_axes = Eigen::Vector2d(0.5 * (region.i_hi - region.i_lo + 1) * g.du,
                                 0.5 * (region.j_hi - region.j_lo + 1) * g.dv);
-  p.clipped =
-      region.i_lo == 0 || region.j_lo == 0 || region.i_hi == g.nu - 1 || region.j_hi == g.nv - 1;
+  p.clipped = crushed || region.i_lo == 0 || region.j_lo == 0 || region.i_hi == g.nu - 1 ||
+              region.j_hi == g.nv - 1;
   return p;
 }
 
@@ -148,7 +150,8 @@ struct Sampled {
   GapField full;   // the whole pad
   GapField field;  // the last window sampled
   ContactPressure pressure;
-  double rubber = 0.0;  // m, the rubber's thickness
+  double rubber = 0.0;          // m, the rubber's thickness
+  std::vector<double> weights;  // m, each cell's compression (pressure / stiffness)
 };
 
 std::optional<Sampled> sample(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
@@ -159,7 +162,7 @@ std::optional<Sampled> sample(const TriangleMesh& mesh, const FaceIndex& index, 
   if (s.full.hits() == 0) return std::nullopt;
   s.field = s.full;
   Region region;
-  s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region);
+  s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
   for (int step = 0; step < kMaxRefinements; ++step) {
     const GapField& g = s.field;
     const double width = (region.i_hi - region.i_lo + 3) * g.du;
@@ -174,7 +177,7 @@ std::optional<Sampled> sample(const TriangleMesh& mesh, const FaceIndex& index, 
         pad_gap_field(mesh, index, pad, lo, hi, kPadGapRays, kPadGapRays, behind, ahead);
     if (finer.hits() == 0) break;
     s.field = std::move(finer);
-    s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region);
+    s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
   }
   return s;
 }
@@ -199,7 +202,7 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
       const size_t k = cell(g, i, j);
-      const double w = compression(s.pressure.delta, g.gap[k] - m.touch_gap, s.rubber);
+      const double w = s.weights[k];
       if (!(w > 0.0)) continue;
       weight += w;
       cop += w * point(g.cell_center(i, j), g.gap[k]);
@@ -315,8 +318,9 @@ void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPl
   }
   if (covered == static_cast<int>(g.gap.size()) || covered == 0) return;
   Region region;
+  std::vector<double> weights;
   ContactPressure p = solve_gaps(g, r.pressure.stiffness, r.pressure.force,
-                                 std::numeric_limits<double>::infinity(), region);
+                                 std::numeric_limits<double>::infinity(), region, weights);
   p.model = PressureModel::kUniform;
   p.clipped = true;
   const Eigen::Vector3d cop_on_pad =

@@ -59,12 +59,11 @@ TEST(MeshContactsPlan, RecessedCanIsTakenAcrossItsHeightOnTheRims) {
     for (const RatedContact& rc : g.rating->contacts) {
       EXPECT_EQ(rc.pressure.model, PressureModel::kMesh);
       EXPECT_NEAR(rc.position.head<2>().norm(), k_rim_radius(), 0.5 * kRim + kWidthTolerance);
-      // Either the pad carries the force on the rim alone (less than its 3.6 cm^2), or it
-      // compresses its 3 mm of rubber through on the rim and reaches the lid 3 mm below.
-      if (rc.pressure.area >= 0.5 * 0.02 * 0.018) {
-        EXPECT_GT(rc.pressure.delta, kRecess);
-        on_rim_only = false;
-      }
+      // The force acts on the rim: where the pad carries it (the rubber compresses at most its
+      // 3 mm, as deep as the lid lies, so the lid carries none).
+      EXPECT_NEAR(rc.center_of_pressure.head<2>().norm(), k_rim_radius(),
+                  0.5 * kRim + kWidthTolerance);
+      on_rim_only = on_rim_only && rc.pressure.area < 0.5 * 0.02 * 0.018;
     }
     rim_only += on_rim_only ? 1 : 0;
     ++across_height;
@@ -102,7 +101,8 @@ TEST(MeshContactsPlan, OpenCupGetsARimGraspAcrossTheWall) {
     // Closing along the wall's normal (radial), the contacts near the rim.
     const Eigen::Vector3d radial(c.tcp.translation().x(), c.tcp.translation().y(), 0.0);
     EXPECT_GT(std::abs(c.tcp.linear().col(0).dot(radial.normalized())), std::cos(0.05));
-    EXPECT_GT(c.tcp.translation().z(), kHeight - 0.02);
+    // The pad (18 mm high on the Franka) level with the rim or one pad further down.
+    EXPECT_GE(c.tcp.translation().z(), kHeight - 1.5 * 0.018 - 1e-9);
     ASSERT_TRUE(g.rating);
     EXPECT_TRUE(g.rating->force_closure);
   }

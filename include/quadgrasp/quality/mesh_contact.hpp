@@ -2,11 +2,12 @@
 // (candidates/pad_gap.hpp) and the Winkler foundation on it (pressure.hpp; Johnson, "Contact
 // Mechanics", 1985, sec. 5.9): at sample x_i of the pad rectangle, gap h_i above the first
 // touch (h_i = gap_i - min gap),
-//   p_i = k min(h_rubber, max(0, delta - h_i)),  k = K / h_rubber,  sum_i p_i dA = N,
-// solved for delta (exactly while no sample is compressed through: the sum is piecewise
-// linear in delta). The rubber compresses at most its thickness, behind which the finger is
-// rigid: a pad meeting the mesh on a sliver (a rim's corner) spreads the force over the part
-// it crushes instead of sinking without bound. From the pressures: the
+//   p_i = k max(0, delta - h_i),  k = K / h_rubber,  sum_i p_i dA = N,
+// solved exactly for delta (the sum is piecewise linear in delta). The rubber compresses at
+// most its thickness h_rubber, behind which the finger is rigid: when delta would exceed it (a
+// pad meeting the mesh on a sliver, a rim's corner), delta = h_rubber and the force the rubber
+// does not carry acts where the pad first touches (within 1% of h_rubber of it), the rigid
+// finger pressing through the crushed rubber. From the pressures: the
 // contact area (where p > 0), the centre of pressure (pressure-weighted mean of the touched
 // mesh points), the normal (pressure-weighted mean of the touched faces' outward normals)
 // and the torsion radius e = sum p_i |x_i - c| dA / N (Ciocarlie et al. 2007; pressure.hpp).
