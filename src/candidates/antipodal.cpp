@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "posture.hpp"
-#include "quadgrasp/candidates/raycast.hpp"
+#include "quadgrasp/geometry/line_hits.hpp"
 
 namespace quadgrasp {
 namespace {

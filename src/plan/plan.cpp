@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <stdexcept>
@@ -29,37 +30,44 @@ int Plan::feasible_count() const {
 Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
                  const MassProperties& mass_properties, const Gripper& gripper,
                  const PlanOptions& options) {
+  ObjectModelOptions model_options;
+  model_options.mass = options.mass;
+  return plan_grasps(build_object_model(mesh, topology, mass_properties, model_options), gripper,
+                     options);
+}
+
+Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOptions& options) {
+  if (!(object.mass > 0.0) || !std::isfinite(object.mass))
+    throw std::invalid_argument("object mass must be positive");
   Plan plan;
-  plan.mass = options.mass.value_or(mass_properties.mass);
-  if (!(plan.mass > 0.0)) throw std::invalid_argument("object mass must be positive");
-  plan.center_of_mass = mass_properties.center_of_mass;
-  plan.torque_scale = torque_scale(mesh, plan.center_of_mass);
+  plan.mass = object.mass;
+  plan.center_of_mass = object.center_of_mass();
+  plan.torque_scale = object.torque_scale;
   plan.friction = gripper.friction;
   plan.sampling = options.rating.sampling;
 
   auto start = Clock::now();
-  plan.segmentation = segment(mesh, topology, options.segmentation);
+  plan.segmentation = segment(object.mesh(), object.topology, options.segmentation);
   plan.timing.segment_s = seconds_since(start);
 
   start = Clock::now();
   CandidateOptions candidate_options = options.candidates;
   candidate_options.pad_width = gripper.pad_width;
   candidate_options.pad_height = gripper.pad_height;
-  std::vector<Candidate> candidates = plan_candidates(mesh, plan.segmentation.surfaces, gripper,
+  std::vector<Candidate> candidates = plan_candidates(object, plan.segmentation.surfaces, gripper,
                                                       candidate_options, options.screening);
   plan.timing.candidates_s = seconds_since(start);
 
   start = Clock::now();
   const std::vector<Surface>& surfaces = plan.segmentation.surfaces;
   const ContactModel contact_model = options.screening.contacts;
-  const FaceIndex face_index(mesh);
+  const FaceIndex face_index(object.mesh());
   // Screening closed the pads onto the mesh: what stands out of a pad face by more than the
   // rubber would have collided, so the mesh is looked for no further out than that.
   const MeshContactContext mesh_contacts =
-      make_mesh_contact_context(mesh, face_index, surfaces, contact_model,
+      make_mesh_contact_context(object.mesh(), face_index, surfaces, contact_model,
                                 options.segmentation.tolerance, gripper.pad_thickness);
-  GraspRater rater(gripper, plan.center_of_mass, plan.torque_scale, plan.mass, options.rating,
-                   &mesh_contacts);
+  GraspRater rater(object, gripper, options.rating, &mesh_contacts);
   plan.grasps.reserve(candidates.size());
   for (Candidate& c : candidates) {
     PlannedGrasp g;

@@ -1,10 +1,5 @@
 #include "quadgrasp/screening/screen.hpp"
 
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/collision_object.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,132 +8,11 @@
 #include <string>
 
 #include "quadgrasp/candidates/antipodal.hpp"
-#include "quadgrasp/candidates/raycast.hpp"
 
 namespace quadgrasp {
 
-namespace {
-
-// A fixed, generic direction for the point-in-mesh parity ray (components far from
-// multiples of each other, so it does not run along the edges or faces of axis-aligned
-// meshes).
-const Eigen::Vector3d kParityDirection = Eigen::Vector3d(0.5773, 0.5921, 0.5623).normalized();
-// Cells per side of the parity grid: about sqrt(faces), so a cell holds O(1) to
-// O(sqrt(faces)) triangles.
-constexpr int kMinGridCells = 1;
-constexpr int kMaxGridCells = 512;
-
-}  // namespace
-
-// The mesh, its FCL BVH, and a uniform grid over the mesh projected along kParityDirection,
-// so a parity ray only tests the triangles whose projection covers its start point.
-struct CollisionModel::Impl {
-  TriangleMesh mesh;
-  BoundingBox bounds;
-  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
-  // Built once: constructing an fcl::CollisionObject recomputes the BVH's AABB over all
-  // vertices, which would dominate every query.
-  std::shared_ptr<const fcl::CollisionObjectd> object;
-  Eigen::Vector3d u = Eigen::Vector3d::Zero();  // projection plane basis, orthogonal to the ray
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  Eigen::Vector2d grid_min = Eigen::Vector2d::Zero();
-  double cell_size = 1.0;
-  int cells = 1;
-  std::vector<std::vector<int>> grid;      // cell (i, j) -> faces, at i * cells + j
-  std::shared_ptr<const FaceIndex> faces;  // for the gap under the pads
-
-  Eigen::Vector2d project(const Eigen::Vector3d& p) const { return {u.dot(p), v.dot(p)}; }
-  int cell_index(double coordinate, int axis) const {
-    const int i = static_cast<int>(std::floor((coordinate - grid_min[axis]) / cell_size));
-    return std::clamp(i, 0, cells - 1);
-  }
-};
-
-namespace {
-
-// Point-in-mesh by the parity of crossings of a ray (the mesh is assumed closed).
-bool inside(const CollisionModel::Impl& object, const Eigen::Vector3d& p) {
-  for (int i = 0; i < 3; ++i) {
-    if (p[i] < object.bounds.min[i] || p[i] > object.bounds.max[i]) return false;
-  }
-  const Eigen::Vector2d q = object.project(p);
-  const int cell = object.cell_index(q.x(), 0) * object.cells + object.cell_index(q.y(), 1);
-  int crossings = 0;
-  for (const LineHit& h :
-       intersect_line(object.mesh, object.grid[static_cast<size_t>(cell)], p, kParityDirection)) {
-    if (h.t > 0.0) ++crossings;
-  }
-  return crossings % 2 == 1;
-}
-
-void build_parity_grid(CollisionModel::Impl& m) {
-  m.u = kParityDirection.unitOrthogonal();
-  m.v = kParityDirection.cross(m.u);
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector2d hi = -lo;
-  for (const Eigen::Vector3d& p : m.mesh.vertices) {
-    lo = lo.cwiseMin(m.project(p));
-    hi = hi.cwiseMax(m.project(p));
-  }
-  if (m.mesh.vertices.empty()) lo = hi = Eigen::Vector2d::Zero();
-  const double extent = std::max((hi - lo).maxCoeff(), 1e-12);
-  m.cells = std::clamp(static_cast<int>(std::sqrt(double(m.mesh.face_count()))), kMinGridCells,
-                       kMaxGridCells);
-  m.cell_size = extent / m.cells;
-  m.grid_min = lo;
-  m.grid.assign(static_cast<size_t>(m.cells) * static_cast<size_t>(m.cells), {});
-  for (int f = 0; f < m.mesh.face_count(); ++f) {
-    Eigen::Vector2d a = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Vector2d b = -a;
-    for (const Eigen::Vector3d& p : m.mesh.corners(f)) {
-      a = a.cwiseMin(m.project(p));
-      b = b.cwiseMax(m.project(p));
-    }
-    // Widen by a hair so a start point on a cell border still sees the triangle.
-    const double pad = 1e-9 * extent;
-    for (int i = m.cell_index(a.x() - pad, 0); i <= m.cell_index(b.x() + pad, 0); ++i) {
-      for (int j = m.cell_index(a.y() - pad, 1); j <= m.cell_index(b.y() + pad, 1); ++j) {
-        m.grid[static_cast<size_t>(i * m.cells + j)].push_back(f);
-      }
-    }
-  }
-}
-
-bool box_intersects(const CollisionModel::Impl& object, const Eigen::Isometry3d& pose,
-                    const Eigen::Vector3d& half_extents) {
-  const auto box = std::make_shared<fcl::Boxd>(2.0 * half_extents);
-  fcl::Transform3d box_pose = fcl::Transform3d::Identity();
-  box_pose.linear() = pose.linear();
-  box_pose.translation() = pose.translation();
-  const fcl::CollisionObjectd box_geom(box, box_pose);
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(object.object.get(), &box_geom, request, result);
-  if (result.isCollision()) return true;
-  return inside(object, pose.translation());
-}
-
-}  // namespace
-
-CollisionModel build_collision_model(const TriangleMesh& mesh) {
-  auto impl = std::make_shared<CollisionModel::Impl>();
-  impl->mesh = mesh;
-  impl->bounds = bounding_box(mesh);
-  impl->faces = std::make_shared<const FaceIndex>(mesh);
-  build_parity_grid(*impl);
-  std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
-  std::vector<fcl::Triangle> triangles;
-  triangles.reserve(mesh.faces.size());
-  for (const Eigen::Vector3i& t : mesh.faces) {
-    triangles.emplace_back(static_cast<size_t>(t[0]), static_cast<size_t>(t[1]),
-                           static_cast<size_t>(t[2]));
-  }
-  impl->bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  impl->bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
-  impl->bvh->addSubModel(vertices, triangles);
-  impl->bvh->endModel();
-  impl->object = std::make_shared<const fcl::CollisionObjectd>(impl->bvh);
-  return CollisionModel(std::move(impl));
+MeshUnderPads mesh_under_pads(const TriangleMesh& mesh) {
+  return MeshUnderPads{&mesh, std::make_shared<const FaceIndex>(mesh)};
 }
 
 std::vector<std::string> colliding_parts(const CollisionModel& object, const Gripper& gripper,
@@ -154,7 +28,7 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
       box.half_extents.x() = 0.5 * kept;
       box.pose.translation().x() = side * (0.5 * opening + contact_allowance + 0.5 * kept);
     }
-    if (box_intersects(object.impl(), tcp * box.pose, box.half_extents)) parts.push_back(box.part);
+    if (box_intersects_solid(object, tcp * box.pose, box.half_extents)) parts.push_back(box.part);
   }
   return parts;
 }
@@ -202,9 +76,8 @@ Rejection opening_test(double width, const Gripper& gripper, const ScreeningOpti
 }
 
 // Closes both pads onto the mesh under them (see the header); false when a pad sees no mesh.
-bool close_on_mesh(Candidate& c, const CollisionModel& object, const Gripper& gripper,
+bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& gripper,
                    const ScreeningOptions& options, double surface_deviation) {
-  const CollisionModel::Impl& m = object.impl();
   const Eigen::Matrix3d axes = c.tcp.linear();
   const double behind = std::max(0.0, 0.5 * (gripper.max_width - options.width_margin - c.width));
   std::array<double, 2> touch{};
@@ -218,7 +91,7 @@ bool close_on_mesh(Candidate& c, const CollisionModel& object, const Gripper& gr
     pad.closing = -side * axes.col(0);
     pad.half_u = 0.5 * gripper.pad_width;
     pad.half_v = 0.5 * gripper.pad_height;
-    const GapField g = pad_gap_field(m.mesh, *m.faces, pad, behind, gripper.pad_thickness);
+    const GapField g = pad_gap_field(*under.mesh, *under.index, pad, behind, gripper.pad_thickness);
     size_t k = 0;
     for (size_t n = 0; n < g.gap.size(); ++n)
       if (g.gap[n] < g.gap[k]) k = n;
@@ -228,7 +101,7 @@ bool close_on_mesh(Candidate& c, const CollisionModel& object, const Gripper& gr
     touch[static_cast<size_t>(i)] = g.gap[k];
     point[static_cast<size_t>(i)] =
         pad.center + uv.x() * pad.axis_u + uv.y() * pad.axis_v + g.gap[k] * pad.closing;
-    normal[static_cast<size_t>(i)] = face_normal(m.mesh, g.face[k]);
+    normal[static_cast<size_t>(i)] = face_normal(*under.mesh, g.face[k]);
   }
   c.width -= touch[0] + touch[1];
   c.tcp.translation() += 0.5 * (touch[0] - touch[1]) * axes.col(0);
@@ -243,14 +116,15 @@ bool close_on_mesh(Candidate& c, const CollisionModel& object, const Gripper& gr
 }  // namespace
 
 Candidate screen_candidate(Candidate c, const CollisionModel& object, const Gripper& gripper,
-                           const ScreeningOptions& options, double surface_deviation) {
+                           const ScreeningOptions& options, double surface_deviation,
+                           const MeshUnderPads* under) {
   c.screened = true;
   c.closing_width = c.width;
   if (c.rejection != Rejection::kNone) return c;
   c.rejection = opening_test(c.width, gripper, options);
   if (c.rejection != Rejection::kNone) return c;
-  if (options.contacts == ContactModel::kMesh &&
-      close_on_mesh(c, object, gripper, options, surface_deviation)) {
+  if (options.contacts == ContactModel::kMesh && under != nullptr &&
+      close_on_mesh(c, *under, gripper, options, surface_deviation)) {
     c.closing_width = c.width;
     c.rejection = opening_test(c.width, gripper, options);
     if (c.rejection != Rejection::kNone) return c;
@@ -272,22 +146,27 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
 std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
                                          const CollisionModel& object, const Gripper& gripper,
                                          const ScreeningOptions& options,
-                                         const std::vector<Surface>& surfaces) {
+                                         const std::vector<Surface>& surfaces,
+                                         const MeshUnderPads* under) {
   for (Candidate& c : candidates) {
     const double deviation = surface_deviation(c, surfaces);
-    c = screen_candidate(std::move(c), object, gripper, options, deviation);
+    c = screen_candidate(std::move(c), object, gripper, options, deviation, under);
   }
   return candidates;
 }
 
-std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
-                                       const std::vector<Surface>& surfaces, const Gripper& gripper,
-                                       const CandidateOptions& candidate_options,
-                                       const ScreeningOptions& screening_options) {
-  const CollisionModel object = build_collision_model(mesh);
+namespace {
+
+// Generates and screens; when nothing is feasible, antipodal pairs too (see the header).
+std::vector<Candidate> generate_and_screen(const TriangleMesh& mesh, const CollisionModel& object,
+                                           const std::vector<Surface>& surfaces,
+                                           const Gripper& gripper,
+                                           const CandidateOptions& candidate_options,
+                                           const ScreeningOptions& screening_options) {
+  const MeshUnderPads under = mesh_under_pads(mesh);
   std::vector<Candidate> out =
       screen_candidates(generate_candidates(mesh, surfaces, candidate_options), object, gripper,
-                        screening_options, surfaces);
+                        screening_options, surfaces, &under);
   const bool any =
       std::any_of(out.begin(), out.end(), [](const Candidate& c) { return c.feasible(); });
   if (any || !candidate_options.antipodal) return out;
@@ -301,9 +180,27 @@ std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
   sampling.max_width = gripper.max_width - screening_options.width_margin;
   std::vector<Candidate> more =
       screen_candidates(antipodal_candidates(mesh, face_surface, sampling), object, gripper,
-                        screening_options, surfaces);
+                        screening_options, surfaces, &under);
   out.insert(out.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   return out;
+}
+
+}  // namespace
+
+std::vector<Candidate> plan_candidates(const ObjectModel& object,
+                                       const std::vector<Surface>& surfaces, const Gripper& gripper,
+                                       const CandidateOptions& candidate_options,
+                                       const ScreeningOptions& screening_options) {
+  return generate_and_screen(object.mesh(), object.collision, surfaces, gripper, candidate_options,
+                             screening_options);
+}
+
+std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
+                                       const std::vector<Surface>& surfaces, const Gripper& gripper,
+                                       const CandidateOptions& candidate_options,
+                                       const ScreeningOptions& screening_options) {
+  return generate_and_screen(mesh, build_collision_model(mesh), surfaces, gripper,
+                             candidate_options, screening_options);
 }
 
 }  // namespace quadgrasp

@@ -129,7 +129,9 @@ TEST(Screening, PadsClosedOnlyHalfwayIntoTheGrippedFaceCollide) {
   EXPECT_TRUE(screen_candidate(manual_candidate(tcp, 0.029), object, franka, fitted).feasible());
   // Contacts from the mesh (the default): each pad closes onto the face under it, so the
   // squeezed posture opens to the box's 30 mm, centred on it.
-  const Candidate closed = screen_candidate(manual_candidate(tcp, 0.024), object, franka);
+  const MeshUnderPads under = mesh_under_pads(box);
+  const Candidate closed =
+      screen_candidate(manual_candidate(tcp, 0.024), object, franka, {}, 0.0, &under);
   ASSERT_TRUE(closed.feasible()) << to_string(closed.rejection);
   EXPECT_NEAR(closed.width, 0.03, 1e-12);
   EXPECT_NEAR(closed.closing_width, 0.03, 1e-12);
