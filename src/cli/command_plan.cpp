@@ -1,6 +1,6 @@
 // `quadgrasp plan [MESH] [--unit U] [--gripper FILE|PRESET] [--tolerance T] [--top K]
-// [--mass KG] [--out FILE] [--scene FILE.glb] [--html VIEW.html]`: segment, generate, screen, rate,
-// rank.
+// [--mass KG] [--contacts fitted|mesh] [--out FILE] [--scene FILE.glb] [--html VIEW.html]`:
+// segment, generate, screen, rate, rank.
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -92,6 +92,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     std::string scene;
     std::string hand_frame;
     std::string html;
+    std::string contacts = "mesh";
     WorkLimits limits;
   };
   auto options = std::make_shared<Options>();
@@ -113,6 +114,12 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
                    "Object mass, kg (default: the mesh's volume x --density)")
       ->check(positive_finite());
   add_work_limit_options(*command, options->limits);
+  command
+      ->add_option("--contacts", options->contacts,
+                   "Where the pads touch: mesh (the mesh under each pad; the paper's closed "
+                   "forms where a pad lies wholly on its fitted patch) or fitted (the paper's "
+                   "contacts on the fitted surfaces); default mesh")
+      ->check(CLI::IsMember({"fitted", "mesh"}));
   command->add_option("--out,-o", options->out, "Write the JSON to this file instead of stdout");
   command->add_option("--scene", options->scene,
                       "Also write a GLB scene: the object coloured by surface and the gripper "
@@ -144,6 +151,8 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     PlanOptions plan_options;
     plan_options.segmentation.tolerance = options->tolerance;
     plan_options.candidates = options->limits.candidate_options();
+    plan_options.screening.contacts =
+        options->contacts == "fitted" ? ContactModel::kFitted : ContactModel::kMesh;
     Plan plan = plan_grasps(object, gripper, plan_options);
     plan.timing.load_s = load_s;
     plan.timing.total_s =

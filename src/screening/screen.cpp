@@ -1,12 +1,19 @@
 #include "quadgrasp/screening/screen.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
 
+#include "quadgrasp/candidates/antipodal.hpp"
+
 namespace quadgrasp {
+
+MeshUnderPads mesh_under_pads(const TriangleMesh& mesh) {
+  return MeshUnderPads{&mesh, std::make_shared<const FaceIndex>(mesh)};
+}
 
 std::vector<std::string> colliding_parts(const CollisionModel& object, const Gripper& gripper,
                                          const Eigen::Isometry3d& tcp, double opening,
@@ -62,20 +69,65 @@ double surface_deviation(const Candidate& c, const std::vector<Surface>& surface
   return deviation;
 }
 
+Rejection opening_test(double width, const Gripper& gripper, const ScreeningOptions& options) {
+  if (width < gripper.min_width) return Rejection::kTooNarrow;
+  if (width + options.width_margin > gripper.max_width) return Rejection::kTooWide;
+  return Rejection::kNone;
+}
+
+// Closes both pads onto the mesh under them (see the header); false when a pad sees no mesh.
+bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& gripper,
+                   const ScreeningOptions& options, double surface_deviation) {
+  const Eigen::Matrix3d axes = c.tcp.linear();
+  const double behind = std::max(0.0, 0.5 * (gripper.max_width - options.width_margin - c.width));
+  std::array<double, 2> touch{};
+  std::array<Eigen::Vector3d, 2> point, normal;
+  for (int i = 0; i < 2; ++i) {
+    const double side = i == 0 ? -1.0 : 1.0;
+    PadPlane pad;
+    pad.center = c.tcp * Eigen::Vector3d(side * 0.5 * c.width, 0.0, 0.0);
+    pad.axis_u = axes.col(1);
+    pad.axis_v = axes.col(2);
+    pad.closing = -side * axes.col(0);
+    pad.half_u = 0.5 * gripper.pad_width;
+    pad.half_v = 0.5 * gripper.pad_height;
+    const GapField g = pad_gap_field(*under.mesh, *under.index, pad, behind, gripper.pad_thickness);
+    size_t k = 0;
+    for (size_t n = 0; n < g.gap.size(); ++n)
+      if (g.gap[n] < g.gap[k]) k = n;
+    if (g.face.empty() || g.face[k] < 0) return false;
+    const Eigen::Vector2d uv = g.cell_center(static_cast<int>(k / static_cast<size_t>(g.nv)),
+                                             static_cast<int>(k % static_cast<size_t>(g.nv)));
+    touch[static_cast<size_t>(i)] = g.gap[k];
+    point[static_cast<size_t>(i)] =
+        pad.center + uv.x() * pad.axis_u + uv.y() * pad.axis_v + g.gap[k] * pad.closing;
+    normal[static_cast<size_t>(i)] = face_normal(*under.mesh, g.face[k]);
+  }
+  c.width -= touch[0] + touch[1];
+  c.tcp.translation() += 0.5 * (touch[0] - touch[1]) * axes.col(0);
+  for (size_t i = 0; i < 2 && i < c.contacts.size(); ++i)
+    if (std::abs(touch[i]) > surface_deviation) {
+      c.contacts[i].position = point[i];
+      c.contacts[i].normal = normal[i];
+    }
+  return true;
+}
+
 }  // namespace
 
 Candidate screen_candidate(Candidate c, const CollisionModel& object, const Gripper& gripper,
-                           const ScreeningOptions& options, double surface_deviation) {
+                           const ScreeningOptions& options, double surface_deviation,
+                           const MeshUnderPads* under) {
   c.screened = true;
   c.closing_width = c.width;
   if (c.rejection != Rejection::kNone) return c;
-  if (c.width < gripper.min_width) {
-    c.rejection = Rejection::kTooNarrow;
-    return c;
-  }
-  if (c.width + options.width_margin > gripper.max_width) {
-    c.rejection = Rejection::kTooWide;
-    return c;
+  c.rejection = opening_test(c.width, gripper, options);
+  if (c.rejection != Rejection::kNone) return c;
+  if (options.contacts == ContactModel::kMesh && under != nullptr &&
+      close_on_mesh(c, *under, gripper, options, surface_deviation)) {
+    c.closing_width = c.width;
+    c.rejection = opening_test(c.width, gripper, options);
+    if (c.rejection != Rejection::kNone) return c;
   }
   c.colliding_parts = colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance);
   if (!c.colliding_parts.empty() && only_pads(c.colliding_parts)) {
@@ -94,29 +146,61 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
 std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
                                          const CollisionModel& object, const Gripper& gripper,
                                          const ScreeningOptions& options,
-                                         const std::vector<Surface>& surfaces) {
+                                         const std::vector<Surface>& surfaces,
+                                         const MeshUnderPads* under) {
   for (Candidate& c : candidates) {
     const double deviation = surface_deviation(c, surfaces);
-    c = screen_candidate(std::move(c), object, gripper, options, deviation);
+    c = screen_candidate(std::move(c), object, gripper, options, deviation, under);
   }
   return candidates;
 }
+
+namespace {
+
+// Generates and screens; when nothing is feasible, antipodal pairs too (see the header).
+std::vector<Candidate> generate_and_screen(const TriangleMesh& mesh, const CollisionModel& object,
+                                           const std::vector<Surface>& surfaces,
+                                           const Gripper& gripper,
+                                           const CandidateOptions& candidate_options,
+                                           const ScreeningOptions& screening_options) {
+  const MeshUnderPads under = mesh_under_pads(mesh);
+  std::vector<Candidate> out =
+      screen_candidates(generate_candidates(mesh, surfaces, candidate_options), object, gripper,
+                        screening_options, surfaces, &under);
+  const bool any =
+      std::any_of(out.begin(), out.end(), [](const Candidate& c) { return c.feasible(); });
+  if (any || !candidate_options.antipodal) return out;
+  std::vector<int> face_surface(static_cast<size_t>(mesh.face_count()), -1);
+  for (const Surface& s : surfaces)
+    for (int f : s.faces)
+      if (f >= 0 && f < mesh.face_count()) face_surface[static_cast<size_t>(f)] = s.id;
+  AntipodalOptions sampling = candidate_options.antipodal_sampling;
+  sampling.friction = gripper.friction;
+  sampling.min_width = gripper.min_width;
+  sampling.max_width = gripper.max_width - screening_options.width_margin;
+  std::vector<Candidate> more =
+      screen_candidates(antipodal_candidates(mesh, face_surface, sampling), object, gripper,
+                        screening_options, surfaces, &under);
+  out.insert(out.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  return out;
+}
+
+}  // namespace
 
 std::vector<Candidate> plan_candidates(const ObjectModel& object,
                                        const std::vector<Surface>& surfaces, const Gripper& gripper,
                                        const CandidateOptions& candidate_options,
                                        const ScreeningOptions& screening_options) {
-  return screen_candidates(generate_candidates(object.mesh(), surfaces, candidate_options),
-                           object.collision, gripper, screening_options, surfaces);
+  return generate_and_screen(object.mesh(), object.collision, surfaces, gripper, candidate_options,
+                             screening_options);
 }
 
 std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
                                        const std::vector<Surface>& surfaces, const Gripper& gripper,
                                        const CandidateOptions& candidate_options,
                                        const ScreeningOptions& screening_options) {
-  const CollisionModel object = build_collision_model(mesh);
-  return screen_candidates(generate_candidates(mesh, surfaces, candidate_options), object, gripper,
-                           screening_options, surfaces);
+  return generate_and_screen(mesh, build_collision_model(mesh), surfaces, gripper,
+                             candidate_options, screening_options);
 }
 
 }  // namespace quadgrasp

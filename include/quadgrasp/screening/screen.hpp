@@ -19,6 +19,12 @@
 //    (and at most the pad thickness: a bump deeper than the rubber is not a face contact),
 //    to the smallest collision-free opening (bisection to touch_resolution). That opening is
 //    Candidate::closing_width; the contacts stay on the fitted surfaces.
+//  With contacts = mesh (the default), before the collision test each pad closes onto the
+//  mesh under it (candidates/pad_gap.hpp): the opening becomes the distance between the two
+//  first touches (a pad on a recessed lid closes onto the rim around it), the TCP moves to
+//  their midpoint along the closing axis, and a contact whose touch stands out of its fitted
+//  surface by more than the surface's max_error moves to the touch (normal of the touched
+//  face). width is then that opening; the opening tests run again on it.
 // The approach path (fingers open, moving in along z) is not tested.
 #pragma once
 
@@ -27,6 +33,7 @@
 
 #include "quadgrasp/candidates/candidate.hpp"
 #include "quadgrasp/candidates/generate.hpp"
+#include "quadgrasp/candidates/pad_gap.hpp"
 #include "quadgrasp/geometry/collision_model.hpp"
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
@@ -43,6 +50,8 @@ struct ScreeningOptions {
   double contact_allowance = 0.001;
   /// m: how finely the closing search locates the opening at which the pads touch.
   double touch_resolution = 0.0001;
+  /// Where the pads touch: the fitted surfaces (the paper's) or the mesh under the pads.
+  ContactModel contacts = ContactModel::kMesh;
 };
 
 /// Names of the gripper boxes that intersect the object at this TCP pose (object frame) and
@@ -54,19 +63,33 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
 /// Screens one candidate (see the top of this header). surface_deviation: m, how far the mesh
 /// may stand out of the candidate's fitted contact surfaces (the largest of their max_error);
 /// 0 tests the width only.
+/// The mesh under the pads, for contacts = mesh: the mesh (not owned) and its face index.
+struct MeshUnderPads {
+  const TriangleMesh* mesh = nullptr;
+  std::shared_ptr<const FaceIndex> index;
+};
+
+/// Builds the face index of the mesh (which must outlive the result).
+MeshUnderPads mesh_under_pads(const TriangleMesh& mesh);
+
+/// under: the mesh under the pads; without it the pads are not closed onto the mesh (as with
+/// contacts = fitted).
 Candidate screen_candidate(Candidate candidate, const CollisionModel& object,
                            const Gripper& gripper, const ScreeningOptions& options = {},
-                           double surface_deviation = 0.0);
+                           double surface_deviation = 0.0, const MeshUnderPads* under = nullptr);
 
 /// Screens every candidate; with the surfaces the candidates were generated on, each may
 /// close to touch (surface_deviation from its surfaces' max_error), without them not.
 std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
                                          const CollisionModel& object, const Gripper& gripper,
                                          const ScreeningOptions& options = {},
-                                         const std::vector<Surface>& surfaces = {});
+                                         const std::vector<Surface>& surfaces = {},
+                                         const MeshUnderPads* under = nullptr);
 
 /// The whole stage for the object: generate every posture on its surfaces, then screen it
-/// against the object's collision model.
+/// against the object's collision model. When none is feasible and
+/// candidate_options.antipodal, antipodal pairs sampled on the mesh (candidates/antipodal.hpp;
+/// the gripper's friction and opening) are generated and screened too, after the others.
 std::vector<Candidate> plan_candidates(const ObjectModel& object,
                                        const std::vector<Surface>& surfaces, const Gripper& gripper,
                                        const CandidateOptions& candidate_options = {},
