@@ -2,6 +2,9 @@
 // the distance to the mesh, on meshes with known answers.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+
 #include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/simulation/concavity.hpp"
@@ -40,7 +43,20 @@ TEST(Concavity, HullVolumeOfConvexAndConcaveSolids) {
   const ConvexityAnalysis b = analyse_convexity(box, enclosed_volume(box));
   EXPECT_NEAR(b.hull_volume, 0.05 * 0.03 * 0.09, 1e-12);
   EXPECT_FALSE(b.concave);
-  EXPECT_EQ(b.hull_planes.size(), 12u);  // Qt: two triangles per box face
+  // Whatever Qhull's facet triangulation, every hull facet lies on one of the box's six face
+  // planes (n . x + d = 0 with n = +-axis, d = -half extent) and every face plane is present.
+  const Eigen::Vector3d half(0.025, 0.015, 0.045);
+  std::array<bool, 6> seen{};
+  for (const Eigen::Vector4d& plane : b.hull_planes) {
+    int matched = -1;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int sign : {-1, 1})
+        if (std::abs(plane[axis] - sign) < 1e-9 && std::abs(plane[3] + half[axis]) < 1e-12)
+          matched = 2 * axis + (sign > 0);
+    ASSERT_GE(matched, 0) << plane.transpose();
+    seen[static_cast<size_t>(matched)] = true;
+  }
+  for (bool s : seen) EXPECT_TRUE(s);
 
   const TriangleMesh blocks = two_blocks();
   const ConvexityAnalysis c = analyse_convexity(blocks, enclosed_volume(blocks));
