@@ -184,10 +184,16 @@ std::string to_string(Rejection rejection) {
       return "too_narrow";
     case Rejection::kTooWide:
       return "too_wide";
+    case Rejection::kBelowSupport:
+      return "below_support";
     case Rejection::kCollision:
       return "collision";
   }
   return "unknown";
+}
+
+std::string to_string(Placement placement) {
+  return placement == Placement::kPaper ? "paper" : "searched";
 }
 
 std::vector<Candidate> quadric_plane_candidates(const TriangleMesh& mesh, const Surface& plane,

@@ -1,10 +1,15 @@
 // `quadgrasp plan [MESH] [--unit U] [--gripper FILE|PRESET] [--tolerance T] [--top K]
-// [--mass KG] [--out FILE] [--scene FILE.glb]`: segment, generate, screen, rate, rank.
+// [--mass KG] [--postures paper|search] [--support none|lowest|NX,NY,NZ,D]
+// [--support-clearance M] [--duplicate-distance M] [--duplicate-angle DEG] [--all-postures]
+// [--out FILE] [--scene FILE.glb]`: segment, generate, search, screen, rate, rank.
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "common.hpp"
@@ -20,6 +25,35 @@ namespace quadgrasp::cli {
 namespace {
 
 constexpr int kDefaultTop = 5;
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+// "NX,NY,NZ,D": four numbers, a non-zero normal. Empty when valid, else the reason.
+std::optional<SupportPlane> parse_plane(const std::string& text, std::string& error) {
+  std::istringstream in(text);
+  std::array<double, 4> v{};
+  char comma = 0;
+  for (size_t i = 0; i < 4; ++i) {
+    if (!(in >> v[i]) || (i < 3 && (!(in >> comma) || comma != ','))) {
+      error = "expected none, lowest or NX,NY,NZ,D (four numbers), got '" + text + "'";
+      return std::nullopt;
+    }
+  }
+  in >> std::ws;
+  const Eigen::Vector3d n(v[0], v[1], v[2]);
+  if (!in.eof() || !n.allFinite() || !std::isfinite(v[3]) || !(n.norm() > 0.0)) {
+    error = "the support plane needs four finite numbers and a non-zero normal, got '" + text + "'";
+    return std::nullopt;
+  }
+  // n . x = D with n scaled to unit length: D scales with it.
+  return SupportPlane{n / n.norm(), v[3] / n.norm()};
+}
+
+std::string support_validator(const std::string& text) {
+  if (text == "none" || text == "lowest") return {};
+  std::string error;
+  parse_plane(text, error);
+  return error;
+}
 
 LoadedMesh load_plan_mesh(const MeshOptions& options) {
   if (!options.path.empty()) return load_mesh_from_options(options);
@@ -47,9 +81,20 @@ std::string summary(const Plan& plan, int top) {
     ++by_kind[to_string(g.candidate.kind)];
     if (!g.candidate.feasible()) ++by_rejection[to_string(g.candidate.rejection)];
   }
+  int searched = 0;
+  std::map<std::string, int> by_class;
+  for (const PlannedGrasp& g : plan.grasps) {
+    if (g.candidate.feasible() && g.candidate.placement == Placement::kSearched) ++searched;
+    if (g.distinct() && g.rating) ++by_class[to_string(g.rating->hold_class)];
+  }
   s << "quadgrasp: plan: " << plan.segmentation.surfaces.size() << " surfaces, "
-    << plan.grasps.size() << " postures, " << plan.feasible_count() << " feasible ("
-    << plan.pairs_rated << " distinct contact pairs rated)\n";
+    << plan.grasps.size() << " postures, " << plan.feasible_count() << " feasible (" << searched
+    << " at searched placements), " << plan.distinct_count() << " distinct (" << plan.pairs_rated
+    << " distinct contact pairs rated, " << plan.placements_screened << " placements screened)\n";
+  s << "quadgrasp: distinct by hold class:";
+  if (by_class.empty()) s << " none";
+  for (const auto& [k, n] : by_class) s << " " << k << " " << n;
+  s << "\n";
   s << "quadgrasp: by kind:";
   for (const auto& [k, n] : by_kind) s << " " << k << " " << n;
   s << "\nquadgrasp: rejected:";
@@ -58,15 +103,19 @@ std::string summary(const Plan& plan, int top) {
   s << "\n";
   int shown = 0;
   for (const PlannedGrasp& g : plan.grasps) {
-    if (shown >= top || !g.candidate.feasible() || !g.rating) break;
+    if (shown >= top || !g.distinct() || !g.rating) break;
     const GraspRating& r = *g.rating;
     s << "quadgrasp: #" << g.rank << " " << to_string(g.candidate.kind) << " surfaces";
     for (int id : g.candidate.surfaces) s << " " << id;
-    s << ": score " << r.score << ", width " << g.candidate.width * 1000 << " mm, "
-      << (r.holds_weight ? "holds" : "does not hold") << " " << plan.mass * 1000
-      << " g in every orientation (up to " << r.max_mass * 1000 << " g), CoM may be "
-      << r.max_com_offset * 1000 << " mm off the grasp line (is " << r.com_offset * 1000
-      << " mm)\n";
+    s << " (" << to_string(g.candidate.placement) << " placement, " << g.alternatives
+      << " alternatives): score " << r.score << ", width " << g.candidate.width * 1000
+      << " mm, hold class " << to_string(r.hold_class) << ": holds up to " << r.max_mass * 1000
+      << " g in every orientation, " << r.max_mass_approach_down * 1000
+      << " g approaching down (object " << plan.mass * 1000 << " g); CoM may be "
+      << r.max_com_offset * 1000 << " mm off the grasp line (is " << r.com_offset * 1000 << " mm)";
+    if (!std::isnan(g.candidate.support_clearance))
+      s << "; " << g.candidate.support_clearance * 1000 << " mm above the support";
+    s << "\n";
     ++shown;
   }
   s << "quadgrasp: time " << plan.timing.total_s << " s (load " << plan.timing.load_s
@@ -86,6 +135,13 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     double mass = 0.0;
     std::string out;
     std::string scene;
+    std::string postures = "search";
+    std::string support = "none";
+    double support_clearance = ScreeningOptions{}.support_clearance;
+    double duplicate_distance = PlanOptions{}.duplicate_distance;
+    double duplicate_angle_deg = PlanOptions{}.duplicate_angle / kDegree;
+    bool all_postures = false;
+    bool exact_weight = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -97,13 +153,41 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
   add_tolerance_option(*command, options->tolerance);
   command
       ->add_option("--top", options->top,
-                   "How many of the best grasps the summary shows and the scene draws "
-                   "(default 5)")
+                   "How many of the best distinct grasps the summary shows, the JSON lists "
+                   "and the scene draws (default 5)")
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--mass", options->mass,
                    "Object mass, kg (default: the mesh's volume x --density)")
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--postures", options->postures,
+                   "search: search placements around the paper's postures (default); paper: "
+                   "the paper's postures only")
+      ->check(CLI::IsMember({"paper", "search"}));
+  command
+      ->add_option("--support", options->support,
+                   "Support plane the object rests on: none (default), lowest (z = the mesh's "
+                   "lowest z, normal +z) or NX,NY,NZ,D (the plane n.x = D, m, object frame)")
+      ->check(CLI::Validator(support_validator, "PLANE"));
+  command
+      ->add_option("--support-clearance", options->support_clearance,
+                   "How far every gripper part stays above the support plane, m (default 0.002)")
+      ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--duplicate-distance", options->duplicate_distance,
+                   "Near-duplicates: TCPs within this distance, m (default 0.01)")
+      ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--duplicate-angle", options->duplicate_angle_deg,
+                   "Near-duplicates: approach axes within this angle, degrees (default 20)")
+      ->check(CLI::Range(0.0, 180.0));
+  command->add_flag("--all-postures", options->all_postures,
+                    "List every posture in the JSON (near-duplicates and rejected ones too), "
+                    "not only the best --top distinct grasps");
+  command->add_flag("--exact-weight", options->exact_weight,
+                    "Give the listed grasps the exact per-finger weight figures, not the "
+                    "conservative bounds where those decide the hold class (slower)");
   command->add_option("--out,-o", options->out, "Write the JSON to this file instead of stdout");
   command->add_option("--scene", options->scene,
                       "Also write a GLB scene: the object coloured by surface and the gripper "
@@ -123,6 +207,18 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     PlanOptions plan_options;
     plan_options.segmentation.tolerance = options->tolerance;
     if (options->mass > 0.0) plan_options.mass = options->mass;
+    plan_options.search.enabled = options->postures == "search";
+    plan_options.exact_weight_top = options->all_postures ? -1 : options->top;
+    plan_options.exact_weight_figures = options->exact_weight;
+    plan_options.screening.support_clearance = options->support_clearance;
+    if (options->support == "lowest") {
+      plan_options.screening.support = lowest_support(loaded.mesh);
+    } else if (options->support != "none") {
+      std::string error;
+      plan_options.screening.support = parse_plane(options->support, error);
+    }
+    plan_options.duplicate_distance = options->duplicate_distance;
+    plan_options.duplicate_angle = options->duplicate_angle_deg * kDegree;
     Plan plan = plan_grasps(loaded.mesh, topology, report.mass, gripper, plan_options);
     plan.timing.load_s = load_s;
     plan.timing.total_s =
@@ -131,7 +227,8 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       if (options->scene == "-") throw InputError(options->scene, "--scene needs a file name");
       write_plan_scene(options->scene, loaded.mesh, plan, gripper, options->top);
     }
-    write_output(options->out, dump_json(to_json(plan, report, gripper)));
+    write_output(options->out,
+                 dump_json(to_json(plan, report, gripper, {options->top, options->all_postures})));
     std::cerr << summary(plan, options->top);
     return static_cast<int>(plan.feasible_count() > 0 ? kExitOk : kExitNoGrasp);
   });

@@ -1,5 +1,6 @@
 #include "quadgrasp/output/plan_json.hpp"
 
+#include <cmath>
 #include <map>
 
 #include "quadgrasp/output/candidates_json.hpp"
@@ -45,6 +46,12 @@ nlohmann::json to_json(const PlannedGrasp& g, const Gripper& gripper) {
   // rating: rated contacts replace the bare ones.
   nlohmann::json j = to_json(g.candidate, gripper);
   j["rank"] = g.rank;
+  j["placement"] = to_string(g.candidate.placement);
+  j["support_clearance"] = std::isnan(g.candidate.support_clearance)
+                               ? nlohmann::json(nullptr)
+                               : nlohmann::json(g.candidate.support_clearance);
+  j["alternatives"] = g.alternatives;
+  if (g.duplicate_of > 0) j["duplicate_of"] = g.duplicate_of;
   j["score"] = g.score();
   j["epsilon"] = g.rating ? nlohmann::json(g.rating->epsilon) : nlohmann::json(nullptr);
   if (g.rating) {
@@ -55,6 +62,9 @@ nlohmann::json to_json(const PlannedGrasp& g, const Gripper& gripper) {
     j["force_closure"] = r.force_closure;
     j["holds_weight"] = r.holds_weight;
     j["max_mass"] = r.max_mass;
+    j["hold_class"] = to_string(r.hold_class);
+    j["max_mass_approach_down"] = r.max_mass_approach_down;
+    j["weight_exact"] = r.weight_exact;
     j["com_offset"] = r.com_offset;
     j["max_com_offset"] = r.max_com_offset;
     j["hull_facets"] = r.hull_facets;
@@ -63,7 +73,8 @@ nlohmann::json to_json(const PlannedGrasp& g, const Gripper& gripper) {
   return j;
 }
 
-nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& gripper) {
+nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& gripper,
+                       const PlanJsonOptions& options) {
   nlohmann::json j;
   j["mesh"] = to_json(mesh);
   j["gripper"] = to_json(gripper);
@@ -80,17 +91,31 @@ nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& 
   j["limit_surface_sampling"] = {{"azimuths", plan.sampling.azimuths},
                                  {"rings", plan.sampling.rings}};
   nlohmann::json grasps = nlohmann::json::array();
-  std::map<std::string, int> by_kind, by_rejection;
+  std::map<std::string, int> by_kind, by_rejection, by_hold_class, by_placement;
+  int listed = 0;
   for (const PlannedGrasp& g : plan.grasps) {
-    grasps.push_back(to_json(g, gripper));
+    const bool wanted =
+        options.all_postures || (g.distinct() && (options.top < 0 || listed < options.top));
+    if (wanted) {
+      grasps.push_back(to_json(g, gripper));
+      ++listed;
+    }
     ++by_kind[to_string(g.candidate.kind)];
     if (!g.candidate.feasible()) ++by_rejection[to_string(g.candidate.rejection)];
+    if (g.distinct() && g.rating) ++by_hold_class[to_string(g.rating->hold_class)];
+    if (g.candidate.feasible()) ++by_placement[to_string(g.candidate.placement)];
   }
   j["grasps"] = grasps;
   j["summary"] = {{"candidates", plan.grasps.size()},
                   {"feasible", plan.feasible_count()},
+                  {"distinct", plan.distinct_count()},
+                  {"listed", listed},
                   {"by_kind", by_kind},
                   {"by_rejection", by_rejection},
+                  {"distinct_by_hold_class", by_hold_class},
+                  {"feasible_by_placement", by_placement},
+                  {"placements_screened", plan.placements_screened},
+                  {"placements_rated", plan.placements_rated},
                   {"contacts_rated", plan.contacts_rated},
                   {"contact_pairs_rated", plan.pairs_rated}};
   j["timing"] = {{"load_s", plan.timing.load_s},

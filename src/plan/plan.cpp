@@ -24,6 +24,80 @@ int Plan::feasible_count() const {
       grasps.begin(), grasps.end(), [](const PlannedGrasp& g) { return g.candidate.feasible(); }));
 }
 
+int Plan::distinct_count() const {
+  return static_cast<int>(std::count_if(grasps.begin(), grasps.end(),
+                                        [](const PlannedGrasp& g) { return g.distinct(); }));
+}
+
+std::optional<GraspRating> rate_posture(GraspRater& rater, const std::vector<Surface>& surfaces,
+                                        const Gripper& gripper, const Candidate& c,
+                                        bool exact_weight) {
+  if (!c.feasible() || c.contacts.size() != 2) return std::nullopt;
+  std::array<GraspContact, 2> contacts;
+  for (size_t i = 0; i < 2; ++i) {
+    const Contact& k = c.contacts[i];
+    if (k.surface < 0 || k.surface >= static_cast<int>(surfaces.size()))
+      throw std::logic_error("candidate contact names an unknown surface");
+    contacts[i] = GraspContact{&surfaces[static_cast<size_t>(k.surface)], k.position, k.normal};
+  }
+  const std::array<PadFrame, 2> pads = pad_frames(gripper, c.tcp, c.width);
+  return exact_weight ? rater.rate_exact(contacts, pads) : rater.rate(contacts, pads);
+}
+
+namespace {
+
+// Feasible first, then by hold class, then by score.
+bool ranks_before(const PlannedGrasp& a, const PlannedGrasp& b) {
+  if (a.candidate.feasible() != b.candidate.feasible()) return a.candidate.feasible();
+  if (!a.candidate.feasible()) return a.seed < b.seed;
+  // The class the bounds allow; exact for the grasps plan reports (see plan_grasps).
+  const int ca = a.rating ? static_cast<int>(a.rating->hold_class_bound) : 3;
+  const int cb = b.rating ? static_cast<int>(b.rating->hold_class_bound) : 3;
+  if (ca != cb) return ca < cb;
+  if (a.score() != b.score()) return a.score() > b.score();
+  return a.seed < b.seed;
+}
+
+bool near_duplicate(const Candidate& a, const Candidate& b, double distance, double angle) {
+  if ((a.tcp.translation() - b.tcp.translation()).norm() > distance) return false;
+  const double c = a.tcp.linear().col(2).normalized().dot(b.tcp.linear().col(2).normalized());
+  return std::acos(std::clamp(c, -1.0, 1.0)) <= angle;
+}
+
+// Marks near-duplicates (see plan.hpp) and puts the grasps in the documented order.
+void suppress_duplicates(std::vector<PlannedGrasp>& grasps, double distance, double angle) {
+  std::vector<size_t> kept;
+  std::vector<int> duplicate_of(grasps.size(), -1);  // index into grasps
+  for (size_t i = 0; i < grasps.size() && grasps[i].candidate.feasible(); ++i) {
+    for (size_t k : kept) {
+      if (near_duplicate(grasps[k].candidate, grasps[i].candidate, distance, angle)) {
+        duplicate_of[i] = static_cast<int>(k);
+        ++grasps[k].alternatives;
+        break;
+      }
+    }
+    if (duplicate_of[i] < 0) kept.push_back(i);
+  }
+  std::vector<size_t> order = kept;
+  for (size_t i = 0; i < grasps.size(); ++i)
+    if (duplicate_of[i] >= 0) order.push_back(i);
+  for (size_t i = 0; i < grasps.size(); ++i)
+    if (!grasps[i].candidate.feasible()) order.push_back(i);
+  std::vector<int> rank_of(grasps.size(), 0);
+  for (size_t r = 0; r < order.size(); ++r) rank_of[order[r]] = static_cast<int>(r) + 1;
+  std::vector<PlannedGrasp> out;
+  out.reserve(grasps.size());
+  for (size_t i : order) {
+    PlannedGrasp g = std::move(grasps[i]);
+    g.rank = rank_of[i];
+    g.duplicate_of = duplicate_of[i] >= 0 ? rank_of[static_cast<size_t>(duplicate_of[i])] : 0;
+    out.push_back(std::move(g));
+  }
+  grasps = std::move(out);
+}
+
+}  // namespace
+
 Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
                  const MassProperties& mass_properties, const Gripper& gripper,
                  const PlanOptions& options) {
@@ -40,40 +114,60 @@ Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
   plan.timing.segment_s = seconds_since(start);
 
   start = Clock::now();
-  std::vector<Candidate> candidates = plan_candidates(mesh, plan.segmentation.surfaces, gripper,
-                                                      options.candidates, options.screening);
-  plan.timing.candidates_s = seconds_since(start);
-
-  start = Clock::now();
   const std::vector<Surface>& surfaces = plan.segmentation.surfaces;
+  const std::vector<Candidate> seeds = generate_candidates(mesh, surfaces, options.candidates);
+  const CollisionModel object = build_collision_model(mesh);
   GraspRater rater(gripper, plan.center_of_mass, plan.torque_scale, plan.mass, options.rating);
-  plan.grasps.reserve(candidates.size());
-  for (Candidate& c : candidates) {
+  double rating_s = 0.0;
+  const PostureRating rate = [&](const Candidate& c) {
+    const auto rating_start = Clock::now();
+    std::optional<GraspRating> r = rate_posture(rater, surfaces, gripper, c);
+    rating_s += seconds_since(rating_start);
+    return r;
+  };
+  PostureSearch search(mesh, surfaces, object, gripper, options.screening, options.search,
+                       plan.center_of_mass);
+  plan.grasps.reserve(seeds.size());
+  for (size_t i = 0; i < seeds.size(); ++i) {
+    SearchResult r = search.search(seeds[i], rate);
+    plan.placements_screened += static_cast<size_t>(r.screened);
+    plan.placements_rated += static_cast<size_t>(r.rated);
     PlannedGrasp g;
-    if (c.feasible() && c.contacts.size() == 2) {
-      std::array<GraspContact, 2> contacts;
-      for (size_t i = 0; i < 2; ++i) {
-        const Contact& k = c.contacts[i];
-        if (k.surface < 0 || k.surface >= static_cast<int>(surfaces.size()))
-          throw std::logic_error("candidate contact names an unknown surface");
-        contacts[i] = GraspContact{&surfaces[static_cast<size_t>(k.surface)], k.position, k.normal};
-      }
-      g.rating = rater.rate(contacts, pad_frames(gripper, c.tcp, c.width));
-    }
-    g.candidate = std::move(c);
+    g.candidate = std::move(r.candidate);
+    g.rating = std::move(r.rating);
+    g.seed = static_cast<int>(i);
     plan.grasps.push_back(std::move(g));
   }
-  // Feasible first, by score; stable, so ties keep the generator's order.
-  std::stable_sort(plan.grasps.begin(), plan.grasps.end(),
-                   [](const PlannedGrasp& a, const PlannedGrasp& b) {
-                     if (a.candidate.feasible() != b.candidate.feasible())
-                       return a.candidate.feasible();
-                     return a.score() > b.score();
-                   });
-  for (size_t i = 0; i < plan.grasps.size(); ++i) plan.grasps[i].rank = static_cast<int>(i) + 1;
+  // Rank by the classes the bounds allow; give the first exact_weight_top distinct grasps
+  // whose class the bounds leave open their exact figures (which can only lower the class)
+  // and rank again, until those classes are all exact: then no other grasp can rank above
+  // them (its bound is at most its class).
+  const auto exact_start = Clock::now();
+  if (options.exact_weight_top < 0)
+    for (PlannedGrasp& g : plan.grasps)
+      if (g.rating) g.rating = rate_posture(rater, surfaces, gripper, g.candidate, true);
+  for (;;) {
+    for (PlannedGrasp& g : plan.grasps) g.alternatives = g.duplicate_of = 0;
+    std::sort(plan.grasps.begin(), plan.grasps.end(), ranks_before);
+    suppress_duplicates(plan.grasps, options.duplicate_distance, options.duplicate_angle);
+    bool changed = false;
+    int distinct = 0;
+    for (PlannedGrasp& g : plan.grasps) {
+      if (!g.distinct() || distinct++ >= options.exact_weight_top) break;
+      const bool open = g.rating && g.rating->hold_class != g.rating->hold_class_bound;
+      if (g.rating && !g.rating->weight_exact && (open || options.exact_weight_figures)) {
+        g.rating = rate_posture(rater, surfaces, gripper, g.candidate, true);
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  rating_s += seconds_since(exact_start);
   plan.contacts_rated = rater.contacts_rated();
   plan.pairs_rated = rater.grasps_rated();
-  plan.timing.rating_s = seconds_since(start);
+  const double searched_s = seconds_since(start);
+  plan.timing.rating_s = rating_s;
+  plan.timing.candidates_s = searched_s - rating_s;
   return plan;
 }
 

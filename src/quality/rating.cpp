@@ -91,9 +91,47 @@ RatedContact rate_contact(const GraspContact& contact, const PadFrame& pad,
   return r;
 }
 
+std::string to_string(HoldClass hold_class) {
+  switch (hold_class) {
+    case HoldClass::kEveryOrientation:
+      return "every_orientation";
+    case HoldClass::kApproachDown:
+      return "approach_down";
+    case HoldClass::kNone:
+      return "none";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// The class from the rating's figures scaled by `factor` (1: as they are; 2: the upper bounds
+// of conservative figures, rating.hpp).
+HoldClass hold_class_of(const GraspRating& g, double mass, double factor) {
+  if (mass <= factor * g.max_mass) return HoldClass::kEveryOrientation;
+  if (g.approach.squaredNorm() > 0.0 && mass <= factor * g.max_mass_approach_down)
+    return HoldClass::kApproachDown;
+  return HoldClass::kNone;
+}
+
+void set_hold_classes(GraspRating& g, double mass) {
+  g.hold_class = hold_class_of(g, mass, 1.0);
+  g.hold_class_bound = g.weight_exact ? g.hold_class : hold_class_of(g, mass, 2.0);
+}
+
+}  // namespace
+
+GraspRating with_reversed_approach(GraspRating g, double mass) {
+  g.approach = -g.approach;
+  std::swap(g.max_mass_approach_down, g.max_mass_approach_up);
+  set_hold_classes(g, mass);
+  return g;
+}
+
 GraspRating rate_rated_contacts(const std::array<RatedContact, 2>& contacts, const Gripper& gripper,
                                 const Eigen::Vector3d& center_of_mass, double torque_scale,
-                                double mass, const RatingOptions& options) {
+                                double mass, const RatingOptions& options,
+                                const Eigen::Vector3d& approach) {
   check_finite(center_of_mass, "centre of mass");
   if (!(torque_scale > 0.0) || !std::isfinite(torque_scale))
     throw std::invalid_argument("torque scale must be positive");
@@ -122,13 +160,34 @@ GraspRating rate_rated_contacts(const std::array<RatedContact, 2>& contacts, con
   g.weight = mass * options.gravity;
   const Eigen::Vector3d a = contacts[0].center_of_pressure, b = contacts[1].center_of_pressure;
   if ((b - a).norm() > 0.0) {
-    const WeightCheck w = check_weight(ws.hull, g.total_normal_force, g.weight, center_of_mass, a,
-                                       b, torque_scale, options.offset_directions);
+    const Eigen::Vector3d z =
+        approach.squaredNorm() > 0.0 ? Eigen::Vector3d(approach.normalized()) : approach;
+    // Lower bounds from N P (see the top); 2N P bounds from above.
+    const double n = gripper.grip_force;
+    const WeightCheck low = check_weight(ws.hull, n, g.weight, center_of_mass, a, b, torque_scale,
+                                         options.offset_directions);
+    const bool exact = g.force_closure && options.exact_weight;
+    const HalfspaceHull fingers =
+        exact ? per_finger_hull(
+                    contact_wrenches(soft[0], center_of_mass, torque_scale, options.sampling),
+                    contact_wrenches(soft[1], center_of_mass, torque_scale, options.sampling))
+              : HalfspaceHull{};
+    const HalfspaceHull& hull = exact ? fingers : ws.hull;
+    const WeightCheck w = exact ? check_weight(hull, n, g.weight, center_of_mass, a, b,
+                                               torque_scale, options.offset_directions)
+                                : low;
+    g.weight_exact = exact;
     g.holds_weight = w.holds_weight;
     g.max_mass = w.max_weight / options.gravity;
     g.com_offset = w.com_offset;
     g.max_com_offset = w.max_com_offset;
+    if (z.squaredNorm() > 0.0) {
+      g.approach = z;
+      g.max_mass_approach_down = max_weight_along(hull, n, z) / options.gravity;
+      g.max_mass_approach_up = max_weight_along(hull, n, -z) / options.gravity;
+    }
   }
+  set_hold_classes(g, mass);
   return g;
 }
 
@@ -138,7 +197,8 @@ GraspRating rate_grasp(const std::array<GraspContact, 2>& contacts,
                        const RatingOptions& options) {
   const std::array<RatedContact, 2> rated{rate_contact(contacts[0], pads[0], gripper),
                                           rate_contact(contacts[1], pads[1], gripper)};
-  return rate_rated_contacts(rated, gripper, center_of_mass, torque_scale, mass, options);
+  return rate_rated_contacts(rated, gripper, center_of_mass, torque_scale, mass, options,
+                             pads[0].axis_v);
 }
 
 double torque_scale(const TriangleMesh& mesh, const Eigen::Vector3d& center_of_mass) {
@@ -187,22 +247,39 @@ const RatedContact& GraspRater::contact(const GraspContact& c, const PadFrame& p
 
 GraspRating GraspRater::rate(const std::array<GraspContact, 2>& contacts,
                              const std::array<PadFrame, 2>& pads) {
+  return rate_with(contacts, pads, options_.exact_weight);
+}
+
+GraspRating GraspRater::rate_exact(const std::array<GraspContact, 2>& contacts,
+                                   const std::array<PadFrame, 2>& pads) {
+  return rate_with(contacts, pads, true);
+}
+
+GraspRating GraspRater::rate_with(const std::array<GraspContact, 2>& contacts,
+                                  const std::array<PadFrame, 2>& pads, bool exact) {
   ++requests_;
   const ContactKey k0 = contact_key(contacts[0], pads[0]);
   const ContactKey k1 = contact_key(contacts[1], pads[1]);
   const bool swap = k1 < k0;
   const std::pair<ContactKey, ContactKey> pair_key = swap ? std::pair{k1, k0} : std::pair{k0, k1};
-  auto it = grasps_.find(pair_key);
-  if (it == grasps_.end()) {
+  auto& cache = exact ? exact_grasps_ : grasps_;
+  auto it = cache.find(pair_key);
+  if (it == cache.end()) {
     const RatedContact& c0 = contact(contacts[0], pads[0], k0);
     const RatedContact& c1 = contact(contacts[1], pads[1], k1);
     const std::array<RatedContact, 2> ordered = swap ? std::array{c1, c0} : std::array{c0, c1};
-    it = grasps_
+    RatingOptions options = options_;
+    options.exact_weight = exact;
+    it = cache
              .emplace(pair_key, rate_rated_contacts(ordered, gripper_, center_of_mass_,
-                                                    torque_scale_, mass_, options_))
+                                                    torque_scale_, mass_, options, pads[0].axis_v))
              .first;
   }
-  GraspRating rating = it->second;
+  // The key takes the pad axes as lines: a posture approaching from the other side shares
+  // the rating with its approach-down figures turned round.
+  GraspRating rating = it->second.approach.dot(pads[0].axis_v) < 0.0
+                           ? with_reversed_approach(it->second, mass_)
+                           : it->second;
   if (swap) std::swap(rating.contacts[0], rating.contacts[1]);
   return rating;
 }

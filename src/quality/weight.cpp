@@ -142,4 +142,28 @@ WeightCheck check_weight(const HalfspaceHull& hull, double total_normal_force, d
   return w;
 }
 
+HalfspaceHull per_finger_hull(const Eigen::Matrix<double, 6, Eigen::Dynamic>& first,
+                              const Eigen::Matrix<double, 6, Eigen::Dynamic>& second) {
+  const Eigen::Index n1 = first.cols(), n2 = second.cols();
+  Eigen::MatrixXd points(6, 1 + n1 + n2 + n1 * n2);
+  points.col(0).setZero();
+  points.middleCols(1, n1) = first;
+  points.middleCols(1 + n1, n2) = second;
+  Eigen::Index at = 1 + n1 + n2;
+  for (Eigen::Index i = 0; i < n1; ++i)
+    for (Eigen::Index j = 0; j < n2; ++j) points.col(at++) = first.col(i) + second.col(j);
+  return convex_hull(points);
+}
+
+double max_weight_along(const HalfspaceHull& hull, double force, const Eigen::Vector3d& down) {
+  if (!hull.full_dimensional || hull.facet_count() == 0 || hull.offsets.minCoeff() <= 0.0)
+    return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < hull.facet_count(); ++j) {
+    const double along = -hull.normals.block<3, 1>(0, j).dot(down);
+    if (along > 0.0) best = std::min(best, force * hull.offsets(j) / along);
+  }
+  return best;
+}
+
 }  // namespace quadgrasp

@@ -137,6 +137,25 @@ CollisionModel build_collision_model(const TriangleMesh& mesh) {
   return CollisionModel(std::move(impl));
 }
 
+SupportPlane lowest_support(const TriangleMesh& mesh) {
+  SupportPlane plane;
+  plane.offset = mesh.vertices.empty() ? 0.0 : bounding_box(mesh).min.z();
+  return plane;
+}
+
+double support_clearance(const Gripper& gripper, const Eigen::Isometry3d& tcp, double opening,
+                         const SupportPlane& support) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const GripperBox& box : gripper_boxes(gripper, opening)) {
+    const Eigen::Isometry3d pose = tcp * box.pose;
+    // The lowest corner: the centre's height less the half-extents along the normal.
+    const Eigen::Vector3d n_box = pose.linear().transpose() * support.normal;
+    lowest = std::min(lowest,
+                      support.height(pose.translation()) - n_box.cwiseAbs().dot(box.half_extents));
+  }
+  return lowest;
+}
+
 std::vector<std::string> colliding_parts(const CollisionModel& object, const Gripper& gripper,
                                          const Eigen::Isometry3d& tcp, double opening,
                                          double contact_allowance) {
@@ -206,6 +225,15 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
     c.rejection = Rejection::kTooWide;
     return c;
   }
+  const auto below_support = [&](double opening) {
+    if (!options.support) return false;
+    c.support_clearance = support_clearance(gripper, c.tcp, opening, *options.support);
+    return c.support_clearance < options.support_clearance;
+  };
+  if (below_support(c.width)) {
+    c.rejection = Rejection::kBelowSupport;
+    return c;
+  }
   c.colliding_parts = colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance);
   if (!c.colliding_parts.empty() && only_pads(c.colliding_parts)) {
     const double per_side = std::min(surface_deviation, gripper.pad_thickness);
@@ -216,7 +244,10 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
       c.colliding_parts.clear();
     }
   }
-  if (!c.colliding_parts.empty()) c.rejection = Rejection::kCollision;
+  if (!c.colliding_parts.empty())
+    c.rejection = Rejection::kCollision;
+  else if (c.closing_width != c.width && below_support(c.closing_width))
+    c.rejection = Rejection::kBelowSupport;
   return c;
 }
 

@@ -2,10 +2,13 @@
 // the plan's constants.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <numbers>
 
+#include "plan_object.hpp"
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
@@ -33,17 +36,8 @@ Gripper test_gripper() {
   return g;
 }
 
-struct Object {
-  TriangleMesh mesh;
-  Topology topology;
-  MassProperties mass;
-};
-
-Object make_object(const TriangleMesh& mesh) {
-  Object o{mesh, compute_topology(mesh), {}};
-  o.mass = compute_mass_properties(o.mesh, o.topology);
-  return o;
-}
+using quadgrasp::testing::make_object;
+using quadgrasp::testing::Object;
 
 // A box of size (x, y, z) whose four edges parallel to z are rounded with radius r (a rounded
 // rectangle extruded along z, flat caps): flat sides, quarter-cylinder edges.
@@ -115,6 +109,7 @@ TEST(Plan, BoxGraspsAreRankedAndCarryTheirRating) {
   EXPECT_NEAR(plan.mass, 1000 * 0.04 * 0.06 * 0.08, 1e-9);
   EXPECT_NEAR(plan.torque_scale, 0.5 * std::sqrt(0.04 * 0.04 + 0.06 * 0.06 + 0.08 * 0.08), 1e-9);
   EXPECT_EQ(plan.friction, g.friction);
+  // Distinct grasps first (by hold class, then score), then near-duplicates, then rejected.
   double previous = 2.0;
   bool seen_infeasible = false;
   for (size_t i = 0; i < plan.grasps.size(); ++i) {
@@ -127,16 +122,33 @@ TEST(Plan, BoxGraspsAreRankedAndCarryTheirRating) {
     }
     EXPECT_FALSE(seen_infeasible) << "feasible grasps come first";
     ASSERT_TRUE(pg.rating.has_value());
-    EXPECT_LE(pg.score(), previous);
-    EXPECT_GE(pg.score(), 0.0);
-    EXPECT_LE(pg.score(), 1.0);
-    previous = pg.score();
+    if (static_cast<int>(i) < plan.distinct_count()) {
+      EXPECT_TRUE(pg.distinct());
+      // A 0.19 kg box in a 20 N grip: every distinct grasp holds it in every orientation.
+      EXPECT_EQ(pg.rating->hold_class, HoldClass::kEveryOrientation);
+      EXPECT_LE(pg.score(), previous);
+      previous = pg.score();
+    } else {
+      EXPECT_GT(pg.duplicate_of, 0);
+    }
   }
-  // The best grasp of a box is across two faces with uniform pressure.
+  // The best grasp of a box is across two opposite faces with uniform pressure: the width is
+  // one of the box's sides, the contacts lie on the faces at +-width/2 along the closing
+  // axis, and each pad lies wholly on its face (the whole pad area carries the pressure).
   const PlannedGrasp& best = plan.grasps.front();
   EXPECT_EQ(best.candidate.kind, CandidateKind::kPlanePlane);
-  for (const RatedContact& c : best.rating->contacts)
+  const Eigen::Vector3d sides(0.04, 0.06, 0.08);
+  const Eigen::Vector3d closing = best.candidate.tcp.linear().col(0);
+  Eigen::Index axis = 0;
+  closing.cwiseAbs().maxCoeff(&axis);
+  EXPECT_NEAR(std::abs(closing(axis)), 1.0, 1e-9);
+  EXPECT_NEAR(best.candidate.width, sides(axis), 1e-9);
+  for (const RatedContact& c : best.rating->contacts) {
     EXPECT_EQ(c.pressure.model, PressureModel::kUniform);
+    EXPECT_NEAR(std::abs(c.position(axis)), 0.5 * sides(axis), 1e-9);
+    EXPECT_NEAR(std::abs(c.normal(axis)), 1.0, 1e-9);
+    EXPECT_NEAR(c.pressure.area, g.pad_width * g.pad_height, 1e-12);
+  }
   EXPECT_TRUE(best.rating->holds_weight);
   // Postures of one pair share contacts: far fewer wrench spaces than rated postures.
   EXPECT_LT(plan.pairs_rated, static_cast<size_t>(plan.feasible_count()));
@@ -249,12 +261,41 @@ TEST(Plan, JsonIsDeterministicApartFromTiming) {
   EXPECT_EQ(j["limit_surface_samples"], 8);
 }
 
-TEST(Plan, SoupCanHasFeasibleGraspsAcrossItsCaps) {
+// The scanned can's lids are recessed inside their rims: the plane-plane postures across the
+// lids are narrower than the can is tall and the pads, aimed at the lids, hit the rims (issue
+// 13, item 2: contacts from the mesh under the pad); what it is grasped by is its side.
+TEST(Plan, SoupCanIsGraspedAcrossItsSideNotOnItsRecessedLids) {
   const LoadedMesh can = load_mesh(quadgrasp::testing::test_data("ycb/005_tomato_soup_can.stl"));
   const Object obj = make_object(can.mesh);
   Gripper g = test_gripper();
   g.max_width = 0.12;  // the can is 101 mm tall, 67 mm across
   const Plan plan = plan_grasps(obj.mesh, obj.topology, obj.mass, g);
   ASSERT_GT(plan.feasible_count(), 0);
-  EXPECT_GT(plan.grasps.front().score(), 0.0);
+  const BoundingBox box = bounding_box(obj.mesh);
+  const Eigen::Vector3d extent = box.max - box.min;
+  const double diameter = extent.minCoeff();
+  const double height = extent.maxCoeff();
+  EXPECT_GT(height, 0.1);
+  int across_side = 0, on_lids = 0;
+  for (const PlannedGrasp& pg : plan.grasps) {
+    const Candidate& c = pg.candidate;
+    if (c.feasible()) {
+      // Every feasible grasp: across the cylindrical side, about as wide as the can.
+      EXPECT_EQ(c.kind, CandidateKind::kCylinder);
+      EXPECT_NEAR(c.width, diameter, 0.004);
+      for (const RatedContact& k : pg.rating->contacts)
+        EXPECT_EQ(k.pressure.model, PressureModel::kParabolicCylinder);
+      ++across_side;
+    } else if (c.kind == CandidateKind::kPlanePlane) {
+      ++on_lids;
+      EXPECT_EQ(c.rejection, Rejection::kCollision);
+      EXPECT_LT(c.width, height - 0.005);  // between the recessed lids
+      EXPECT_TRUE(std::any_of(c.colliding_parts.begin(), c.colliding_parts.end(),
+                              [](const std::string& p) { return p.rfind("pad", 0) == 0; }));
+    }
+  }
+  EXPECT_GT(across_side, 0);
+  EXPECT_EQ(on_lids, kPlanePlanePostures);
+  // The best: through the can's middle, the centre of mass within 2 mm of the grasp line.
+  EXPECT_LT(plan.grasps.front().rating->com_offset, 0.002);
 }

@@ -2,7 +2,9 @@
 // the documented exit statuses.
 #include <gtest/gtest.h>
 
+#include <iomanip>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/mesh/load.hpp"
@@ -61,4 +63,55 @@ TEST(PlanCli, TooNarrowAGripperFindsNoGrasp) {
   std::fclose(f);
   const auto r = run_cli("plan --gripper " + yaml + " --out " + dir + "/q.json");
   EXPECT_EQ(r.exit_status, kExitNoGrasp) << r.err;
+}
+
+TEST(PlanCli, DefaultJsonListsTheTopDistinctGraspsAndStaysSmall) {
+  const std::string dir = quadgrasp::testing::temp_dir("plan_top");
+  const std::string can = quadgrasp::testing::test_data("ycb/005_tomato_soup_can.stl");
+  const auto r = run_cli("plan " + can + " --mass 0.349 --out " + dir + "/p.json");
+  ASSERT_EQ(r.exit_status, kExitOk) << r.err;
+  const std::string text = quadgrasp::testing::read_file(dir + "/p.json");
+  EXPECT_LT(text.size(), 1000000u);  // issue 13: a 16k-face scan's default plan under 1 MB
+  const nlohmann::json j = nlohmann::json::parse(text);
+  ASSERT_EQ(j["grasps"].size(), 5u);
+  int sum = 0;
+  for (const auto& [reason, n] : j["summary"]["by_rejection"].items()) sum += n.get<int>();
+  EXPECT_EQ(sum + j["summary"]["feasible"].get<int>(), j["summary"]["candidates"].get<int>());
+  for (const auto& g : j["grasps"]) {
+    EXPECT_TRUE(g["feasible"].get<bool>());
+    EXPECT_FALSE(g.contains("duplicate_of"));
+    // 349 g against some 0.6-1.3 kg held: the bounds decide the class, no exact hull needed.
+    EXPECT_EQ(g["hold_class"], "every_orientation");
+    EXPECT_TRUE(g["support_clearance"].is_null());
+    EXPECT_TRUE(g["placement"] == "paper" || g["placement"] == "searched");
+  }
+  const auto all = run_cli("plan " + can + " --mass 0.349 --all-postures --out " + dir + "/a.json");
+  ASSERT_EQ(all.exit_status, kExitOk) << all.err;
+  const nlohmann::json a = nlohmann::json::parse(quadgrasp::testing::read_file(dir + "/a.json"));
+  EXPECT_EQ(a["grasps"].size(), a["summary"]["candidates"].get<size_t>());
+}
+
+TEST(PlanCli, SupportAndPostureOptions) {
+  EXPECT_EQ(run_cli("plan --support 0,0,1").exit_status, kExitUsage);
+  EXPECT_EQ(run_cli("plan --support 0,0,0,1").exit_status, kExitUsage);
+  EXPECT_EQ(run_cli("plan --support table").exit_status, kExitUsage);
+  EXPECT_EQ(run_cli("plan --postures best").exit_status, kExitUsage);
+  const std::string dir = quadgrasp::testing::temp_dir("plan_support");
+  // The demo bottle stands on its base: with the table under it every grasp keeps the
+  // clearance, and the JSON reports it.
+  const auto r =
+      run_cli("plan --support lowest --support-clearance 0.005 --out " + dir + "/p.json");
+  ASSERT_EQ(r.exit_status, kExitOk) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(quadgrasp::testing::read_file(dir + "/p.json"));
+  ASSERT_FALSE(j["grasps"].empty());
+  for (const auto& g : j["grasps"]) EXPECT_GE(g["support_clearance"].get<double>(), 0.005);
+  // The same plane given as numbers (z = the lowest z): the same grasps.
+  const double lowest = j["mesh"]["bounding_box"]["min"][2].get<double>();
+  std::ostringstream plane;
+  plane << std::setprecision(17) << "0,0,2," << 2 * lowest;
+  const auto n = run_cli("plan --support " + plane.str() + " --support-clearance 0.005 --out " +
+                         dir + "/n.json");
+  ASSERT_EQ(n.exit_status, kExitOk) << n.err;
+  const nlohmann::json k = nlohmann::json::parse(quadgrasp::testing::read_file(dir + "/n.json"));
+  EXPECT_EQ(k["grasps"], j["grasps"]);
 }

@@ -134,17 +134,21 @@ TEST(RateGrasp, MaxComOffsetIsTheBoundaryOfHoldingTheWeight) {
   const Gripper g = test_gripper();
   const BoxGrasp box;
   const double heavy = 1.0;  // kg: makes the offset limit a few millimetres
+  RatingOptions exact;
+  exact.exact_weight = true;
   const GraspRating r = rate_grasp(box.contacts(Eigen::Vector3d::Zero()),
                                    pad_frames(g, tcp_across_x(Eigen::Vector3d::Zero()), 0.06), g,
-                                   Eigen::Vector3d::Zero(), kRho, heavy);
+                                   Eigen::Vector3d::Zero(), kRho, heavy, exact);
+  EXPECT_TRUE(r.weight_exact);
   ASSERT_GT(r.max_com_offset, 0.0);
   std::vector<SoftContact> soft;
   for (const RatedContact& c : r.contacts)
     soft.push_back({c.center_of_pressure, c.normal, c.tangent_u, 0.5, c.pressure.torsion_radius});
   const double w = heavy * kStandardGravity;
   auto holds_at = [&](const Eigen::Vector3d& q) {
-    const WrenchSpace ws = grasp_wrench_space(soft, q, kRho);
-    return check_weight(ws.hull, 40.0, w, q, soft[0].position, soft[1].position, kRho).holds_weight;
+    const HalfspaceHull fingers = per_finger_hull(contact_wrenches(soft[0], q, kRho, {}),
+                                                  contact_wrenches(soft[1], q, kRho, {}));
+    return check_weight(fingers, 20.0, w, q, soft[0].position, soft[1].position, kRho).holds_weight;
   };
   bool fails_outside = false;
   for (int k = 0; k < 24; ++k) {
@@ -154,6 +158,52 @@ TEST(RateGrasp, MaxComOffsetIsTheBoundaryOfHoldingTheWeight) {
     if (!holds_at(1.01 * r.max_com_offset * v)) fails_outside = true;
   }
   EXPECT_TRUE(fails_outside);
+}
+
+// Two flat pads across x, CoM midway, 6 friction directions per contact (a hexagon inscribed
+// in the friction circle: its radius is cos 30 deg of mu N between its corners). Per finger,
+// f_1, f_2 in [0, N]: gravity along the closing axis needs f_1 - f_2 = m g u_x; zero torque
+// about the CoM needs equal tangential forces, each at most c mu min(f_1, f_2), c = cos 30
+// deg in the worst tangential direction. So m g (|u_t| / 2 + c mu |u_x|) <= c mu N, worst
+// over unit u at |u_t| : |u_x| = 1 : 2 c mu: m g <= 2 c mu N / sqrt(1 + (2 c mu)^2).
+// Gravity along the approach (tangential, 90 deg from t_u: between two corners):
+// m g <= 2 c mu N. The pooled L1 space would let one finger press 2N.
+TEST(RateGrasp, PerFingerWeightOfAFlatPadGraspIsTheAnalyticBound) {
+  const Gripper g = test_gripper();
+  const BoxGrasp box;
+  const auto pads = pad_frames(g, tcp_across_x(Eigen::Vector3d::Zero()), 0.06);
+  RatingOptions exact;
+  exact.exact_weight = true;
+  auto rate = [&](double mass, const RatingOptions& options) {
+    return rate_grasp(box.contacts(Eigen::Vector3d::Zero()), pads, g, Eigen::Vector3d::Zero(), kRho,
+                      mass, options);
+  };
+  const GraspRating r = rate(kMass, exact);
+  EXPECT_TRUE(r.weight_exact);
+  const double cmu = std::cos(std::numbers::pi / 6) * g.friction;
+  const double every = 2 * cmu * g.grip_force / std::sqrt(1 + 4 * cmu * cmu) / kStandardGravity;
+  EXPECT_NEAR(r.max_mass, every, 1e-6 * every);
+  const double down = 2 * cmu * g.grip_force / kStandardGravity;
+  EXPECT_NEAR(r.max_mass_approach_down, down, 1e-6 * down);
+  EXPECT_NEAR(r.max_mass_approach_up, down, 1e-6 * down);
+  EXPECT_LT((r.approach - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+  EXPECT_EQ(r.hold_class, HoldClass::kEveryOrientation);
+  // 1.5 kg: more than every orientation holds (1.34 kg), less than approaching down (1.77 kg).
+  EXPECT_EQ(rate(1.5, exact).hold_class, HoldClass::kApproachDown);
+  EXPECT_EQ(rate(2.0, exact).hold_class, HoldClass::kNone);
+  EXPECT_EQ(to_string(HoldClass::kApproachDown), "approach_down");
+
+  // Without exact_weight: the pooled unit space's N P bounds from below, 2N P from above.
+  // Approaching down the pooled space carries c mu N in all: exactly half the per-finger set.
+  const GraspRating bound = rate(kMass, {});
+  EXPECT_FALSE(bound.weight_exact);
+  EXPECT_LE(bound.max_mass, r.max_mass);
+  EXPECT_GE(2 * bound.max_mass, r.max_mass);
+  EXPECT_NEAR(bound.max_mass_approach_down, 0.5 * down, 1e-6 * down);
+  EXPECT_EQ(bound.hold_class, HoldClass::kEveryOrientation);  // 0.1 kg: decided
+  const GraspRating open = rate(1.5, {});
+  EXPECT_EQ(open.hold_class, HoldClass::kNone);                    // below every lower bound...
+  EXPECT_EQ(open.hold_class_bound, HoldClass::kEveryOrientation);  // ...within 2x the bound
 }
 
 TEST(RateGrasp, SphereContactsUseTheParaboloid) {
@@ -221,6 +271,9 @@ TEST(GraspRater, PosturesSharingContactsAreRatedOnce) {
     EXPECT_NEAR(a.epsilon, direct.epsilon, 1e-15);
     EXPECT_NEAR(b.epsilon, direct.epsilon, 1e-15);
     EXPECT_EQ(b.contacts[0].surface_id, 1);  // contacts come back in the order asked
+    // The cached rating is turned to the asked approach sense.
+    EXPECT_NEAR(a.approach.z(), approach, 1e-15);
+    EXPECT_NEAR(b.approach.z(), approach, 1e-15);
   }
   EXPECT_EQ(rater.requests(), 4u);
   EXPECT_EQ(rater.contacts_rated(), 2u);

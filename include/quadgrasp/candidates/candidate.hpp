@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -33,7 +34,8 @@ std::string to_string(CandidateKind kind);
 /// quadric's point p_e is not on its cluster's mesh), no_overlap (two parallel planes do not
 /// face each other), missed_surface (the closing line misses a patch), degenerate_approach
 /// (the approach axis is parallel to the closing axis). Gripper tests (set by screening):
-/// too_narrow, too_wide, collision.
+/// too_narrow, too_wide, below_support (a gripper part comes closer than the clearance to the
+/// support plane, or passes below it), collision.
 enum class Rejection {
   kNone,
   kOffSurface,
@@ -42,11 +44,19 @@ enum class Rejection {
   kDegenerateApproach,
   kTooNarrow,
   kTooWide,
+  kBelowSupport,
   kCollision,
 };
 
+/// Where the posture's pads sit: the paper's generator placed them, or the posture search
+/// (plan/search.hpp) moved them from there.
+enum class Placement { kPaper, kSearched };
+
+/// "paper", "searched".
+std::string to_string(Placement placement);
+
 /// "none", "off_surface", "no_overlap", "missed_surface", "degenerate_approach",
-/// "too_narrow", "too_wide", "collision".
+/// "too_narrow", "too_wide", "below_support", "collision".
 std::string to_string(Rejection rejection);
 
 /// Where a pad touches the object.
@@ -74,6 +84,10 @@ struct Candidate {
   std::vector<std::string> colliding_parts;
   /// Set by screening: true once the gripper tests ran (or a pair test rejected it).
   bool screened = false;
+  /// m, set by screening when there is a support plane: the lowest height of a gripper part
+  /// above it (negative: below it). NaN without a support plane or before the test.
+  double support_clearance = std::numeric_limits<double>::quiet_NaN();
+  Placement placement = Placement::kPaper;
 
   /// Realisable: screened and not rejected.
   bool feasible() const { return screened && rejection == Rejection::kNone; }

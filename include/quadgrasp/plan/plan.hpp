@@ -1,13 +1,20 @@
-// Planning: segment the mesh, generate and screen grasp postures, rate them, rank them.
+// Planning: segment the mesh, generate the paper's postures, search around each (search.hpp),
+// screen and rate them, rank them, suppress near-duplicates.
 //
 // Input: the object mesh (metres) with its topology and mass properties, a gripper and
-// PlanOptions. Output: a Plan value: the segmentation, every posture candidate with its
-// rating (feasible ones; a rejected posture keeps its reason and is not rated), ranked, the
-// per-plan constants a rating needs (centre of mass, mass, torque scale, friction,
-// limit-surface sampling) and the time each stage took. No I/O.
+// PlanOptions. Output: a Plan value: the segmentation, one posture per generated seed (the
+// best placement the search kept, or the paper's) with its rating (feasible ones; a rejected
+// posture keeps its reason and is not rated), ranked, the per-plan constants a rating needs
+// (centre of mass, mass, torque scale, friction, limit-surface sampling) and the time each
+// stage took. No I/O.
 //
-// Ranking: feasible postures first, by score (descending), then the rejected ones; ties keep
-// the generator's order, so the result is deterministic.
+// Ranking: feasible postures first, by hold class (every_orientation, approach_down, none;
+// rating.hpp), then by score (descending); ties keep the generator's order, so the result is
+// deterministic. Distinct grasps: walking the feasible ones in that order, a grasp whose TCP
+// lies within duplicate_distance of a kept grasp's and whose approach axis is within
+// duplicate_angle of its approach is a near-duplicate of it (the kept grasp's alternatives
+// counts them). Order of Plan::grasps: the distinct feasible grasps, then the near-duplicates,
+// then the rejected postures; rank is the 1-based position in that order.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +28,7 @@
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/plan/search.hpp"
 #include "quadgrasp/quality/rating.hpp"
 #include "quadgrasp/screening/screen.hpp"
 #include "quadgrasp/segmentation/segment.hpp"
@@ -32,22 +40,37 @@ struct PlanOptions {
   CandidateOptions candidates;
   ScreeningOptions screening;
   RatingOptions rating;
+  PostureSearchOptions search;
   /// kg; unset: the mesh's volume x density (mass properties).
   std::optional<double> mass;
+  double duplicate_distance = 0.01;                              ///< m, between TCPs
+  double duplicate_angle = 20.0 * 3.14159265358979323846 / 180;  ///< rad, between approach axes
+  /// Among the first this many distinct grasps, those whose hold class the bounds leave open
+  /// get the exact per-finger weight figures (GraspRating::weight_exact), so their classes are
+  /// exact; < 0: every feasible posture gets them.
+  int exact_weight_top = 5;
+  /// Give the first exact_weight_top distinct grasps the exact figures even where the bounds
+  /// decide the class (the figures otherwise are the conservative lower bounds).
+  bool exact_weight_figures = false;
 };
 
 struct PlannedGrasp {
   Candidate candidate;
   std::optional<GraspRating> rating;  ///< set for feasible postures with two contacts
   int rank = 0;                       ///< 1-based position in the ranking
+  int seed = -1;                      ///< index of the paper posture it came from (generator order)
+  int alternatives = 0;  ///< distinct grasps only: how many near-duplicates it stands for
+  int duplicate_of = 0;  ///< near-duplicates only: the rank of the kept grasp; 0 otherwise
   double score() const { return rating ? rating->score : 0.0; }
+  /// Feasible and not a near-duplicate.
+  bool distinct() const { return candidate.feasible() && duplicate_of == 0; }
 };
 
 /// Seconds per stage (load_s and total_s are the caller's: plan does not load).
 struct PlanTiming {
   double load_s = 0.0;
   double segment_s = 0.0;
-  double candidates_s = 0.0;  ///< generation and screening
+  double candidates_s = 0.0;  ///< generation, search and screening (rating excluded)
   double rating_s = 0.0;
   double total_s = 0.0;
 };
@@ -60,12 +83,23 @@ struct Plan {
   double torque_scale = 0.0;  ///< rho, m: the largest distance from the CoM to the mesh
   double friction = 0.0;      ///< mu (the gripper's)
   LimitSurfaceSampling sampling;
-  std::size_t contacts_rated = 0;  ///< distinct contacts rated (the cache's size)
-  std::size_t pairs_rated = 0;     ///< distinct contact pairs (wrench spaces) built
+  std::size_t contacts_rated = 0;       ///< distinct contacts rated (the cache's size)
+  std::size_t pairs_rated = 0;          ///< distinct contact pairs (wrench spaces) built
+  std::size_t placements_screened = 0;  ///< by the search, the paper's placements included
+  std::size_t placements_rated = 0;
   PlanTiming timing;
 
   int feasible_count() const;
+  int distinct_count() const;
 };
+
+/// Rates one feasible two-contact posture with the plan's rater: the single place where the
+/// contact model (the surfaces' closed forms today) meets the rating. nullopt for a posture
+/// that is not feasible or lacks two contacts. Throws std::logic_error for a contact that
+/// names no surface of `surfaces`.
+std::optional<GraspRating> rate_posture(GraspRater& rater, const std::vector<Surface>& surfaces,
+                                        const Gripper& gripper, const Candidate& candidate,
+                                        bool exact_weight = false);
 
 /// Plans; see the top of this header. Throws std::invalid_argument for a non-positive mass.
 Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,

@@ -7,12 +7,24 @@
 // modulus K, friction mu, grip force N per finger), the object's centre of mass, the torque
 // scale rho (m) and the object's mass (kg). Output: a GraspRating value.
 //
-// Weight: the fingers press with N each, so the grasp resists every wrench in 2N times the
-// L1 grasp wrench space (unit total normal force). Gravity on a mass m with its centre at q
-// is the wrench m g [u ; (q - c) x u / rho] (about c, the frame of the hull) for the
-// direction u of gravity in the object frame; the grasp holds it in every orientation iff
-// that wrench lies in the scaled hull for every unit u. Per facet (n_f, n_tau; d) this is
-//   m g |n_f + n_tau x (q - c) / rho| <= 2 N d.
+// Weight: each finger presses with a normal force of at most N, so the grasp resists every
+// wrench in N times the per-finger wrench set (weight.hpp: the Minkowski sum of the two
+// contacts' wrench sets with the origin; not the pooled L1 space, which lets one finger carry
+// 2N). Gravity on a mass m with its centre at q is the wrench m g [u ; (q - c) x u / rho]
+// (about c, the frame of the hull) for the direction u of gravity in the object frame; the
+// grasp holds it in every orientation iff that wrench lies in the scaled set for every unit
+// u. Per facet (n_f, n_tau; d) of the per-finger hull this is
+//   m g |n_f + n_tau x (q - c) / rho| <= N d.
+// Approach down (the hand above the object, gravity along the approach axis z): the single
+// direction u = z, max_mass_approach_down (weight.hpp max_weight_along). The hold class is
+// every_orientation if it holds in every orientation, else approach_down if it holds so, else
+// none. The score (epsilon) stays the paper's: the pooled L1 space P.
+// Cost: the per-finger hull has ~3,000 facets in 6-D (81 points) against P's ~170, some 10x
+// the time. Since P is in the per-finger set S and S in 2P (0 in P), N P gives lower and 2N P
+// upper bounds of every figure. S is built only when RatingOptions::exact_weight asks for it
+// (plan does for the grasps it reports, see plan.hpp); weight_exact says which: true, the
+// figures and hold_class are S's; false, they are N P's (conservative, at most 2x low), and
+// hold_class_bound is the class the upper bounds allow.
 // holds_weight and max_mass evaluate it at q = c; max_com_offset is the largest s such that it
 // holds for every q at distance <= s from the grasp line (the line through the two centres of
 // pressure), in every orientation. (The paper reads its rating 0.0098 for 100 g as 1 cm: a
@@ -29,6 +41,7 @@
 #include <array>
 #include <cstddef>
 #include <map>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -81,7 +94,16 @@ struct RatingOptions {
   double gravity = kStandardGravity;  ///< m/s^2
   /// Directions about the grasp line sampled (then refined) for max_com_offset.
   int offset_directions = 36;
+  /// Always build the per-finger hull (exact weight figures), not only where the bounds
+  /// cannot decide the hold class (see the top).
+  bool exact_weight = false;
 };
+
+/// Which orientations of the hand a grasp holds the object's weight in (see the top).
+enum class HoldClass { kEveryOrientation, kApproachDown, kNone };
+
+/// "every_orientation", "approach_down", "none".
+std::string to_string(HoldClass hold_class);
 
 struct GraspRating {
   std::array<RatedContact, 2> contacts;
@@ -94,9 +116,23 @@ struct GraspRating {
   double total_normal_force = 0.0;  ///< N, both fingers (2 x grip force)
   double weight = 0.0;              ///< N, m g
   bool holds_weight = false;        ///< holds the weight in every orientation (CoM where it is)
-  double max_mass = 0.0;            ///< kg, the largest mass it holds so in every orientation
-  double com_offset = 0.0;          ///< m, distance of the centre of mass from the grasp line
-  double max_com_offset = 0.0;      ///< m, the largest such distance it tolerates (see top)
+  double max_mass = 0.0;  ///< kg, the largest mass it holds so in every orientation (per finger)
+  /// Unit, object frame: the approach axis (TCP z) the approach-down figures refer to; zero
+  /// when the rating was made without one.
+  Eigen::Vector3d approach = Eigen::Vector3d::Zero();
+  /// kg, the largest mass held with gravity along +approach (the hand above the object).
+  double max_mass_approach_down = 0.0;
+  /// kg, the same with gravity along -approach (so a rating can be turned for the opposite
+  /// approach sense without the hull).
+  double max_mass_approach_up = 0.0;
+  HoldClass hold_class = HoldClass::kNone;  ///< from the figures (see weight_exact)
+  /// The best class the figures' upper bounds allow: hold_class when weight_exact.
+  HoldClass hold_class_bound = HoldClass::kNone;
+  /// True: max_mass, max_com_offset and the approach figures are the per-finger set's; false:
+  /// the conservative lower bounds N P (the class was decided without the per-finger set).
+  bool weight_exact = false;
+  double com_offset = 0.0;      ///< m, distance of the centre of mass from the grasp line
+  double max_com_offset = 0.0;  ///< m, the largest such distance it tolerates (see top)
 };
 
 /// The contact's pressure: the local shape of its surface (curvature.hpp) in the pad's axes,
@@ -110,12 +146,20 @@ RatedContact rate_contact(const GraspContact& contact, const PadFrame& pad, cons
 PressureModel pressure_model_for(SurfaceType type, const Eigen::Vector2d& curvatures);
 
 /// Rates a grasp whose contacts are already rated (the wrench space and the weight checks).
+/// approach: the TCP's approach axis (unit, object frame) for the approach-down check; zero
+/// leaves it out (then hold_class is every_orientation or none).
 GraspRating rate_rated_contacts(const std::array<RatedContact, 2>& contacts, const Gripper& gripper,
                                 const Eigen::Vector3d& center_of_mass, double torque_scale,
-                                double mass, const RatingOptions& options = {});
+                                double mass, const RatingOptions& options = {},
+                                const Eigen::Vector3d& approach = Eigen::Vector3d::Zero());
 
-/// Rates a grasp. See the top of this header. Throws std::invalid_argument on bad input
-/// (null surface, torque_scale <= 0, mass <= 0, non-finite values).
+/// The rating as seen with the approach axis reversed (swaps the approach-down figures and
+/// re-derives the hold class for the object's mass, kg).
+GraspRating with_reversed_approach(GraspRating rating, double mass);
+
+/// Rates a grasp (the approach axis from the pads' axis_v). See the top of this header. Throws
+/// std::invalid_argument on bad input (null surface, torque_scale <= 0, mass <= 0, non-finite
+/// values).
 GraspRating rate_grasp(const std::array<GraspContact, 2>& contacts,
                        const std::array<PadFrame, 2>& pads, const Gripper& gripper,
                        const Eigen::Vector3d& center_of_mass, double torque_scale, double mass,
@@ -149,6 +193,9 @@ class GraspRater {
 
   GraspRating rate(const std::array<GraspContact, 2>& contacts,
                    const std::array<PadFrame, 2>& pads);
+  /// As rate, with the exact per-finger weight figures (RatingOptions::exact_weight).
+  GraspRating rate_exact(const std::array<GraspContact, 2>& contacts,
+                         const std::array<PadFrame, 2>& pads);
 
   std::size_t contacts_rated() const { return contacts_.size(); }  ///< distinct contacts
   std::size_t grasps_rated() const { return grasps_.size(); }      ///< distinct contact pairs
@@ -163,7 +210,11 @@ class GraspRater {
   double mass_;
   RatingOptions options_;
   std::map<ContactKey, RatedContact> contacts_;
+  GraspRating rate_with(const std::array<GraspContact, 2>& contacts,
+                        const std::array<PadFrame, 2>& pads, bool exact);
+
   std::map<std::pair<ContactKey, ContactKey>, GraspRating> grasps_;
+  std::map<std::pair<ContactKey, ContactKey>, GraspRating> exact_grasps_;
   std::size_t requests_ = 0;
 };
 

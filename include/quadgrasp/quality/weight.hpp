@@ -6,6 +6,13 @@
 // force the fingers apply (N), the weight m g (N), c, two points on the grasp line and rho.
 // Output: a WeightCheck. The condition per facet (n_f, n_tau; d) for gravity along any unit u
 // with the centre of mass at q:  m g |n_f + n_tau x (q - c) / rho| <= F d  (see rating.hpp).
+//
+// Per finger: each finger presses with a normal force between 0 and the grip force N, so the
+// wrenches the grasp can apply are N (K_1 + K_2), K_i = conv({0} u W_i) the i-th contact's
+// unit-normal-force wrenches W_i with the origin, "+" the Minkowski sum (its vertices are
+// among 0, w_1i, w_2j and w_1i + w_2j). The pooled L1 space 2N conv(W_1 u W_2) lets one finger
+// carry the whole 2N and so can overstate the held weight up to 2x; per_finger_hull gives
+// the per-finger set, which check_weight then takes with F = N.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,4 +37,13 @@ WeightCheck check_weight(const HalfspaceHull& hull, double total_normal_force, d
                          const Eigen::Vector3d& line_b, double torque_scale,
                          int offset_directions = 36);
 
+/// The hull of conv({0} u W_1) + conv({0} u W_2) (unit normal force per finger; see the top).
+/// Throws HullError if Qhull fails.
+HalfspaceHull per_finger_hull(const Eigen::Matrix<double, 6, Eigen::Dynamic>& first,
+                              const Eigen::Matrix<double, 6, Eigen::Dynamic>& second);
+
+/// N, the largest weight held with gravity along the unit direction `down` (object frame) and
+/// the centre of mass at c: the grasp must apply -m g [down; 0], so per facet
+/// m g (-n_f . down) <= F d. Infinite when no facet limits it; 0 without force closure.
+double max_weight_along(const HalfspaceHull& hull, double force, const Eigen::Vector3d& down);
 }  // namespace quadgrasp

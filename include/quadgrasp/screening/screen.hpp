@@ -8,6 +8,9 @@
 // Tests, in order:
 //  - opening: min_width <= width and width + width_margin <= max_width (the fingers must
 //    open a little wider than the object to get around it);
+//  - support (with a support plane only): every corner of every gripper box (gripper_boxes,
+//    at the opening) lies at least support_clearance above the plane, else below_support;
+//    Candidate::support_clearance is the lowest corner's height (m);
 //  - collision at the grasp pose, with the pads closed to the contacts (opening = width):
 //    finger and palm boxes (gripper_boxes) must not intersect the object; the pads may
 //    indent the gripped surfaces by up to contact_allowance (soft rubber), so each pad box
@@ -24,6 +27,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "quadgrasp/candidates/candidate.hpp"
@@ -49,6 +53,22 @@ class CollisionModel {
 /// Builds the BVH (OBBRSS) of the mesh, in the object frame.
 CollisionModel build_collision_model(const TriangleMesh& mesh);
 
+/// The plane the object rests on: the points x (object frame, m) with normal . x = offset,
+/// the object on the side the unit normal points to.
+struct SupportPlane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double offset = 0.0;  ///< m
+  double height(const Eigen::Vector3d& x) const { return normal.dot(x) - offset; }
+};
+
+/// The plane z = the mesh's lowest z, normal +z (the object resting in its file's pose).
+SupportPlane lowest_support(const TriangleMesh& mesh);
+
+/// m, the lowest height above the support of a corner of the gripper's boxes at this TCP pose
+/// (object frame) and opening.
+double support_clearance(const Gripper& gripper, const Eigen::Isometry3d& tcp, double opening,
+                         const SupportPlane& support);
+
 struct ScreeningOptions {
   /// m: the gripper must open this much wider than the width to get around the object.
   double width_margin = 0.002;
@@ -57,6 +77,10 @@ struct ScreeningOptions {
   double contact_allowance = 0.001;
   /// m: how finely the closing search locates the opening at which the pads touch.
   double touch_resolution = 0.0001;
+  /// The support plane, if the object stands on one (then the support test runs).
+  std::optional<SupportPlane> support;
+  /// m: how far every gripper part must stay above the support plane.
+  double support_clearance = 0.002;
 };
 
 /// Names of the gripper boxes that intersect the object at this TCP pose (object frame) and

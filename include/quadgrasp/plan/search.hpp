@@ -1,0 +1,104 @@
+// Posture search around the paper's postures (issue 13, item 1).
+//
+// The paper places the TCP midway between the contacts its closing line meets, at the
+// patches' reference points; a flat box whose faces reach further than the finger from that
+// point to every edge is then never grasped (the palm hits it). The search keeps the paper's
+// postures as seeds and moves each one that collides, passes below the support or, on two
+// planes that are not parallel (a scanned face bulges), is too wide at the paper's placement
+// (a feasible paper placement is kept as it is: searching those too cost
+// several times the rating time on the soup can, each placement having contacts of its own
+// to rate) in the plane of the pads:
+//  - the pads' centre line (closing axis x fixed) over a grid in the seed's (y, z) plane
+//    (step: half the smaller pad side), which covers the TCP's position over the contact
+//    region and its depth along the approach axis;
+//  - roll about the closing axis: the approach turned by k * roll_step, |k| <= roll_steps.
+// A placement is admissible where each pad still has a contact region: on a plane patch at
+// least min_pad_coverage of the pad's area lies over the patch (the patch's faces projected
+// along x, sampled at coverage_samples^2 points of the pad); on a quadric the contact is the
+// fixed point where the pad is tangent (the seed's contact), which must lie on the pad.
+// The contact on a plane is where the pad's centre line meets the plane; the TCP is midway
+// between the contacts along x; the width their distance along x (placements whose width
+// does not fit the opening are skipped unscreened).
+//
+// Admissible placements are screened (screening/screen.hpp: opening, support, collision) in
+// order of the TCP's distance from the centre of mass (then the smaller roll, then the
+// paper's placement first), at most max_screened of them; the first max_rated collision-free
+// ones are rated by the caller's rating function (one place: the contact model plugs in
+// there) and the best kept: by hold class, then score; ties go to the placement nearer the
+// centre of mass, then to the paper's. Rating only the collision-free placements nearest
+// the centre of mass bounds the cost; it is the placement a soft-finger rating favours (the
+// torque arm of the weight grows with the distance), not an exhaustive maximum.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "quadgrasp/candidates/candidate.hpp"
+#include "quadgrasp/gripper/gripper.hpp"
+#include "quadgrasp/mesh/mesh.hpp"
+#include "quadgrasp/quality/rating.hpp"
+#include "quadgrasp/screening/screen.hpp"
+#include "quadgrasp/surfaces/surface.hpp"
+
+namespace quadgrasp {
+
+struct PostureSearchOptions {
+  bool enabled = true;  ///< false: the paper's postures only (`--postures paper`)
+  /// m, grid step of the pads' centre line; 0: half the smaller pad side.
+  double position_step = 0.0;
+  double roll_step = 22.5 * 3.14159265358979323846 / 180.0;  ///< rad
+  int roll_steps = 2;                                        ///< rolls -n..n steps
+  double min_pad_coverage = 0.5;  ///< fraction of a pad's area over its plane patch
+  int coverage_samples = 5;       ///< per pad side
+  int max_screened = 128;         ///< placements screened per seed
+  int max_rated = 2;              ///< collision-free placements rated per seed
+};
+
+/// Rates a feasible posture with two contacts; nullopt if it cannot be rated.
+using PostureRating = std::function<std::optional<GraspRating>(const Candidate&)>;
+
+struct SearchResult {
+  Candidate candidate;                ///< the kept posture: a searched one, or the seed
+  std::optional<GraspRating> rating;  ///< its rating when feasible
+  int screened = 0;                   ///< placements screened (the seed's own included)
+  int rated = 0;                      ///< placements rated
+};
+
+/// The search over one object. Holds the patches' footprints (built on first use, per
+/// surface and closing line), so one instance serves every seed of a plan. Not thread-safe.
+class PostureSearch {
+ public:
+  /// All references must outlive the instance.
+  PostureSearch(const TriangleMesh& mesh, const std::vector<Surface>& surfaces,
+                const CollisionModel& object, const Gripper& gripper,
+                const ScreeningOptions& screening, const PostureSearchOptions& options,
+                const Eigen::Vector3d& center_of_mass);
+  ~PostureSearch();
+  PostureSearch(const PostureSearch&) = delete;
+  PostureSearch& operator=(const PostureSearch&) = delete;
+
+  /// Screens the seed (a generated, unscreened paper posture) and, unless the search is off
+  /// or a pair test or the opening rejected it, searches around it (see the top).
+  SearchResult search(const Candidate& seed, const PostureRating& rate);
+
+  struct Footprint;
+
+ private:
+  const Footprint& footprint(int surface, const Eigen::Vector3d& closing);
+  Candidate screened(Candidate c) const;
+
+  const TriangleMesh& mesh_;
+  const std::vector<Surface>& surfaces_;
+  const CollisionModel& object_;
+  const Gripper& gripper_;
+  const ScreeningOptions& screening_;
+  PostureSearchOptions options_;
+  Eigen::Vector3d center_of_mass_;
+  std::map<std::pair<int, std::array<long long, 3>>, std::unique_ptr<Footprint>> footprints_;
+};
+
+}  // namespace quadgrasp

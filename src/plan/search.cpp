@@ -1,0 +1,331 @@
+#include "quadgrasp/plan/search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+namespace quadgrasp {
+namespace {
+
+// Footprint raster: cells per pad side (resolution), and at most this many cells per
+// footprint side (a coarser raster for patches much larger than the pad).
+constexpr int kCellsPerPadSide = 8;
+constexpr int kMaxFootprintCells = 256;
+// Grid points per search axis at most (the step grows for larger patches).
+constexpr int kMaxGridPoints = 41;
+// A plane whose normal is this close to perpendicular to the closing axis gives no contact.
+constexpr double kMinNormalAlongClosing = 1e-3;
+// Quantum of the closing line's direction in the footprint cache key.
+constexpr double kLineKeyQuantum = 1e-9;
+
+// A unit vector as a line direction: the sign that makes its largest component positive.
+Eigen::Vector3d line_direction(const Eigen::Vector3d& d) {
+  Eigen::Index i = 0;
+  d.cwiseAbs().maxCoeff(&i);
+  return d(i) < 0.0 ? Eigen::Vector3d(-d) : d;
+}
+
+// The class the rating's bounds allow (exact for exact ratings; rating.hpp).
+int hold_rank(const GraspRating& r) { return static_cast<int>(r.hold_class_bound); }
+
+// a is better than b: hold class first, then the score.
+bool better(const GraspRating& a, const GraspRating& b) {
+  if (hold_rank(a) != hold_rank(b)) return hold_rank(a) < hold_rank(b);
+  return a.score > b.score;
+}
+
+struct PlacementKey {
+  double com_distance = 0.0;  // m, from the centre of mass to the pads' centre line
+  int abs_roll = 0;
+  int order = 0;  // enumeration order; the paper's placement is 0
+  int ka = 0, kb = 0, roll = 0;
+};
+
+}  // namespace
+
+// A patch's faces projected along a closing line onto the plane orthogonal to it, rastered:
+// which points of that plane lie over the patch.
+struct PostureSearch::Footprint {
+  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX(), e2 = Eigen::Vector3d::UnitY();
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // lower corner, (e1, e2) coordinates
+  double cell = 1.0;
+  int nx = 0, ny = 0;
+  std::vector<std::uint8_t> covered;
+
+  bool over(const Eigen::Vector3d& p) const {
+    const double u = (p.dot(e1) - origin.x()) / cell, v = (p.dot(e2) - origin.y()) / cell;
+    if (!(u >= 0.0) || !(v >= 0.0) || u >= nx || v >= ny) return false;
+    return covered[static_cast<size_t>(static_cast<int>(v) * nx + static_cast<int>(u))] != 0;
+  }
+  // The footprint's extent along a unit direction d orthogonal to the line, relative to p.
+  std::pair<double, double> extent(const Eigen::Vector3d& d, const Eigen::Vector3d& p) const {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i <= 1; ++i)
+      for (int j = 0; j <= 1; ++j) {
+        const Eigen::Vector3d corner =
+            (origin.x() + i * nx * cell) * e1 + (origin.y() + j * ny * cell) * e2;
+        const double t = d.dot(corner - p);  // d has no component along the line
+        lo = std::min(lo, t);
+        hi = std::max(hi, t);
+      }
+    return {lo, hi};
+  }
+};
+
+namespace {
+
+std::unique_ptr<PostureSearch::Footprint> build_footprint(const TriangleMesh& mesh,
+                                                          const Surface& s,
+                                                          const Eigen::Vector3d& line,
+                                                          double pad_side) {
+  auto f = std::make_unique<PostureSearch::Footprint>();
+  f->e1 = line.unitOrthogonal();
+  f->e2 = line.cross(f->e1);
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  auto project = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector2d(p.dot(f->e1), p.dot(f->e2));
+  };
+  for (int face : s.faces)
+    for (const Eigen::Vector3d& p : mesh.corners(face)) {
+      lo = lo.cwiseMin(project(p));
+      hi = hi.cwiseMax(project(p));
+    }
+  if (s.faces.empty()) return f;
+  const double span = (hi - lo).maxCoeff();
+  f->cell = std::max(pad_side / kCellsPerPadSide, span / kMaxFootprintCells);
+  if (!(f->cell > 0.0)) f->cell = pad_side / kCellsPerPadSide;
+  f->origin = lo;
+  f->nx = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / f->cell)));
+  f->ny = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / f->cell)));
+  f->covered.assign(static_cast<size_t>(f->nx) * static_cast<size_t>(f->ny), 0);
+  for (int face : s.faces) {
+    const auto corners = mesh.corners(face);
+    const Eigen::Vector2d a = project(corners[0]) - lo, b = project(corners[1]) - lo,
+                          c = project(corners[2]) - lo;
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (area == 0.0) continue;
+    const Eigen::Vector2d mn = a.cwiseMin(b).cwiseMin(c) / f->cell;
+    const Eigen::Vector2d mx = a.cwiseMax(b).cwiseMax(c) / f->cell;
+    for (int j = std::max(0, static_cast<int>(mn.y()));
+         j <= std::min(f->ny - 1, static_cast<int>(mx.y())); ++j)
+      for (int i = std::max(0, static_cast<int>(mn.x()));
+           i <= std::min(f->nx - 1, static_cast<int>(mx.x())); ++i) {
+        const Eigen::Vector2d q((i + 0.5) * f->cell, (j + 0.5) * f->cell);
+        // Barycentric signs (either orientation of the projected triangle).
+        const double w0 = (b - q).x() * (c - q).y() - (b - q).y() * (c - q).x();
+        const double w1 = (c - q).x() * (a - q).y() - (c - q).y() * (a - q).x();
+        const double w2 = (a - q).x() * (b - q).y() - (a - q).y() * (b - q).x();
+        if ((w0 >= 0 && w1 >= 0 && w2 >= 0) || (w0 <= 0 && w1 <= 0 && w2 <= 0))
+          f->covered[static_cast<size_t>(j * f->nx + i)] = 1;
+      }
+  }
+  return f;
+}
+
+}  // namespace
+
+PostureSearch::PostureSearch(const TriangleMesh& mesh, const std::vector<Surface>& surfaces,
+                             const CollisionModel& object, const Gripper& gripper,
+                             const ScreeningOptions& screening, const PostureSearchOptions& options,
+                             const Eigen::Vector3d& center_of_mass)
+    : mesh_(mesh),
+      surfaces_(surfaces),
+      object_(object),
+      gripper_(gripper),
+      screening_(screening),
+      options_(options),
+      center_of_mass_(center_of_mass) {}
+
+PostureSearch::~PostureSearch() = default;
+
+const PostureSearch::Footprint& PostureSearch::footprint(int surface,
+                                                         const Eigen::Vector3d& closing) {
+  const Eigen::Vector3d line = line_direction(closing);
+  std::array<long long, 3> q{};
+  for (int i = 0; i < 3; ++i) q[static_cast<size_t>(i)] = std::llround(line(i) / kLineKeyQuantum);
+  auto& slot = footprints_[{surface, q}];
+  if (!slot)
+    slot = build_footprint(mesh_, surfaces_[static_cast<size_t>(surface)], line,
+                           std::min(gripper_.pad_width, gripper_.pad_height));
+  return *slot;
+}
+
+Candidate PostureSearch::screened(Candidate c) const {
+  double deviation = 0.0;
+  for (int id : c.surfaces)
+    if (id >= 0 && static_cast<size_t>(id) < surfaces_.size())
+      deviation = std::max(deviation, surfaces_[static_cast<size_t>(id)].max_error);
+  return screen_candidate(std::move(c), object_, gripper_, screening_, deviation);
+}
+
+SearchResult PostureSearch::search(const Candidate& seed, const PostureRating& rate) {
+  SearchResult result;
+  result.candidate = screened(seed);
+  result.screened = 1;
+  const Rejection r = result.candidate.rejection;
+  // Only a posture the gripper cannot take at the paper's placement is searched (the cost:
+  // every searched placement has contacts of its own to rate; search.hpp).
+  // too_wide too: on two planes that are not parallel the width changes along the faces.
+  const bool searchable =
+      options_.enabled && seed.contacts.size() == 2 && seed.rejection == Rejection::kNone &&
+      (r == Rejection::kCollision || r == Rejection::kBelowSupport || r == Rejection::kTooWide);
+  if (!searchable) {
+    if (result.candidate.feasible() && result.candidate.contacts.size() == 2) {
+      result.rating = rate(result.candidate);
+      result.rated = 1;
+    }
+    return result;
+  }
+
+  const Eigen::Matrix3d frame = seed.tcp.linear();
+  const Eigen::Vector3d x = frame.col(0), y0 = frame.col(1), z0 = frame.col(2);
+  const Eigen::Vector3d t0 = seed.tcp.translation();
+  const double hu = 0.5 * gripper_.pad_width, hv = 0.5 * gripper_.pad_height;
+  double step = options_.position_step > 0.0 ? options_.position_step : std::min(hu, hv);
+
+  // Per contact: a plane slides under its pad (footprint), a quadric's tangent point is fixed.
+  struct Side {
+    const Surface* surface = nullptr;
+    const Footprint* print = nullptr;
+    Contact contact;
+  };
+  std::array<Side, 2> sides;
+  double a_lo = -std::numeric_limits<double>::infinity(), a_hi = -a_lo;
+  double b_lo = a_lo, b_hi = a_hi;
+  for (size_t i = 0; i < 2; ++i) {
+    Side& s = sides[i];
+    s.contact = seed.contacts[i];
+    if (s.contact.surface < 0 || static_cast<size_t>(s.contact.surface) >= surfaces_.size())
+      return result;
+    s.surface = &surfaces_[static_cast<size_t>(s.contact.surface)];
+    if (s.surface->type == SurfaceType::kPlane) {
+      s.print = &footprint(s.contact.surface, x);
+      const auto [al, ah] = s.print->extent(y0, t0);
+      const auto [bl, bh] = s.print->extent(z0, t0);
+      a_lo = std::max(a_lo, al), a_hi = std::min(a_hi, ah);
+      b_lo = std::max(b_lo, bl), b_hi = std::min(b_hi, bh);
+    } else {
+      const double reach = std::hypot(hu, hv);
+      const Eigen::Vector3d d = s.contact.position - t0;
+      a_lo = std::max(a_lo, d.dot(y0) - reach), a_hi = std::min(a_hi, d.dot(y0) + reach);
+      b_lo = std::max(b_lo, d.dot(z0) - reach), b_hi = std::min(b_hi, d.dot(z0) + reach);
+    }
+  }
+  step =
+      std::max({step, (a_hi - a_lo) / (kMaxGridPoints - 1), (b_hi - b_lo) / (kMaxGridPoints - 1)});
+  // The width along the pads' centre line through t0 + a y0 + b z0 (plane: where the line
+  // meets it; quadric: the fixed tangent point's coordinate along x).
+  auto line_along = [&](const Side& s, const Eigen::Vector3d& p) {
+    if (!s.print) return (s.contact.position - p).dot(x);
+    const double denom = s.contact.normal.dot(x);
+    return std::abs(denom) < kMinNormalAlongClosing
+               ? std::numeric_limits<double>::quiet_NaN()
+               : s.contact.normal.dot(s.contact.position - p) / denom;
+  };
+  auto fits = [&](double width) {
+    return width >= gripper_.min_width && width + screening_.width_margin <= gripper_.max_width;
+  };
+  if (r == Rejection::kTooWide) {
+    // The width is affine in (a, b): its least value over the region is at a corner.
+    bool any = false;
+    for (double a : {a_lo, a_hi})
+      for (double b : {b_lo, b_hi}) {
+        const Eigen::Vector3d p = t0 + a * y0 + b * z0;
+        any = any || fits(line_along(sides[1], p) - line_along(sides[0], p));
+      }
+    if (!any || !(a_hi >= a_lo) || !(b_hi >= b_lo)) return result;
+  }
+
+  // The placements, nearest the centre of mass first.
+  std::vector<PlacementKey> keys;
+  const int ka_lo = static_cast<int>(std::ceil(a_lo / step)),
+            ka_hi = static_cast<int>(std::floor(a_hi / step));
+  const int kb_lo = static_cast<int>(std::ceil(b_lo / step)),
+            kb_hi = static_cast<int>(std::floor(b_hi / step));
+  keys.push_back({0.0, 0, 0, 0, 0, 0});  // the paper's placement
+  int order = 1;
+  for (int ka = ka_lo; ka <= ka_hi; ++ka)
+    for (int kb = kb_lo; kb <= kb_hi; ++kb)
+      for (int roll = -options_.roll_steps; roll <= options_.roll_steps; ++roll) {
+        if (ka == 0 && kb == 0 && roll == 0) continue;
+        keys.push_back({0.0, std::abs(roll), order++, ka, kb, roll});
+      }
+  for (PlacementKey& k : keys) {
+    const Eigen::Vector3d p = t0 + k.ka * step * y0 + k.kb * step * z0 - center_of_mass_;
+    k.com_distance = (p - p.dot(x) * x).norm();
+  }
+  std::sort(keys.begin(), keys.end(), [](const PlacementKey& a, const PlacementKey& b) {
+    return std::tie(a.com_distance, a.abs_roll, a.order) <
+           std::tie(b.com_distance, b.abs_roll, b.order);
+  });
+
+  // One placement: the rolled frame, the contacts (plane: the centre line's foot; quadric:
+  // the tangent point, which must lie on the pad), the pads' coverage of their planes.
+  const int n = std::max(1, options_.coverage_samples);
+  auto place = [&](const PlacementKey& k) -> std::optional<Candidate> {
+    const double theta = k.roll * options_.roll_step;
+    const Eigen::Vector3d z = std::cos(theta) * z0 + std::sin(theta) * y0;
+    const Eigen::Vector3d y = z.cross(x);
+    const Eigen::Vector3d p = t0 + k.ka * step * y0 + k.kb * step * z0;
+    std::array<double, 2> along{};
+    Candidate c = seed;
+    for (size_t i = 0; i < 2; ++i) {
+      const Side& s = sides[i];
+      Contact& contact = c.contacts[i];
+      if (s.print) {
+        const double denom = s.contact.normal.dot(x);
+        if (std::abs(denom) < kMinNormalAlongClosing) return std::nullopt;
+        along[i] = s.contact.normal.dot(s.contact.position - p) / denom;
+        contact.position = p + along[i] * x;
+        int over = 0;
+        for (int iu = 0; iu < n; ++iu)
+          for (int iv = 0; iv < n; ++iv) {
+            const double su = ((iu + 0.5) / n - 0.5) * 2.0 * hu;
+            const double sv = ((iv + 0.5) / n - 0.5) * 2.0 * hv;
+            over += s.print->over(p + su * y + sv * z) ? 1 : 0;
+          }
+        if (over < options_.min_pad_coverage * n * n) return std::nullopt;
+      } else {
+        const Eigen::Vector3d d = s.contact.position - p;
+        if (std::abs(d.dot(y)) > hu || std::abs(d.dot(z)) > hv) return std::nullopt;
+        along[i] = d.dot(x);
+      }
+    }
+    if (!(along[1] > along[0]) || !fits(along[1] - along[0])) return std::nullopt;
+    c.width = along[1] - along[0];
+    c.tcp.linear().col(1) = y;
+    c.tcp.linear().col(2) = z;
+    c.tcp.translation() = p + 0.5 * (along[0] + along[1]) * x;
+    c.placement = Placement::kSearched;
+    return c;
+  };
+
+  std::optional<SearchResult> best;
+  for (const PlacementKey& k : keys) {
+    if (result.screened >= options_.max_screened || result.rated >= options_.max_rated) break;
+    Candidate c;
+    if (k.order == 0) {
+      c = result.candidate;  // the paper's placement, screened above
+    } else {
+      std::optional<Candidate> placed = place(k);
+      if (!placed) continue;
+      c = screened(std::move(*placed));
+      ++result.screened;
+    }
+    if (!c.feasible()) continue;
+    std::optional<GraspRating> rating = rate(c);
+    ++result.rated;
+    if (!rating) continue;
+    if (!best || better(*rating, *best->rating)) best = SearchResult{std::move(c), rating, 0, 0};
+  }
+  if (best) {
+    result.candidate = std::move(best->candidate);
+    result.rating = std::move(best->rating);
+  }
+  return result;
+}
+
+}  // namespace quadgrasp
