@@ -16,6 +16,7 @@
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/plan_json.hpp"
 #include "quadgrasp/output/scene_glb.hpp"
@@ -142,6 +143,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     double duplicate_angle_deg = PlanOptions{}.duplicate_angle / kDegree;
     bool all_postures = false;
     bool exact_weight = false;
+    WorkLimits limits;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -155,11 +157,12 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       ->add_option("--top", options->top,
                    "How many of the best distinct grasps the summary shows, the JSON lists "
                    "and the scene draws (default 5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   command
       ->add_option("--mass", options->mass,
                    "Object mass, kg (default: the mesh's volume x --density)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_finite());
+  add_work_limit_options(*command, options->limits);
   command
       ->add_option("--postures", options->postures,
                    "search: search placements around the paper's postures (default); paper: "
@@ -173,11 +176,11 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
   command
       ->add_option("--support-clearance", options->support_clearance,
                    "How far every gripper part stays above the support plane, m (default 0.002)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   command
       ->add_option("--duplicate-distance", options->duplicate_distance,
                    "Near-duplicates: TCPs within this distance, m (default 0.01)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   command
       ->add_option("--duplicate-angle", options->duplicate_angle_deg,
                    "Near-duplicates: approach axes within this angle, degrees (default 20)")
@@ -204,31 +207,38 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     if (!(report.mass.mass > 0.0) && options->mass <= 0.0)
       throw InputError(report.load.file,
                        "the mesh encloses no volume, so its mass is unknown: give --mass");
+    ObjectModelOptions model_options;
+    model_options.density = options->mesh.density;
+    if (options->mass > 0.0) model_options.mass = options->mass;
+    const ObjectModel object =
+        build_object_model(loaded.mesh, topology, report.mass, model_options);
+    warn_if_larger_than_gripper(object, gripper);
     PlanOptions plan_options;
     plan_options.segmentation.tolerance = options->tolerance;
-    if (options->mass > 0.0) plan_options.mass = options->mass;
+    plan_options.candidates = options->limits.candidate_options();
     plan_options.search.enabled = options->postures == "search";
     plan_options.exact_weight_top = options->all_postures ? -1 : options->top;
     plan_options.exact_weight_figures = options->exact_weight;
     plan_options.screening.support_clearance = options->support_clearance;
     if (options->support == "lowest") {
-      plan_options.screening.support = lowest_support(loaded.mesh);
+      plan_options.screening.support = lowest_support(object.mesh());
     } else if (options->support != "none") {
       std::string error;
       plan_options.screening.support = parse_plane(options->support, error);
     }
     plan_options.duplicate_distance = options->duplicate_distance;
     plan_options.duplicate_angle = options->duplicate_angle_deg * kDegree;
-    Plan plan = plan_grasps(loaded.mesh, topology, report.mass, gripper, plan_options);
+    Plan plan = plan_grasps(object, gripper, plan_options);
     plan.timing.load_s = load_s;
     plan.timing.total_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!options->scene.empty()) {
       if (options->scene == "-") throw InputError(options->scene, "--scene needs a file name");
-      write_plan_scene(options->scene, loaded.mesh, plan, gripper, options->top);
+      write_plan_scene(options->scene, object.mesh(), plan, gripper, options->top);
     }
     write_output(options->out,
-                 dump_json(to_json(plan, report, gripper, {options->top, options->all_postures})));
+                 dump_json(to_json(plan, report, gripper, {options->top, options->all_postures})),
+                 options->limits.max_output_mb);
     std::cerr << summary(plan, options->top);
     return static_cast<int>(plan.feasible_count() > 0 ? kExitOk : kExitNoGrasp);
   });

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <stdexcept>
@@ -101,23 +102,31 @@ void suppress_duplicates(std::vector<PlannedGrasp>& grasps, double distance, dou
 Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
                  const MassProperties& mass_properties, const Gripper& gripper,
                  const PlanOptions& options) {
+  ObjectModelOptions model_options;
+  model_options.mass = options.mass;
+  return plan_grasps(build_object_model(mesh, topology, mass_properties, model_options), gripper,
+                     options);
+}
+
+Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOptions& options) {
+  if (!(object.mass > 0.0) || !std::isfinite(object.mass))
+    throw std::invalid_argument("object mass must be positive");
+  const TriangleMesh& mesh = object.mesh();
   Plan plan;
-  plan.mass = options.mass.value_or(mass_properties.mass);
-  if (!(plan.mass > 0.0)) throw std::invalid_argument("object mass must be positive");
-  plan.center_of_mass = mass_properties.center_of_mass;
-  plan.torque_scale = torque_scale(mesh, plan.center_of_mass);
+  plan.mass = object.mass;
+  plan.center_of_mass = object.center_of_mass();
+  plan.torque_scale = object.torque_scale;
   plan.friction = gripper.friction;
   plan.sampling = options.rating.sampling;
 
   auto start = Clock::now();
-  plan.segmentation = segment(mesh, topology, options.segmentation);
+  plan.segmentation = segment(mesh, object.topology, options.segmentation);
   plan.timing.segment_s = seconds_since(start);
 
   start = Clock::now();
   const std::vector<Surface>& surfaces = plan.segmentation.surfaces;
   const std::vector<Candidate> seeds = generate_candidates(mesh, surfaces, options.candidates);
-  const CollisionModel object = build_collision_model(mesh);
-  GraspRater rater(gripper, plan.center_of_mass, plan.torque_scale, plan.mass, options.rating);
+  GraspRater rater(object, gripper, options.rating);
   double rating_s = 0.0;
   const PostureRating rate = [&](const Candidate& c) {
     const auto rating_start = Clock::now();
@@ -125,7 +134,7 @@ Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
     rating_s += seconds_since(rating_start);
     return r;
   };
-  PostureSearch search(mesh, surfaces, object, gripper, options.screening, options.search,
+  PostureSearch search(mesh, surfaces, object.collision, gripper, options.screening, options.search,
                        plan.center_of_mass);
   plan.grasps.reserve(seeds.size());
   for (size_t i = 0; i < seeds.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "analytic_patches.hpp"
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
@@ -15,6 +16,7 @@
 #include "test_support.hpp"
 
 using namespace quadgrasp;
+using quadgrasp::testing::bent_sheet;
 
 namespace {
 
@@ -164,9 +166,14 @@ TEST(Segment, TreeCutsWithoutReclustering) {
   EXPECT_EQ(mesh.face_count() - k, 3);
   const Segmentation again = cut_segmentation(mesh, topo, s.tree, k);
   EXPECT_EQ(again.face_surface, s.face_surface);
-  // Two surfaces: the next merge joins a cap to the side.
-  const Segmentation two = cut_segmentation(mesh, topo, s.tree, merges_for_count(s.tree, 2));
-  EXPECT_EQ(two.surfaces.size(), 2u);
+  // Two surfaces: the next merge joins a cap to the side, a surface that does not fit where
+  // the pads go (SegmentationOptions::misfit_*), so it is reported as the two it joined.
+  SegmentationOptions old_rules;
+  old_rules.misfit_area_fraction = 1.0;
+  const int two_merges = merges_for_count(s.tree, 2);
+  EXPECT_EQ(cut_segmentation(mesh, topo, s.tree, two_merges, old_rules).surfaces.size(), 2u);
+  const Segmentation two = cut_segmentation(mesh, topo, s.tree, two_merges);
+  EXPECT_EQ(two.face_surface, s.face_surface);
   SegmentationOptions options;
   options.surface_count = 2;
   EXPECT_EQ(segment(mesh, topo, options).face_surface, two.face_surface);
@@ -253,13 +260,16 @@ TEST_P(DemoBottle, PartsAndTypesAtTheDefaults) {
   int flats = 0, bases = 0;
   for (const Surface& f : s.surfaces) {
     if (f.type == SurfaceType::kEllipsoid) {
-      EXPECT_NEAR(f.radii[0], p.radius, 0.02 * p.radius);  // refined: 35.00/34.98/20.00 mm
-      EXPECT_NEAR(f.radii[1], p.radius, 0.02 * p.radius);
-      EXPECT_NEAR(f.radii[2], p.dome, 0.05 * p.dome);
+      // Vertices on the spheroid: the refined fit is exact at its optimum (35.01/34.98/20.01).
+      EXPECT_NEAR(f.radii[0], p.radius, 0.002 * p.radius);
+      EXPECT_NEAR(f.radii[1], p.radius, 0.002 * p.radius);
+      EXPECT_NEAR(f.radii[2], p.dome, 0.002 * p.dome);
     } else if (f.type == SurfaceType::kEllipticCylinder) {
-      // The arcs span 77-94 degrees each: the cross-section is loosely determined.
-      EXPECT_NEAR(f.radii[0], p.radius, 0.15 * p.radius);
-      EXPECT_NEAR(f.radii[1], p.radius, 0.15 * p.radius);
+      // The side's vertices lie on the circle of radius p.radius, so the orthogonal-distance
+      // refinement's optimum is exact; its 8 trials stop short on arcs of 77-94 degrees, where
+      // the cross-section is loosely determined (shipped: 35.15/35.06 mm): within 1%.
+      EXPECT_NEAR(f.radii[0], p.radius, 0.01 * p.radius);
+      EXPECT_NEAR(f.radii[1], p.radius, 0.01 * p.radius);
       EXPECT_NEAR(std::abs(f.axis.z()), 1.0, 0.01);
     } else if (std::abs(f.normal.y()) > 0.99) {
       ++flats;
@@ -328,30 +338,6 @@ TEST(HalfEllipsoid, CoarseBaseIsAPlane) {
   EXPECT_EQ(counts.count(SurfaceType::kHyperboloidTwoSheets), 0u) << describe(s);
   EXPECT_EQ(counts.count(SurfaceType::kEllipsoid), 1u) << describe(s);
 }
-
-namespace {
-
-// An open sheet bent to a circular arc of the given radius about the y axis (centre of
-// curvature below it), width along the arc, depth along y; outward normal ~ +z.
-TriangleMesh bent_sheet(double radius, double width, double depth, int nu, int nv) {
-  TriangleMesh mesh;
-  for (int i = 0; i <= nu; ++i)
-    for (int j = 0; j <= nv; ++j) {
-      const double angle = (static_cast<double>(i) / nu - 0.5) * width / radius;
-      mesh.vertices.emplace_back(radius * std::sin(angle),
-                                 (static_cast<double>(j) / nv - 0.5) * depth,
-                                 radius * std::cos(angle) - radius);
-    }
-  auto index = [&](int i, int j) { return i * (nv + 1) + j; };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      mesh.faces.emplace_back(index(i, j), index(i + 1, j), index(i + 1, j + 1));
-      mesh.faces.emplace_back(index(i, j), index(i + 1, j + 1), index(i, j + 1));
-    }
-  return mesh;
-}
-
-}  // namespace
 
 // A 200 x 150 mm sheet bent to R = 0.8 m (a bent box face: plane RMS 1.9 mm, just above the
 // tolerance; its normal turns 0.25 rad, sagitta 6.25 mm) is a plane; a 40 mm wide arc of

@@ -28,6 +28,7 @@
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/plan/search.hpp"
 #include "quadgrasp/quality/rating.hpp"
 #include "quadgrasp/screening/screen.hpp"
@@ -41,7 +42,8 @@ struct PlanOptions {
   ScreeningOptions screening;
   RatingOptions rating;
   PostureSearchOptions search;
-  /// kg; unset: the mesh's volume x density (mass properties).
+  /// kg; unset: the mesh's volume x density (mass properties). Only for the mesh overload of
+  /// plan_grasps: the ObjectModel overload uses the model's mass.
   std::optional<double> mass;
   double duplicate_distance = 0.01;                              ///< m, between TCPs
   double duplicate_angle = 20.0 * 3.14159265358979323846 / 180;  ///< rad, between approach axes
@@ -101,7 +103,13 @@ std::optional<GraspRating> rate_posture(GraspRater& rater, const std::vector<Sur
                                         const Gripper& gripper, const Candidate& candidate,
                                         bool exact_weight = false);
 
-/// Plans; see the top of this header. Throws std::invalid_argument for a non-positive mass.
+/// Plans for the object; see the top of this header. Throws std::invalid_argument when the
+/// object's mass is not positive, WorkLimitError when a bound of options.candidates is hit.
+Plan plan_grasps(const ObjectModel& object, const Gripper& gripper,
+                 const PlanOptions& options = {});
+
+/// The same, building the object model first (options.mass). Throws std::invalid_argument for
+/// a non-positive mass.
 Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
                  const MassProperties& mass_properties, const Gripper& gripper,
                  const PlanOptions& options = {});
