@@ -15,6 +15,25 @@ MeshUnderPads mesh_under_pads(const TriangleMesh& mesh) {
   return MeshUnderPads{&mesh, std::make_shared<const FaceIndex>(mesh)};
 }
 
+SupportPlane lowest_support(const TriangleMesh& mesh) {
+  SupportPlane plane;
+  plane.offset = mesh.vertices.empty() ? 0.0 : bounding_box(mesh).min.z();
+  return plane;
+}
+
+double support_clearance(const Gripper& gripper, const Eigen::Isometry3d& tcp, double opening,
+                         const SupportPlane& support) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const GripperBox& box : gripper_boxes(gripper, opening)) {
+    const Eigen::Isometry3d pose = tcp * box.pose;
+    // The lowest corner: the centre's height less the half-extents along the normal.
+    const Eigen::Vector3d n_box = pose.linear().transpose() * support.normal;
+    lowest = std::min(lowest,
+                      support.height(pose.translation()) - n_box.cwiseAbs().dot(box.half_extents));
+  }
+  return lowest;
+}
+
 std::vector<std::string> colliding_parts(const CollisionModel& object, const Gripper& gripper,
                                          const Eigen::Isometry3d& tcp, double opening,
                                          double contact_allowance) {
@@ -129,6 +148,15 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
     c.rejection = opening_test(c.width, gripper, options);
     if (c.rejection != Rejection::kNone) return c;
   }
+  const auto below_support = [&](double opening) {
+    if (!options.support) return false;
+    c.support_clearance = support_clearance(gripper, c.tcp, opening, *options.support);
+    return c.support_clearance < options.support_clearance;
+  };
+  if (below_support(c.width)) {
+    c.rejection = Rejection::kBelowSupport;
+    return c;
+  }
   c.colliding_parts = colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance);
   if (!c.colliding_parts.empty() && only_pads(c.colliding_parts)) {
     const double per_side = std::min(surface_deviation, gripper.pad_thickness);
@@ -139,7 +167,10 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
       c.colliding_parts.clear();
     }
   }
-  if (!c.colliding_parts.empty()) c.rejection = Rejection::kCollision;
+  if (!c.colliding_parts.empty())
+    c.rejection = Rejection::kCollision;
+  else if (c.closing_width != c.width && below_support(c.closing_width))
+    c.rejection = Rejection::kBelowSupport;
   return c;
 }
 
@@ -153,6 +184,25 @@ std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
     c = screen_candidate(std::move(c), object, gripper, options, deviation, under);
   }
   return candidates;
+}
+
+std::vector<Candidate> screened_antipodal_candidates(const TriangleMesh& mesh,
+                                                     const CollisionModel& object,
+                                                     const std::vector<Surface>& surfaces,
+                                                     const Gripper& gripper,
+                                                     const CandidateOptions& candidate_options,
+                                                     const ScreeningOptions& screening_options,
+                                                     const MeshUnderPads* under) {
+  std::vector<int> face_surface(static_cast<size_t>(mesh.face_count()), -1);
+  for (const Surface& s : surfaces)
+    for (int f : s.faces)
+      if (f >= 0 && f < mesh.face_count()) face_surface[static_cast<size_t>(f)] = s.id;
+  AntipodalOptions sampling = candidate_options.antipodal_sampling;
+  sampling.friction = gripper.friction;
+  sampling.min_width = gripper.min_width;
+  sampling.max_width = gripper.max_width - screening_options.width_margin;
+  return screen_candidates(antipodal_candidates(mesh, face_surface, sampling), object, gripper,
+                           screening_options, surfaces, under);
 }
 
 namespace {
@@ -170,17 +220,8 @@ std::vector<Candidate> generate_and_screen(const TriangleMesh& mesh, const Colli
   const bool any =
       std::any_of(out.begin(), out.end(), [](const Candidate& c) { return c.feasible(); });
   if (any || !candidate_options.antipodal) return out;
-  std::vector<int> face_surface(static_cast<size_t>(mesh.face_count()), -1);
-  for (const Surface& s : surfaces)
-    for (int f : s.faces)
-      if (f >= 0 && f < mesh.face_count()) face_surface[static_cast<size_t>(f)] = s.id;
-  AntipodalOptions sampling = candidate_options.antipodal_sampling;
-  sampling.friction = gripper.friction;
-  sampling.min_width = gripper.min_width;
-  sampling.max_width = gripper.max_width - screening_options.width_margin;
-  std::vector<Candidate> more =
-      screen_candidates(antipodal_candidates(mesh, face_surface, sampling), object, gripper,
-                        screening_options, surfaces, &under);
+  std::vector<Candidate> more = screened_antipodal_candidates(
+      mesh, object, surfaces, gripper, candidate_options, screening_options, &under);
   out.insert(out.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   return out;
 }

@@ -8,10 +8,18 @@
 // rejection), timing (seconds per stage). A grasp: rank, kind, surfaces, score, epsilon,
 // feasible, rejection, width, tcp {position, quat_wxyz, matrix}, base, contacts [{surface,
 // position, normal, pressure, torsion_radius, area, ...}], and what a person can act on:
-// holds_weight, max_mass, com_offset, max_com_offset. A rejected posture has score 0 and
-// epsilon null and its contacts carry no pressure. With a hand frame (PlanJsonOptions), every
+// holds_weight, max_mass, com_offset, max_com_offset, hold_class ("every_orientation",
+// "approach_down", "none"), max_mass_approach_down, placement ("paper" | "searched"),
+// support_clearance (m, null without a support plane), alternatives (near-duplicates it
+// stands for), duplicate_of (the kept grasp's rank, near-duplicates only). A rejected posture
+// has score 0 and epsilon null and its contacts carry no pressure. With a hand frame, every
 // grasp also has `hand` {frame, position, quat_wxyz, quat_xyzw, matrix}: the pose of that
 // URDF link (hand_frame.hpp) in the object frame.
+//
+// Which postures `grasps` holds (PlanJsonOptions): by default the first `top` distinct
+// feasible grasps (top < 0: all of them); with all_postures every posture, near-duplicates
+// and rejected ones included. The summary always counts every posture (by kind, by
+// rejection, by hold class).
 #pragma once
 
 #include <cstdint>
@@ -32,6 +40,8 @@ inline constexpr int kPlanSchemaVersion = 2;
 
 struct PlanJsonOptions {
   std::optional<HandFrame> hand_frame;  ///< also write each grasp's pose of this link
+  int top = -1;                         ///< distinct grasps listed; < 0: all
+  bool all_postures = false;            ///< list every posture (top ignored)
 };
 
 nlohmann::json to_json(const RatedContact& contact);
