@@ -176,6 +176,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
                    "forms where a pad lies wholly on its fitted patch) or fitted (the paper's "
                    "contacts on the fitted surfaces); default mesh")
       ->check(CLI::IsMember({"fitted", "mesh"}));
+  command
       ->add_option("--postures", options->postures,
                    "search: search placements around the paper's postures, with the wall and "
                    "antipodal generators (default); paper: the paper's postures, generators and "
