@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/gripper/load.hpp"
+#include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/output/candidates_json.hpp"
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/plan_json.hpp"
@@ -57,10 +58,15 @@ Eigen::Matrix4d frame_matrix(const PlanObject& p, const PlannedGrasp& g, const s
   throw UsageError("frame must be 'tcp', 'base' or 'hand' (got '" + frame + "')");
 }
 
+// feasible_only: the grasps the plan JSON lists (the best distinct feasible ones); else every
+// posture.
 std::vector<const PlannedGrasp*> selected(const PlanObject& p, bool feasible_only) {
   std::vector<const PlannedGrasp*> out;
-  for (const PlannedGrasp& g : p.plan.grasps)
-    if (!feasible_only || g.candidate.feasible()) out.push_back(&g);
+  for (const PlannedGrasp& g : p.plan.grasps) {
+    if (feasible_only && (!g.distinct() || static_cast<int>(out.size()) >= kDefaultListedGrasps))
+      continue;
+    out.push_back(&g);
+  }
   return out;
 }
 
@@ -88,6 +94,7 @@ py::array_t<double> values_array(const PlanObject& p, bool feasible_only, F valu
 std::string plan_json_text(const PlanObject& p) {
   PlanJsonOptions options;
   options.hand_frame = p.hand_frame;
+  options.mesh_hash = mesh_hash(p.mesh->loaded.mesh);
   return dump_json(to_json(p.plan, p.mesh->report, p.gripper, options));
 }
 
@@ -281,8 +288,9 @@ void bind_plan(py::module_& m) {
             return poses_array(p, frame, feasible_only);
           },
           py::arg("frame") = "tcp", py::arg("feasible_only") = true,
-          "(K, 4, 4) poses in the object frame, in rank order. frame: 'tcp', 'base' or "
-          "'hand' (the plan's hand_frame link).")
+          "(K, 4, 4) poses in the object frame, in rank order: with feasible_only the grasps the "
+          "plan JSON lists (the best distinct feasible ones), else every posture. frame: 'tcp', "
+          "'base' or 'hand' (the plan's hand_frame link).")
       .def(
           "scores",
           [](const PlanObject& p, bool feasible_only) {

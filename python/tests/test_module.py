@@ -90,7 +90,7 @@ def test_python_plan_of_the_soup_can_equals_the_cli_json(tmp_path):
     plan = quadgrasp.plan(quadgrasp.load_mesh(str(SOUP_CAN)))
     assert without_timing(plan.to_json()) == without_timing(cli)  # every grasp, every number
     feasible = [g for g in cli["grasps"] if g["feasible"]]
-    assert plan.feasible_count == len(feasible) > 0
+    assert plan.feasible_count == cli["summary"]["feasible"] and len(feasible) > 0
     np.testing.assert_array_equal(plan.poses(), np.array([g["tcp"]["matrix"] for g in feasible]))
     np.testing.assert_array_equal(plan.poses("base"),
                                   np.array([g["base"]["matrix"] for g in feasible]))
@@ -152,7 +152,8 @@ def test_npz_export_holds_the_plan_arrays(tmp_path):
     path = tmp_path / "grasps.npz"
     plan.save_npz(str(path))
     with np.load(path) as data:
-        k = plan.feasible_count
+        k = len(json.loads(plan.to_json())["grasps"])  # the listed (best distinct) grasps
+        assert 0 < k <= plan.feasible_count
         assert data["poses"].shape == (k, 4, 4)
         np.testing.assert_array_equal(data["poses"], plan.poses())
         np.testing.assert_array_equal(data["hand_poses"], plan.poses("hand"))

@@ -1,5 +1,6 @@
 // One plan (and validation) per object on threads, the per-object files and the summaries.
 #include "quadgrasp/batch/batch.hpp"
+#include "quadgrasp/mesh/hash.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -139,6 +140,7 @@ BatchRow run_object(const BatchInput& in, const BatchOptions& o, const std::stri
     }
     PlanJsonOptions json_options;
     json_options.hand_frame = o.hand_frame;
+    json_options.mesh_hash = mesh_hash(loaded.mesh);
     const std::string plan_text = dump_json(to_json(plan, report, o.gripper, json_options));
     constexpr double kBytesPerMegabyte = 1e6;
     if (o.max_output_mb > 0.0 &&

@@ -238,13 +238,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     plan_options.candidates = options->limits.candidate_options();
     plan_options.screening.contacts =
         options->contacts == "fitted" ? ContactModel::kFitted : ContactModel::kMesh;
-    if (options->postures == "paper") {
-      // Exactly the paper's method: its generators, its placements, its contacts.
-      plan_options.search.enabled = false;
-      plan_options.candidates.walls = false;
-      plan_options.candidates.antipodal = false;
-      plan_options.screening.contacts = ContactModel::kFitted;
-    }
+    if (options->postures == "paper") plan_options = paper_method(plan_options);
     plan_options.exact_weight_top = options->all_postures ? -1 : options->top;
     plan_options.exact_weight_figures = options->exact_weight;
     plan_options.screening.support_clearance = options->support_clearance;
@@ -266,8 +260,8 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     }
     json_options.top = options->top;
     json_options.all_postures = options->all_postures;
-    nlohmann::json plan_json = to_json(plan, report, gripper, json_options);
-    plan_json["binding"] = plan_binding(report, mesh_hash(loaded.mesh), gripper);
+    json_options.mesh_hash = mesh_hash(loaded.mesh);
+    const nlohmann::json plan_json = to_json(plan, report, gripper, json_options);
     if (!options->html.empty()) {
       ViewerInput view;
       view.title = std::filesystem::path(report.load.file).filename().string();

@@ -16,6 +16,7 @@
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/output/json.hpp"
+#include "quadgrasp/output/validation_context.hpp"
 #include "quadgrasp/output/validation_json.hpp"
 #include "quadgrasp/plan/plan.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
@@ -239,16 +240,8 @@ void register_validate_command(CLI::App& app, std::vector<CommandRunner>& runner
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     gripper.grip_force = scene.grip_force();
-    context.gripper = gripper;
-    context.object_mass = scene.object_mass();
-    context.convexity = scene.convexity();
-    context.convexity.hull_planes.clear();
-    context.settings = settings;
-    context.grasps_source = o->grasps.empty() ? "plan" : o->grasps;
-    context.held_displacement = scene.held_displacement();
-    context.held_rotation = scene.held_rotation();
-    context.coarse_parts = scene.coarse_parts();
-    context.refined_parts = scene.refined_parts();
+    context = make_validation_context(context.mesh, gripper, scene, settings,
+                                      o->grasps.empty() ? "plan" : o->grasps);
     int tests = 0;
     for (const GraspValidation& v : results) tests += static_cast<int>(v.directions.size());
     std::cerr << summary(results, scene, tests, seconds, o->jobs);

@@ -145,6 +145,7 @@ nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& 
     if (g.candidate.feasible()) ++by_placement[to_string(g.candidate.placement)];
   }
   j["grasps"] = grasps;
+  if (options.mesh_hash) j["binding"] = plan_binding(mesh, *options.mesh_hash, gripper);
   j["summary"] = {{"candidates", plan.grasps.size()},
                   {"feasible", plan.feasible_count()},
                   {"distinct", plan.distinct_count()},

@@ -15,6 +15,10 @@ ValidationContext make_validation_context(const MeshReport& mesh, const Gripper&
   context.convexity.hull_planes.clear();
   context.settings = settings;
   context.grasps_source = grasps_source;
+  context.held_displacement = scene.held_displacement();
+  context.held_rotation = scene.held_rotation();
+  context.coarse_parts = scene.coarse_parts();
+  context.refined_parts = scene.refined_parts();
   return context;
 }
 

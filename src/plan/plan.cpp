@@ -27,6 +27,14 @@ int Plan::feasible_count() const {
       grasps.begin(), grasps.end(), [](const PlannedGrasp& g) { return g.candidate.feasible(); }));
 }
 
+PlanOptions paper_method(PlanOptions options) {
+  options.search.enabled = false;
+  options.candidates.walls = false;
+  options.candidates.antipodal = false;
+  options.screening.contacts = ContactModel::kFitted;
+  return options;
+}
+
 int Plan::distinct_count() const {
   return static_cast<int>(std::count_if(grasps.begin(), grasps.end(),
                                         [](const PlannedGrasp& g) { return g.distinct(); }));
@@ -165,8 +173,9 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
     plan.grasps.push_back(std::move(g));
   }
   // Where the surfaces give no feasible posture: antipodal pairs sampled on the mesh.
-  const bool any_feasible = std::any_of(plan.grasps.begin(), plan.grasps.end(),
-                                        [](const PlannedGrasp& g) { return g.candidate.feasible(); });
+  const bool any_feasible =
+      std::any_of(plan.grasps.begin(), plan.grasps.end(),
+                  [](const PlannedGrasp& g) { return g.candidate.feasible(); });
   if (!any_feasible && candidate_options.antipodal) {
     std::vector<Candidate> sampled =
         screened_antipodal_candidates(mesh, object.collision, surfaces, gripper, candidate_options,
@@ -186,7 +195,8 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
   const auto exact_start = Clock::now();
   if (options.exact_weight_top < 0)
     for (PlannedGrasp& g : plan.grasps)
-      if (g.rating) g.rating = rate_posture(rater, surfaces, gripper, g.candidate, contact_model, true);
+      if (g.rating)
+        g.rating = rate_posture(rater, surfaces, gripper, g.candidate, contact_model, true);
   for (;;) {
     for (PlannedGrasp& g : plan.grasps) g.alternatives = g.duplicate_of = 0;
     std::sort(plan.grasps.begin(), plan.grasps.end(), ranks_before);

@@ -170,8 +170,13 @@ SearchResult PostureSearch::search(const Candidate& seed, const PostureRating& r
   // Only a posture the gripper cannot take at the paper's placement is searched (the cost:
   // every searched placement has contacts of its own to rate; search.hpp).
   // too_wide too: on two planes that are not parallel the width changes along the faces.
+  // Rim (wall) postures are placed across the wall by their generator; the search moves only
+  // the paper's postures.
+  const bool paper_kind =
+      seed.kind != CandidateKind::kWall && seed.kind != CandidateKind::kAntipodal;
   const bool searchable =
-      options_.enabled && seed.contacts.size() == 2 && seed.rejection == Rejection::kNone &&
+      options_.enabled && paper_kind && seed.contacts.size() == 2 &&
+      seed.rejection == Rejection::kNone &&
       (r == Rejection::kCollision || r == Rejection::kBelowSupport || r == Rejection::kTooWide);
   if (!searchable) {
     if (result.candidate.feasible() && result.candidate.contacts.size() == 2) {

@@ -128,6 +128,9 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
     if (std::abs(touch[i]) > surface_deviation) {
       c.contacts[i].position = point[i];
       c.contacts[i].normal = normal[i];
+      // The pad touches the mesh off its fitted surface (a rim before a recessed lid): that
+      // surface's closed form no longer describes the contact, the mesh under the pad does.
+      c.contacts[i].surface = -1;
     }
   return true;
 }
@@ -186,13 +189,10 @@ std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
   return candidates;
 }
 
-std::vector<Candidate> screened_antipodal_candidates(const TriangleMesh& mesh,
-                                                     const CollisionModel& object,
-                                                     const std::vector<Surface>& surfaces,
-                                                     const Gripper& gripper,
-                                                     const CandidateOptions& candidate_options,
-                                                     const ScreeningOptions& screening_options,
-                                                     const MeshUnderPads* under) {
+std::vector<Candidate> screened_antipodal_candidates(
+    const TriangleMesh& mesh, const CollisionModel& object, const std::vector<Surface>& surfaces,
+    const Gripper& gripper, const CandidateOptions& candidate_options,
+    const ScreeningOptions& screening_options, const MeshUnderPads* under) {
   std::vector<int> face_surface(static_cast<size_t>(mesh.face_count()), -1);
   for (const Surface& s : surfaces)
     for (int f : s.faces)

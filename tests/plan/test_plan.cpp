@@ -266,7 +266,8 @@ TEST(Plan, SoupCanIsGraspedAroundItsSideNotAcrossItsRecessedCaps) {
   const Object obj = make_object(can.mesh);
   Gripper g = test_gripper();
   g.max_width = 0.12;  // wide enough for the can's 101.9 mm height (z) as well as its 67.9 mm
-  const Plan plan = plan_grasps(obj.mesh, obj.topology, obj.mass, g);
+  // The paper's method: contacts on the fitted lids.
+  const Plan plan = plan_grasps(obj.mesh, obj.topology, obj.mass, g, paper_method({}));
   // The caps: the two planes facing +z and -z (within 1 degree).
   const double one_degree = std::cos(std::numbers::pi / 180.0);
   int top = -1, bottom = -1;
@@ -304,4 +305,13 @@ TEST(Plan, SoupCanIsGraspedAroundItsSideNotAcrossItsRecessedCaps) {
   EXPECT_EQ(best.kind, CandidateKind::kCylinder);
   EXPECT_LT(best.width, across);
   EXPECT_GT(best.width, across - 0.006);
+  // By default the pads close onto the mesh: a feasible posture across the caps has its pads
+  // on the rims (the full height) or, where a pad fits inside a rim, on the lid.
+  const Plan on_mesh = plan_grasps(obj.mesh, obj.topology, obj.mass, g);
+  for (const PlannedGrasp& p : on_mesh.grasps) {
+    const Candidate& c = p.candidate;
+    if (c.kind != CandidateKind::kPlanePlane || !c.feasible()) continue;
+    EXPECT_GT(c.width, height - 2.0 * kMaxRecess);
+    EXPECT_LE(c.width, height + 1e-9);
+  }
 }

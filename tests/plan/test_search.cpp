@@ -24,7 +24,7 @@ using quadgrasp::testing::Object;
 Plan plan_with(const Object& o, const Gripper& g, bool search,
                std::optional<SupportPlane> support = std::nullopt) {
   PlanOptions options;
-  options.search.enabled = search;
+  if (!search) options = paper_method(options);
   options.screening.support = support;
   return plan_grasps(o.mesh, o.topology, o.mass, g, options);
 }
@@ -87,8 +87,14 @@ TEST(PostureSearch, SlabLyingOnItsBroadFaceOnASupportGetsNoGrasp) {
   const Plan plan = plan_with(slab, franka, true, table);
   EXPECT_EQ(plan.feasible_count(), 0);
   std::map<Rejection, int> reasons;
+  int surface_postures = 0;
   for (const PlannedGrasp& g : plan.grasps) {
-    ++reasons[g.candidate.rejection];
+    const Rejection r = g.candidate.rejection;
+    EXPECT_TRUE(r == Rejection::kBelowSupport || r == Rejection::kTooWide) << to_string(r);
+    // The antipodal generator's samples (nothing on the surfaces is feasible) fail the same way.
+    if (g.candidate.kind == CandidateKind::kAntipodal) continue;
+    ++surface_postures;
+    ++reasons[r];
     if (g.candidate.rejection == Rejection::kBelowSupport) {
       EXPECT_NEAR(g.candidate.width, kSlab.z(), 1e-9);
       EXPECT_LT(g.candidate.support_clearance, 0.002);
@@ -98,7 +104,7 @@ TEST(PostureSearch, SlabLyingOnItsBroadFaceOnASupportGetsNoGrasp) {
   // and 130 mm (wider than the 80 mm opening).
   EXPECT_EQ(reasons[Rejection::kBelowSupport], 16);
   EXPECT_EQ(reasons[Rejection::kTooWide], 32);
-  EXPECT_EQ(plan.grasps.size(), 48u);
+  EXPECT_EQ(surface_postures, 48);
 }
 
 TEST(PostureSearch, SupportClearanceIsTheLowestGripperCorner) {
@@ -116,8 +122,13 @@ TEST(PostureSearch, PaperPosturesReproduceTheGeneratorAndScreening) {
   const Object bottle = make_object(make_flattened_bottle());
   const Gripper franka = load_gripper("franka");
   const Plan plan = plan_with(bottle, franka, false);
+  // The paper's generators and screening alone (the stage as it stands without the search).
+  const PlanOptions paper = paper_method({});
+  CandidateOptions generators = paper.candidates;
+  generators.pad_width = franka.pad_width;
+  generators.pad_height = franka.pad_height;
   const std::vector<Candidate> today =
-      plan_candidates(bottle.mesh, plan.segmentation.surfaces, franka);
+      plan_candidates(bottle.mesh, plan.segmentation.surfaces, franka, generators, paper.screening);
   ASSERT_EQ(plan.grasps.size(), today.size());
   for (const PlannedGrasp& g : plan.grasps) {
     ASSERT_GE(g.seed, 0);

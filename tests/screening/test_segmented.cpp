@@ -139,7 +139,13 @@ TEST(Segmented, FoamBrickPlanePairsAreRealisable) {
     expect_valid(c, franka);
     if (c.kind == CandidateKind::kPlanePlane && c.feasible() && c.width < 0.06) {
       ++plane_pairs;
-      EXPECT_NEAR(c.width, 0.05, 0.002);
+      // The pads close onto the mesh: they stop where the scan stands out of the fitted
+      // planes, at most each plane's max_error outside it.
+      double deviation = 0.0;
+      for (int id : c.surfaces)
+        deviation += p.segmentation.surfaces[static_cast<size_t>(id)].max_error;
+      EXPECT_GT(c.width, 0.05 - 0.002);
+      EXPECT_LT(c.width, 0.05 + 0.002 + deviation);
     }
   }
   EXPECT_GT(plane_pairs, 0);

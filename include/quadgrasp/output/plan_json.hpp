@@ -38,10 +38,15 @@ namespace quadgrasp {
 /// The version of the plan JSON's layout: raised when a key changes meaning or goes away.
 inline constexpr int kPlanSchemaVersion = 2;
 
+/// Distinct grasps a plan JSON lists by default (`quadgrasp plan --top`).
+inline constexpr int kDefaultListedGrasps = 5;
+
 struct PlanJsonOptions {
   std::optional<HandFrame> hand_frame;  ///< also write each grasp's pose of this link
-  int top = -1;                         ///< distinct grasps listed; < 0: all
+  int top = kDefaultListedGrasps;       ///< distinct grasps listed; < 0: all
   bool all_postures = false;            ///< list every posture (top ignored)
+  /// mesh/hash.hpp's hash of the loaded mesh: when set, the JSON has the plan's "binding".
+  std::optional<std::uint64_t> mesh_hash;
 };
 
 nlohmann::json to_json(const RatedContact& contact);

@@ -95,6 +95,11 @@ struct Plan {
   int distinct_count() const;
 };
 
+/// The options with exactly the paper's method (`quadgrasp plan --postures paper`): its
+/// generators only (no wall or antipodal postures), its placements (no search) and its
+/// contacts on the fitted surfaces.
+PlanOptions paper_method(PlanOptions options);
+
 /// Rates one feasible two-contact posture with the plan's rater: the single place where the
 /// contact model meets the rating (a contact on no surface, surface -1, is rated on the mesh;
 /// with mesh contacts the pads sit at the hand's closing opening). nullopt for a posture that

@@ -112,13 +112,10 @@ std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
 
 /// Antipodal pairs sampled on the mesh (candidates/antipodal.hpp; the gripper's friction and
 /// opening), screened: the generator for objects whose surfaces give no feasible posture.
-std::vector<Candidate> screened_antipodal_candidates(const TriangleMesh& mesh,
-                                                     const CollisionModel& object,
-                                                     const std::vector<Surface>& surfaces,
-                                                     const Gripper& gripper,
-                                                     const CandidateOptions& candidate_options,
-                                                     const ScreeningOptions& screening_options,
-                                                     const MeshUnderPads* under);
+std::vector<Candidate> screened_antipodal_candidates(
+    const TriangleMesh& mesh, const CollisionModel& object, const std::vector<Surface>& surfaces,
+    const Gripper& gripper, const CandidateOptions& candidate_options,
+    const ScreeningOptions& screening_options, const MeshUnderPads* under);
 
 /// The whole stage for the object: generate every posture on its surfaces, then screen it
 /// against the object's collision model. When none is feasible and
