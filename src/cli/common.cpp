@@ -113,11 +113,12 @@ void warn_if_larger_than_gripper(const ObjectModel& object, const Gripper& gripp
   const double narrowest = principal_extents(object).minCoeff();
   if (narrowest > kFarLargerThanOpening * gripper.max_width) {
     constexpr double kMillimetresPerMetre = 1000.0;
-    print_warnings({"the object is " +
-                    std::to_string(static_cast<long long>(narrowest * kMillimetresPerMetre)) +
-                    " mm across even where it is narrowest, far more than the gripper opens (" +
-                    std::to_string(static_cast<long long>(gripper.max_width * kMillimetresPerMetre)) +
-                    " mm): no grasp can fit (is --unit right?)"});
+    print_warnings(
+        {"the object is " +
+         std::to_string(static_cast<long long>(narrowest * kMillimetresPerMetre)) +
+         " mm across even where it is narrowest, far more than the gripper opens (" +
+         std::to_string(static_cast<long long>(gripper.max_width * kMillimetresPerMetre)) +
+         " mm): no grasp can fit (is --unit right?)"});
   }
 }
 

@@ -12,8 +12,8 @@
 #include "quadgrasp/candidates/generate.hpp"
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/load.hpp"
-#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/mesh/report.hpp"
+#include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/output/viewer_html.hpp"
 
 namespace quadgrasp::cli {
