@@ -1,4 +1,5 @@
 #include "quadgrasp/simulation/concavity.hpp"
+#include "quadgrasp/geometry/ray_convex.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,31 +18,6 @@ namespace {
 
 constexpr int kPadRaysPerSide = 5;  // rays per pad side: a 5 x 5 grid over the pad
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kRayEpsilon = 1e-12;
-
-// Entry distance of the ray o + t d (t >= 0) into the convex hull, nullopt if it misses;
-// 0 if o is inside. Clipping by half-spaces (Cyrus-Beck).
-std::optional<double> ray_hull_entry(const std::vector<Eigen::Vector4d>& planes,
-                                     const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-  double t_enter = 0.0, t_exit = kInf;
-  for (const Eigen::Vector4d& p : planes) {
-    const Eigen::Vector3d n = p.head<3>();
-    const double dist = n.dot(o) + p[3];  // > 0 outside this plane
-    const double rate = n.dot(d);
-    if (std::abs(rate) < kRayEpsilon) {
-      if (dist > 0.0) return std::nullopt;
-      continue;
-    }
-    const double t = -dist / rate;
-    if (rate < 0.0) {
-      t_enter = std::max(t_enter, t);
-    } else {
-      t_exit = std::min(t_exit, t);
-    }
-    if (t_enter > t_exit) return std::nullopt;
-  }
-  return t_enter;
-}
 
 }  // namespace
 
@@ -130,7 +106,7 @@ HullAgreement pad_region_on_hull(const MeshBvh& mesh, const ConvexityAnalysis& h
                                  const Gripper& gripper, const Eigen::Isometry3d& tcp,
                                  double opening, double contact_depth, double tolerance) {
   auto entry = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-    return ray_hull_entry(hull.hull_planes, o, d).value_or(kInf);
+    return ray_convex_entry(hull.hull_planes, o, d).value_or(kInf);
   };
   return pad_region_check(mesh, entry, gripper, tcp, opening, contact_depth, tolerance,
                           "convex hull");

@@ -1,4 +1,5 @@
 #include "quadgrasp/simulation/decomposition.hpp"
+#include "quadgrasp/geometry/ray_convex.hpp"
 
 #include <VHACD.h>
 
@@ -20,7 +21,6 @@ namespace quadgrasp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kRayEpsilon = 1e-12;
 constexpr double kDegenerateFacet = 1e-20;  // m^2 (twice the area): no plane from it
 
 struct VhacdDeleter {
@@ -49,28 +49,6 @@ ConvexPart part_from_hull(const VHACD::IVHACD::ConvexHull& hull) {
   }
   part.volume = hull.m_volume;
   return part;
-}
-
-// Cyrus-Beck: entry t >= 0 of the ray into one convex part, +inf if it misses.
-double ray_part_entry(const std::vector<Eigen::Vector4d>& planes, const Eigen::Vector3d& o,
-                      const Eigen::Vector3d& d) {
-  double t_enter = 0.0, t_exit = kInf;
-  for (const Eigen::Vector4d& p : planes) {
-    const double dist = p.head<3>().dot(o) + p[3];
-    const double rate = p.head<3>().dot(d);
-    if (std::abs(rate) < kRayEpsilon) {
-      if (dist > 0.0) return kInf;
-      continue;
-    }
-    const double t = -dist / rate;
-    if (rate < 0.0) {
-      t_enter = std::max(t_enter, t);
-    } else {
-      t_exit = std::min(t_exit, t);
-    }
-    if (t_enter > t_exit) return kInf;
-  }
-  return t_enter;
 }
 
 }  // namespace
@@ -129,7 +107,7 @@ double ray_parts_entry(const ConvexDecomposition& parts, const Eigen::Vector3d& 
                        const Eigen::Vector3d& direction) {
   double best = kInf;
   for (const ConvexPart& part : parts.parts)
-    best = std::min(best, ray_part_entry(part.planes, origin, direction));
+    best = std::min(best, ray_convex_entry(part.planes, origin, direction).value_or(kInf));
   return best;
 }
 

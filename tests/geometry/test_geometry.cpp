@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numeric>
+#include <optional>
+#include <vector>
 
 #include "quadgrasp/geometry/closest_point_mesh.hpp"
 #include "quadgrasp/geometry/closest_point_triangle.hpp"
@@ -11,6 +13,7 @@
 #include "quadgrasp/geometry/line_hits.hpp"
 #include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/geometry/point_in_mesh.hpp"
+#include "quadgrasp/geometry/ray_convex.hpp"
 #include "quadgrasp/geometry/ray_mesh.hpp"
 #include "quadgrasp/geometry/ray_triangle.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
@@ -173,4 +176,24 @@ TEST(ConvexHull, CubeVolumeAndFacets) {
     EXPECT_NEAR(hull.offsets[f], expected, 1e-12);
   }
   EXPECT_EQ(convex_hull(points).volume, 0.0);  // not asked for
+}
+
+TEST(RayConvex, EntersACubeWhereItsFaceIs) {
+  // The cube |x|, |y|, |z| <= 0.5 as six half-spaces n . x - 0.5 <= 0.
+  std::vector<Eigen::Vector4d> cube;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {-1.0, 1.0}) {
+      Eigen::Vector4d p = Eigen::Vector4d::Zero();
+      p[axis] = sign;
+      p[3] = -0.5;
+      cube.push_back(p);
+    }
+  const std::optional<double> hit =
+      ray_convex_entry(cube, Eigen::Vector3d(-2.0, 0.1, 0.2), Eigen::Vector3d::UnitX());
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(*hit, 1.5, 1e-15);
+  EXPECT_EQ(ray_convex_entry(cube, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()), 0.0);
+  // Parallel to the faces it crosses, outside the slab of x: a miss; pointing away: a miss.
+  EXPECT_FALSE(ray_convex_entry(cube, Eigen::Vector3d(0.6, 0.0, -2.0), Eigen::Vector3d::UnitZ()));
+  EXPECT_FALSE(ray_convex_entry(cube, Eigen::Vector3d(-2.0, 0.0, 0.0), -Eigen::Vector3d::UnitX()));
 }
