@@ -23,6 +23,8 @@ foreach(dir ${QUADGRASP_TEST_DIRS})
   add_dependencies(test_${stage} quadgrasp_cli)
   gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${stage})
 endforeach()
+# The collision model's test compares it with FCL's own mesh collision.
+target_link_libraries(test_geometry PRIVATE fcl)
 
 # The viewer page in headless Chromium (skipped, exit 77, where chromium is absent).
 add_test(NAME viewer.headless_chromium

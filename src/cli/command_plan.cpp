@@ -77,7 +77,8 @@ LoadedMesh load_plan_mesh(const MeshOptions& options) {
   return generated;
 }
 
-std::string summary(const Plan& plan, int top) {
+// total_s: from the start to the written output (the JSON's total_s ends before the JSON).
+std::string summary(const Plan& plan, int top, double total_s) {
   std::ostringstream s;
   s << std::setprecision(4);
   std::map<std::string, int> by_kind, by_rejection;
@@ -122,9 +123,10 @@ std::string summary(const Plan& plan, int top) {
     s << "\n";
     ++shown;
   }
-  s << "quadgrasp: time " << plan.timing.total_s << " s (load " << plan.timing.load_s
-    << ", segment " << plan.timing.segment_s << ", candidates " << plan.timing.candidates_s
-    << ", rating " << plan.timing.rating_s << ")\n";
+  s << "quadgrasp: time " << total_s << " s (load " << plan.timing.load_s << ", model "
+    << plan.timing.model_s << ", segment " << plan.timing.segment_s << ", candidates "
+    << plan.timing.candidates_s << ", rating " << plan.timing.rating_s << ", output "
+    << total_s - plan.timing.total_s << ")\n";
   return s.str();
 }
 
@@ -232,6 +234,8 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     if (options->mass > 0.0) model_options.mass = options->mass;
     const ObjectModel object =
         build_object_model(loaded.mesh, topology, report.mass, model_options);
+    const double model_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - load_s;
     warn_if_larger_than_gripper(object, gripper);
     PlanOptions plan_options;
     plan_options.segmentation.tolerance = options->tolerance;
@@ -252,6 +256,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     plan_options.duplicate_angle = options->duplicate_angle_deg * kDegree;
     Plan plan = plan_grasps(object, gripper, plan_options);
     plan.timing.load_s = load_s;
+    plan.timing.model_s = model_s;
     plan.timing.total_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!options->scene.empty()) {
@@ -270,7 +275,9 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
       write_viewer(options->html, object.mesh(), plan.segmentation, view);
     }
     write_output(options->out, dump_json(plan_json), options->limits.max_output_mb);
-    std::cerr << summary(plan, options->top);
+    const double total_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << summary(plan, options->top, total_s);
     return static_cast<int>(plan.feasible_count() > 0 ? kExitOk : kExitNoGrasp);
   });
 }

@@ -158,11 +158,9 @@ nlohmann::json to_json(const Plan& plan, const MeshReport& mesh, const Gripper& 
                   {"placements_rated", plan.placements_rated},
                   {"contacts_rated", plan.contacts_rated},
                   {"contact_pairs_rated", plan.pairs_rated}};
-  j["timing"] = {{"load_s", plan.timing.load_s},
-                 {"segment_s", plan.timing.segment_s},
-                 {"candidates_s", plan.timing.candidates_s},
-                 {"rating_s", plan.timing.rating_s},
-                 {"total_s", plan.timing.total_s}};
+  j["timing"] = {{"load_s", plan.timing.load_s},       {"model_s", plan.timing.model_s},
+                 {"segment_s", plan.timing.segment_s}, {"candidates_s", plan.timing.candidates_s},
+                 {"rating_s", plan.timing.rating_s},   {"total_s", plan.timing.total_s}};
   return j;
 }
 

@@ -1,11 +1,14 @@
-// Does a box meet a solid mesh? FCL (Pan, Chitta, Manocha, "FCL: A general purpose library
-// for collision and proximity queries", ICRA 2012) over a BVHModel<OBBRSS> of the faces finds
-// a box crossing a face; a box entirely inside a closed mesh crosses none and is found by
-// point_in_mesh (its centre).
+// Does a box meet a solid mesh? The faces near the box come from the mesh's Embree BVH
+// (mesh_bvh.hpp), a cheap separating-axis cull drops those clearly apart, and FCL's narrow
+// phase (Pan, Chitta, Manocha, "FCL: A general purpose library for collision and proximity
+// queries", ICRA 2012: libccd's GJK, the test fcl::collide runs at a mesh's leaves) decides
+// for the rest. FCL's own hierarchy (BVHModel<OBBRSS>) gave the same answers but its build was
+// a quarter of a 16k-face plan and 0.5 GB at 1M faces. A box entirely inside a closed mesh
+// crosses no face and is found by point_in_mesh (its centre).
 //
-// Input: the mesh's BVH (mesh_bvh.hpp; the mesh, metres, object frame, is shared, not copied),
-// a box pose in the object frame and its half extents (m). Output: true when they intersect.
-// Closed meshes only for boxes inside (see point_in_mesh.hpp).
+// Input: the mesh's BVH (the mesh, metres, object frame, is shared, not copied), a box pose
+// in the object frame and its half extents (m). Output: true when they intersect (touching
+// within libccd's tolerance counts). Closed meshes only for boxes inside (point_in_mesh.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -16,7 +19,7 @@
 
 namespace quadgrasp {
 
-/// The object as FCL sees it, built once per mesh. Immutable; cheap to copy (shared).
+/// The object for box queries, built once per mesh. Immutable; cheap to copy (shared).
 class CollisionModel {
  public:
   struct Impl;
@@ -30,7 +33,7 @@ class CollisionModel {
   std::shared_ptr<const Impl> impl_;
 };
 
-/// Builds FCL's hierarchy of the BVH's mesh and keeps the BVH for the inside test.
+/// Keeps the BVH (shared) for the queries: no hierarchy of its own to build.
 CollisionModel build_collision_model(const MeshBvh& surface);
 /// The same from a mesh (copied once into the BVH).
 CollisionModel build_collision_model(const TriangleMesh& mesh);

@@ -10,7 +10,7 @@
 // Contents: the mesh (one copy, shared by the BVHs), its topology, its mass properties (at
 // the density) and the mass used (the override or volume x density), the torque scale rho
 // (the largest distance from the centre of mass to a vertex: the wrench space's torque unit),
-// the ray-cast BVH (geometry/mesh_bvh.hpp), the FCL collision model
+// the ray-cast BVH (geometry/mesh_bvh.hpp), the collision model for boxes
 // (geometry/collision_model.hpp), the convex hull of the vertices with its volume
 // (geometry/convex_hull.hpp; empty, full_dimensional = false, for a flat mesh), and a slot
 // for a convex decomposition (empty until one is built).
@@ -42,7 +42,7 @@ struct ObjectModel {
   double mass = 0.0;               ///< kg, the mass every stage uses (override or computed)
   double torque_scale = 0.0;       ///< rho, m (see the top)
   MeshBvh surface;                 ///< ray casts, closest points, point-in-mesh
-  CollisionModel collision;        ///< FCL boxes against the solid
+  CollisionModel collision;        ///< boxes against the solid (over the BVH, FCL narrow phase)
   HalfspaceHull hull;              ///< of the vertices, with its volume (m^3)
   /// Convex parts (object frame), empty until a decomposition is built (not yet).
   std::vector<TriangleMesh> convex_parts;

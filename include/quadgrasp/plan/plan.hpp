@@ -68,9 +68,11 @@ struct PlannedGrasp {
   bool distinct() const { return candidate.feasible() && duplicate_of == 0; }
 };
 
-/// Seconds per stage (load_s and total_s are the caller's: plan does not load).
+/// Seconds per stage (load_s, model_s and total_s are the caller's: plan neither loads nor
+/// builds the object model).
 struct PlanTiming {
-  double load_s = 0.0;
+  double load_s = 0.0;   ///< read, weld, clean, orient, topology, mass properties
+  double model_s = 0.0;  ///< the object model: BVH, hull, collision model
   double segment_s = 0.0;
   double candidates_s = 0.0;  ///< generation, search and screening (rating excluded)
   double rating_s = 0.0;
