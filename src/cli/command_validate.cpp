@@ -58,8 +58,9 @@ std::string summary(const std::vector<GraspValidation>& results, const Validatio
     << " N, hull/mesh volume " << scene.convexity().volume_ratio
     << (scene.convexity().concave
             ? " (concave: " + std::to_string(scene.coarse_parts()) + " convex parts" +
-                  (scene.refined_parts() > 0 ? ", refined " + std::to_string(scene.refined_parts())
-                                             : std::string()) +
+                  (scene.local_models() > 0
+                       ? ", " + std::to_string(scene.local_models()) + " built around grasps"
+                       : std::string()) +
                   "; results only where the parts are the mesh under the pads)"
             : std::string(" (convex: the mesh itself)"))
     << "\n";

@@ -18,7 +18,7 @@ ValidationContext make_validation_context(const MeshReport& mesh, const Gripper&
   context.held_displacement = scene.held_displacement();
   context.held_rotation = scene.held_rotation();
   context.coarse_parts = scene.coarse_parts();
-  context.refined_parts = scene.refined_parts();
+  context.local_models = scene.local_models();
   return context;
 }
 

@@ -84,7 +84,7 @@ nlohmann::json validation_to_json(const std::vector<GraspValidation>& grasps,
                  {"hull_volume_ratio", c.convexity.volume_ratio},
                  {"concave", c.convexity.concave},
                  {"coarse_parts", c.coarse_parts},
-                 {"refined_parts", c.refined_parts}};
+                 {"local_models", c.local_models}};
   j["held_limits"] = {{"displacement", c.held_displacement},
                       {"rotation_deg", c.held_rotation * kDegreesPerRadian}};
   j["gripper"] = to_json(c.gripper);

@@ -75,8 +75,10 @@ HullAgreement pad_region_check(const MeshBvh& mesh, Entry entry, const Gripper& 
           result.reason = std::string("concave: a pad starts inside the ") + what;
           return result;
         }
-        if (!std::isfinite(t)) continue;
         const std::optional<LineHit> hit = first_ray_hit(mesh, origin, direction);
+        // A ray that meets neither cannot be pressed; one that meets only the mesh is a
+        // place where the pad would press the object and the stand-in has nothing.
+        if (!std::isfinite(t) && !hit) continue;
         rays.push_back({t, hit ? hit->t : kInf});
       }
     }
@@ -89,7 +91,9 @@ HullAgreement pad_region_check(const MeshBvh& mesh, Entry entry, const Gripper& 
     for (const Ray& r : rays) {
       // Where the pad presses the stand-in, or would press the mesh.
       if (r.t_model > model_min + contact_depth && r.t_mesh > mesh_min + contact_depth) continue;
-      const double gap = std::abs(r.t_mesh - r.t_model);
+      const double gap = std::isfinite(r.t_mesh) && std::isfinite(r.t_model)
+                             ? std::abs(r.t_mesh - r.t_model)
+                             : kInf;
       result.worst_gap = std::max(result.worst_gap, gap);
       if (gap > tolerance) {
         result.agrees = false;

@@ -11,7 +11,9 @@
 #include <string>
 
 #include "quadgrasp/core/error.hpp"
+#include "quadgrasp/core/hash.hpp"
 #include "quadgrasp/mesh/hash.hpp"
+#include "quadgrasp/simulation/local_parts.hpp"
 #include "scene_impl.hpp"
 
 namespace quadgrasp {
@@ -211,14 +213,14 @@ int ValidationScene::coarse_parts() const {
   const auto& parts = impl_->levels[kCoarseLevel].parts;
   return parts ? static_cast<int>(parts->parts.size()) : 0;
 }
-int ValidationScene::refined_parts() const {
-  const auto& parts = impl_->levels[kRefinedLevel].parts;
-  return parts ? static_cast<int>(parts->parts.size()) : 0;
+int ValidationScene::local_models() const {
+  const std::lock_guard<std::mutex> lock(impl_->local_mutex);
+  return static_cast<int>(impl_->local_levels.size());
 }
 
 SimulationState::SimulationState(const ValidationScene& scene) : impl_(std::make_unique<Impl>()) {
   impl_->scene = &scene.impl();
-  impl_->ensure(scene.impl().first_level);
+  if (scene.impl().first_level == kHullLevel) impl_->ensure(kHullLevel);
 }
 SimulationState::SimulationState(SimulationState&&) noexcept = default;
 SimulationState& SimulationState::operator=(SimulationState&&) noexcept = default;
@@ -232,6 +234,15 @@ void SimulationState::Impl::ensure(int level) {
   if (!models[i]) throw std::runtime_error("MuJoCo could not copy the model");
   data[i].reset(mj_makeData(models[i].get()));
   if (!data[i]) throw std::runtime_error("MuJoCo could not allocate the simulation state");
+}
+
+void SimulationState::Impl::ensure_local(const CollisionLevel& level) {
+  if (local_source == &level) return;
+  local_model.reset(mj_copyModel(nullptr, level.model.get()));
+  if (!local_model) throw std::runtime_error("MuJoCo could not copy the model");
+  local_data.reset(mj_makeData(local_model.get()));
+  if (!local_data) throw std::runtime_error("MuJoCo could not allocate the simulation state");
+  local_source = &level;
 }
 
 void reset_quietly(const mjModel* m, mjData* d) {
@@ -304,7 +315,10 @@ CollisionLevel compile_level(const ValidationScene::Impl& scene,
   char error[kErrorBufferSize] = "";
   CollisionLevel level;
   level.parts = std::move(parts);
-  level.model.reset(mj_loadXML(kSceneFile, vfs.get(), error, kErrorBufferSize));
+  {
+    const std::lock_guard<std::mutex> lock(scene.compile_mutex);
+    level.model.reset(mj_loadXML(kSceneFile, vfs.get(), error, kErrorBufferSize));
+  }
   if (!level.model) throw InputError("", std::string("MuJoCo rejected the object: ") + error);
   level.ids = find_ids(level.model.get());
   return level;
@@ -318,12 +332,40 @@ const CollisionLevel& ValidationScene::Impl::level(int index) const {
     if (index == kHullLevel) {
       levels[i] = compile_level(*this, nullptr);
     } else {
-      const DecompositionSettings settings =
-          index == kCoarseLevel ? coarse_decomposition() : refined_decomposition();
-      levels[i] = compile_level(*this, cache->get(mesh.mesh(), mesh_hash, settings));
+      // Only the parts: no grasp is simulated on them alone (their split planes under a pad
+      // make contacts across the pad, docs/validation.md), they are the base of the levels
+      // built around the grasps.
+      levels[i].parts = cache->get(mesh.mesh(), mesh_hash, coarse_decomposition());
     }
   });
   return levels[i];
+}
+
+const CollisionLevel& ValidationScene::Impl::local_level(const GraspPose& grasp,
+                                                         double opening) const {
+  const Eigen::Matrix4d pose = grasp.tcp.matrix();
+  std::uint64_t key = fnv1a(pose.data(), sizeof(double) * 16);
+  key = fnv1a(&opening, sizeof(opening), key);
+  key = fnv1a(&grasp.width, sizeof(grasp.width), key);
+  std::shared_ptr<LocalLevel> entry;
+  {
+    const std::lock_guard<std::mutex> lock(local_mutex);
+    auto& slot = local_levels[key];
+    if (!slot) slot = std::make_shared<LocalLevel>();
+    entry = slot;
+  }
+  std::call_once(entry->built, [&] {
+    const CollisionLevel& base = level(kCoarseLevel);
+    LocalPartsSettings local;
+    local.tolerance = settings.part_tolerance;
+    local.contact_depth = settings.width_tolerance;
+    local.footprint_margin = max_displacement;
+    LocalParts parts =
+        grasp_local_parts(mesh, *base.parts, gripper, grasp.tcp, opening, grasp.width, local);
+    entry->level = compile_level(
+        *this, std::make_shared<const ConvexDecomposition>(std::move(parts.parts)));
+  });
+  return entry->level;
 }
 
 namespace {

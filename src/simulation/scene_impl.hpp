@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -37,21 +38,29 @@ struct SceneIds {
 };
 
 /// The object's collision geometry at one level: the mesh itself (a convex object: MuJoCo's
-/// hull of it is the object) or the parts of a convex decomposition.
+/// hull of it is the object) or the parts of a convex decomposition (model null for the
+/// coarse level, which is only a base).
 struct CollisionLevel {
   std::shared_ptr<const ConvexDecomposition> parts;  // null: the mesh itself
   ModelPtr model;
   SceneIds ids;
 };
 
-/// Collision levels, coarsest first: the mesh itself (MuJoCo's hull of it; a convex object
-/// starts here), the coarse decomposition (a concave object starts here), the refined one.
-/// A grasp moves to the next level when the pads' region or a contact is off the mesh; the
-/// levels past the first are built on the first grasp that needs them.
+/// The object's collision geometry: the mesh itself (MuJoCo's hull of it), where a convex
+/// object's grasps are tried first; the coarse decomposition's parts (no model: the base of
+/// the levels built around grasps, local_parts.hpp: the coarse parts that do not stand out
+/// near the fingers, and convex pieces of the mesh under the pads). A grasp whose pads or
+/// contacts are off the mesh's hull goes to the level built around it; the coarse parts of a
+/// convex object are computed for the first grasp that needs them.
 inline constexpr int kHullLevel = 0;
 inline constexpr int kCoarseLevel = 1;
-inline constexpr int kRefinedLevel = 2;
-inline constexpr int kLevels = 3;
+inline constexpr int kLevels = 2;
+
+/// The collision level built around one grasp (its TCP pose and width), once.
+struct LocalLevel {
+  std::once_flag built;
+  CollisionLevel level;
+};
 
 struct ValidationScene::Impl {
   MeshBvh mesh;  // the object's surface, for the faithfulness checks
@@ -73,6 +82,14 @@ struct ValidationScene::Impl {
   mutable std::array<std::once_flag, kLevels> built;
   /// The level, building it on first use (thread-safe).
   const CollisionLevel& level(int index) const;
+  // Levels built around grasps, by a hash of the TCP pose, opening and width.
+  mutable std::mutex local_mutex;
+  mutable std::map<std::uint64_t, std::shared_ptr<LocalLevel>> local_levels;
+  /// The level built around the grasp, building it on first use (thread-safe).
+  const CollisionLevel& local_level(const GraspPose& grasp, double opening) const;
+  // MuJoCo 2.2.2's compiler swaps process-wide error handlers while it runs: this scene's
+  // compiles (levels built inside validate_grasps' workers) take turns.
+  mutable std::mutex compile_mutex;
 };
 
 struct SimulationState::Impl {
@@ -82,6 +99,11 @@ struct SimulationState::Impl {
   std::array<ModelPtr, kLevels> models;
   std::array<DataPtr, kLevels> data;
   void ensure(int level);
+  // A copy of the last local level used (its source, the scene's) and its data.
+  const CollisionLevel* local_source = nullptr;
+  ModelPtr local_model;
+  DataPtr local_data;
+  void ensure_local(const CollisionLevel& level);
 };
 
 /// The torsion radius for a pad without a planned one (ValidationSettings::torsion_radius).

@@ -241,9 +241,28 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
   // Where the object's surface is: the pads' gap plus how deep each pad sank in, so the
   // check does not depend on the contact softness.
   result.contact_width = *result.closed_width + closed.indentation_left + closed.indentation_right;
-  if (std::abs(*result.contact_width - grasp.width) > s.width_tolerance)
+  if (std::abs(*result.contact_width - grasp.width) > s.width_tolerance) {
+    // The collision geometry is the mesh under the pads within part_tolerance (checked
+    // above), so a width off the plan with the object moved farther than that (it started at
+    // rest at the identity) means the pads pushed it aside while closing, as they would a
+    // real one: the planned grasp slipped. Unmoved, the pads met another surface.
+    const Eigen::Isometry3d object_closed = body_pose(d, ids.object_body);
+    const double moved =
+        (Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * ids.object_body) -
+         scene.mass.center_of_mass)
+            .norm();
+    const double turned = Eigen::AngleAxisd(object_closed.linear()).angle();
+    result.displacement = moved;
+    result.rotation = turned;
+    if (moved > s.part_tolerance || turned > scene.max_rotation)
+      return with(result, ValidationOutcome::kSlipped,
+                  "the object moved " + millimetres(moved) +
+                      " while the pads closed (contact width " +
+                      millimetres(*result.contact_width) + ", planned " +
+                      millimetres(grasp.width) + ")");
     return with(result, ValidationOutcome::kShapeMismatch,
                 "the contact width differs from the planned width");
+  }
 
   const Eigen::Isometry3d hand0 = body_pose(d, ids.hand_body);
   const Eigen::Isometry3d object0 = body_pose(d, ids.object_body);
@@ -316,9 +335,8 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
   return result;
 }
 
-const char* level_name(int index) {
-  return index == kHullLevel ? "mesh" : index == kCoarseLevel ? "coarse" : "refined";
-}
+constexpr const char* kHullLevelName = "mesh";
+constexpr const char* kLocalLevelName = "local";
 
 }  // namespace
 
@@ -352,11 +370,13 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
                 "the planned width is outside the stroke");
   const double opening = std::clamp(planned + 2.0 * s.pregrasp_clearance, g.min_width, g.max_width);
 
-  // The coarsest collision level that is the mesh under the pads and at every contact;
-  // past the finest, not_validated with the reason and the distance.
+  // The coarsest collision level that is the mesh under the pads and at every contact, then
+  // the parts built around the grasp; past those, not_validated with the reason and the
+  // distance.
   DirectionResult last = with(result, ValidationOutcome::kNotValidated, "");
-  for (int index = scene.first_level; index < kLevels; ++index) {
-    const CollisionLevel& level = scene.level(index);
+  auto attempt_on = [&](const CollisionLevel& level, const char* name, mjModel* m, mjData* d,
+                        bool& done) {
+    done = false;
     DirectionResult attempt = result;
     const HullAgreement agreement =
         level.parts ? pad_region_on_parts(scene.mesh, *level.parts, g, grasp.tcp, opening,
@@ -368,20 +388,33 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
       last = with(attempt, ValidationOutcome::kNotValidated,
                   agreement.reason + " (" +
                       (std::isfinite(agreement.worst_gap) ? millimetres(agreement.worst_gap)
-                                                          : std::string("no mesh")) +
-                      ", " + level_name(index) + " level)");
-      continue;
+                                                          : std::string("no surface")) +
+                      ", " + name + " level)");
+      return;
     }
-    state.impl().ensure(index);
-    mjModel* m = state.impl().models[static_cast<size_t>(index)].get();
-    mjData* d = state.impl().data[static_cast<size_t>(index)].get();
-    attempt.collision_model = level_name(index);
+    attempt.collision_model = name;
     bool off_mesh = false;
     DirectionResult r = run_test(scene, level, m, d, grasp, attempt, opening, off_mesh);
-    if (!off_mesh) return r;
-    r.reason += std::string(" (") + level_name(index) + " level)";
+    if (!off_mesh) {
+      last = r;
+      done = true;
+      return;
+    }
+    r.reason += std::string(" (") + name + " level)";
     last = r;
+  };
+  bool done = false;
+  if (scene.first_level == kHullLevel) {
+    state.impl().ensure(kHullLevel);
+    attempt_on(scene.level(kHullLevel), kHullLevelName, state.impl().models[kHullLevel].get(),
+               state.impl().data[kHullLevel].get(), done);
+    if (done) return last;
   }
+  const CollisionLevel& local = scene.local_level(grasp, opening);
+  state.impl().ensure_local(local);
+  attempt_on(local, kLocalLevelName, state.impl().local_model.get(),
+             state.impl().local_data.get(), done);
+  if (done) return last;
   last.collision_model.clear();
   return last;
 }

@@ -29,7 +29,7 @@ struct ValidationContext {
   double held_displacement = 0.0;  ///< m, the limit judged
   double held_rotation = 0.0;      ///< rad, the limit judged
   int coarse_parts = 0;            ///< convex parts of the coarse decomposition (0: the mesh)
-  int refined_parts = 0;           ///< of the refined one (0: not built)
+  int local_models = 0;            ///< collision models built around a grasp
 };
 
 nlohmann::json to_json(const DirectionResult& result);

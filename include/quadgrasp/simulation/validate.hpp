@@ -11,11 +11,12 @@
 //
 // Collision geometry. MuJoCo 2.2.2 collides a mesh geom as its convex hull. A convex object
 // (hull / mesh volume <= concave_volume_ratio) is its own mesh. A concave object is one body
-// with one mesh geom per part of a convex decomposition (decomposition.hpp; coarse level,
-// then a refined level for grasps the coarse parts misrepresent), mass and inertia always
-// the mesh's (explicit inertial). A grasp is simulated on the first level whose parts lie
-// within part_tolerance of the mesh under both pads (rays over each pad, concavity.hpp) and
-// whose contacts lie on the mesh; else `not_validated`, with the reason and the distance.
+// with one mesh geom per part of a convex decomposition (decomposition.hpp; the coarse
+// level, then, for a grasp the coarse parts misrepresent, parts built around the grasp:
+// local_parts.hpp), mass and inertia always the mesh's (explicit inertial). A grasp is
+// simulated on the first level whose parts lie within part_tolerance of the mesh under both
+// pads (rays over each pad, concavity.hpp) and whose contacts lie on the mesh; else
+// `not_validated`, with the reason and the distance.
 //
 // The test, in the object frame (the object starts at rest at the identity pose):
 //  1. pre-grasp: the open gripper at the TCP pose; a hand-object penetration deeper than
@@ -178,8 +179,8 @@ struct DirectionResult {
   std::optional<double> contact_width;
   double simulated_time = 0.0;                               ///< s of simulated time
   ValidationProtocol protocol = ValidationProtocol::kShake;  ///< kShake or kTug
-  /// "mesh" (a convex object), "coarse" or "refined" (decomposition parts); empty when the
-  /// grasp was not simulated.
+  /// "mesh" (a convex object), "coarse" (decomposition parts) or "local" (parts built
+  /// around the grasp); empty when the grasp was not simulated.
   std::string collision_model;
   /// m, the largest distance between the parts and the mesh under the pads (rays over each
   /// pad) at the level simulated, or at the finest level tried when not_validated.
@@ -212,10 +213,11 @@ class ValidationScene {
   double grip_force() const;         ///< N per finger, as simulated
   double held_displacement() const;  ///< m, the limit judged
   double held_rotation() const;      ///< rad, the limit judged
-  /// Convex parts of the coarse / refined decomposition; 0 for a convex object (its mesh)
-  /// or a level not built (the refined one is built for the first grasp that needs it).
+  /// Convex parts of the coarse decomposition; 0 for a convex object whose grasps all lay
+  /// on its mesh (the coarse level is built for the first grasp that needs it).
   int coarse_parts() const;
-  int refined_parts() const;
+  /// Collision models built around a grasp so far (local_parts.hpp).
+  int local_models() const;
 
  private:
   std::unique_ptr<Impl> impl_;
@@ -240,8 +242,8 @@ class SimulationState {
 /// mass properties (at the density or scaled to the given mass). Throws InputError when
 /// MuJoCo rejects the mesh, ConfigError for invalid settings or gripper values. Not
 /// concurrently with another MuJoCo model compile: MuJoCo 2.2.2's compiler swaps its
-/// process-wide error handlers while it runs (the refined level compiles inside
-/// validate_grasps, under a once-flag of this scene).
+/// process-wide error handlers while it runs (the levels built around grasps compile inside
+/// validate_grasps, one at a time per scene).
 ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassProperties& mass,
                                        const Gripper& gripper, const ValidationSettings& settings,
                                        std::shared_ptr<DecompositionCache> cache = nullptr);

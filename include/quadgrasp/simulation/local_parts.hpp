@@ -1,0 +1,56 @@
+// Collision parts built around one grasp: convex pieces of the mesh under each pad, and the
+// coarse decomposition's parts elsewhere.
+//
+// MuJoCo 2.2.2 collides every mesh geom as its convex hull, so a concave object is a union of
+// convex parts; a voxel decomposition (V-HACD) resolves a groove or a waist only at many parts
+// and voxels (docs/validation.md). Only the pads touch the object in a test, so the parts need
+// to be the mesh there only:
+//  - the mesh's faces under each pad (its footprint widened by the held displacement, from
+//    the pad up to the planned contact plus `contact_depth`) that face the pad are split into
+//    edge-connected pieces, each convex within `tolerance` / 2: every piece vertex lies at
+//    most that far outside every piece face's plane, so a piece's hull stands out of its faces
+//    by at most that much (a groove's two lands never share a piece, a convex curve does);
+//  - each piece is swept inward along the closing direction by the local wall thickness
+//    (a ray from each of its vertices to the mesh's far side), at most `contact_depth`, so the
+//    part lies inside the object and is deeper than any indentation the width check accepts;
+//  - a base part that stands out of the mesh by more than `tolerance` on a ray from a pad or
+//    finger face (same footprint) toward the object is left out (it would meet the pad or the
+//    finger where the object is not); the other base parts stay, for the rest of the object.
+// The result is then checked like any decomposition (concavity.hpp's pad_region_on_parts).
+//
+// Input: mesh BVH and base parts (metres, object frame), gripper, TCP pose, the simulated
+// opening and the planned width (m). Output: the parts, as values. No state.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <vector>
+
+#include "quadgrasp/geometry/mesh_bvh.hpp"
+#include "quadgrasp/gripper/gripper.hpp"
+#include "quadgrasp/simulation/decomposition.hpp"
+
+namespace quadgrasp {
+
+struct LocalPartsSettings {
+  double tolerance = 0.0015;      ///< m, parts within this of the mesh (part_tolerance)
+  double contact_depth = 0.003;   ///< m, how far past the planned contact the pads may press
+  double footprint_margin = 0.0;  ///< m, added around each pad and finger face
+};
+
+struct LocalParts {
+  ConvexDecomposition parts;  ///< kept base parts first, then the pad pieces
+  int base_kept = 0;          ///< base parts kept
+  int base_removed = 0;       ///< base parts left out (standing out near the fingers)
+  int pad_pieces = 0;         ///< convex pieces of the mesh under the pads
+};
+
+LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& base,
+                             const Gripper& gripper, const Eigen::Isometry3d& tcp, double opening,
+                             double planned_width, const LocalPartsSettings& settings);
+
+/// A convex part (vertices, outward triangles, facet planes, volume) from the hull of the
+/// points (geometry/convex_hull.hpp); nullopt when the points are flat.
+std::optional<ConvexPart> convex_part_of(const std::vector<Eigen::Vector3d>& points);
+
+}  // namespace quadgrasp

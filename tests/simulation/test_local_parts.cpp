@@ -1,0 +1,134 @@
+// Collision parts built around a grasp (local_parts.hpp) on the grooved box (analytic): the
+// pieces under the pads are the box's lands and groove floors exactly, the coarse parts that
+// bridge a groove are left out, and grasps across the grooves are judged.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "grooved_box.hpp"
+#include "quadgrasp/geometry/mesh_bvh.hpp"
+#include "quadgrasp/mesh/hash.hpp"
+#include "quadgrasp/mesh/mass.hpp"
+#include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/simulation/concavity.hpp"
+#include "quadgrasp/simulation/local_parts.hpp"
+#include "quadgrasp/simulation/validate.hpp"
+
+using namespace quadgrasp;
+using quadgrasp::testing::grooved_box;
+using quadgrasp::testing::GroovedBox;
+
+namespace {
+
+std::shared_ptr<DecompositionCache> suite_cache() {
+  static const auto cache = std::make_shared<DecompositionCache>(
+      (std::filesystem::temp_directory_path() / "quadgrasp-test-decompositions").string());
+  return cache;
+}
+
+GraspPose top_down(const Eigen::Vector3d& position, double width) {
+  GraspPose g;
+  g.rank = 1;
+  g.tcp.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  g.tcp.translation() = position;
+  g.width = width;
+  return g;
+}
+
+MassProperties mass_of(const TriangleMesh& mesh) {
+  return compute_mass_properties(mesh, compute_topology(mesh), kDefaultDensity);
+}
+
+GroovedBox deep_grooves() {
+  GroovedBox b;
+  b.d = 0.008;
+  b.w = 0.004;
+  return b;
+}
+
+}  // namespace
+
+TEST(LocalParts, PiecesUnderThePadsAreTheLandsAndGrooveFloors) {
+  // 3 mm grooves, 4 mm tall, centred under 20 x 20 mm pads: per side the pad (widened by the
+  // 5 mm held displacement) covers the lower land, the groove floor (3 mm deeper than the
+  // lands, within the 3 mm contact depth plus the 1.5 mm tolerance) and the upper land; the
+  // groove's walls are parallel to the closing direction. So 3 flat pieces per side, each
+  // swept 3 mm inward (the box is 50 mm thick): the pads' rays meet them exactly where they
+  // meet the mesh (gap 0 to rounding), while the coarse parts that bridge the grooves are
+  // left out.
+  const GroovedBox b;
+  const TriangleMesh mesh = grooved_box(b);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
+  const auto base = suite_cache()->get(mesh, mesh_hash(mesh), coarse_decomposition());
+  const Gripper gripper;
+  const GraspPose grasp = top_down({0.0, 0.0, b.z0}, 2 * b.a);
+  const double opening = grasp.width + 2 * ValidationSettings{}.pregrasp_clearance;
+  LocalPartsSettings s;
+  s.footprint_margin = 0.005;
+  const LocalParts local =
+      grasp_local_parts(bvh, *base, gripper, grasp.tcp, opening, grasp.width, s);
+  EXPECT_EQ(local.pad_pieces, 6);
+  EXPECT_EQ(local.base_kept + local.base_removed, static_cast<int>(base->parts.size()));
+  const int pieces_from = local.base_kept;
+  for (size_t i = static_cast<size_t>(pieces_from); i < local.parts.parts.size(); ++i) {
+    // A land piece: 50 (y) x 78 or 18 (z) x 3 mm; a floor piece: 50 x 4 x 3 mm.
+    const double v = local.parts.parts[i].volume;
+    const bool land = std::abs(v - 0.05 * 0.078 * 0.003) < 1e-9 ||
+                      std::abs(v - 0.05 * 0.018 * 0.003) < 1e-9;
+    const bool floor = std::abs(v - 0.05 * 0.004 * 0.003) < 1e-9;
+    EXPECT_TRUE(land || floor) << "piece " << i << " volume " << v;
+  }
+  const HullAgreement on_coarse = pad_region_on_parts(bvh, *base, gripper, grasp.tcp, opening,
+                                                      s.contact_depth, s.tolerance);
+  EXPECT_FALSE(on_coarse.agrees);  // the voxel parts bridge the 3 mm grooves
+  const HullAgreement on_local = pad_region_on_parts(bvh, local.parts, gripper, grasp.tcp,
+                                                     opening, s.contact_depth, s.tolerance);
+  EXPECT_TRUE(on_local.agrees) << on_local.reason;
+  EXPECT_LT(on_local.worst_gap, 1e-9);
+}
+
+TEST(LocalParts, ShallowGroovesAreJudgedOnThePartsBuiltAroundTheGrasp) {
+  // The grasp the coarse parts cannot judge (3 mm grooves bridged) is simulated on the local
+  // parts, and a 0.24 kg box centred between 20 N pads (friction 0.5: 20 N of grip against
+  // 2.4 N of weight) is held.
+  const GroovedBox b;
+  const TriangleMesh mesh = grooved_box(b);
+  ValidationSettings settings;
+  settings.grip_force = 20.0;
+  const ValidationScene scene =
+      build_validation_scene(mesh, mass_of(mesh), Gripper{}, settings, suite_cache());
+  SimulationState state(scene);
+  const GraspPose grasp = top_down({0.0, 0.0, b.z0}, 2 * b.a);
+  const DirectionResult r = simulate_grasp(scene, state, grasp, grasp.tcp.linear().col(2));
+  EXPECT_EQ(r.result, ValidationOutcome::kHeld) << to_string(r.result) << ": " << r.reason;
+  EXPECT_EQ(r.collision_model, "local");
+  EXPECT_LE(r.pad_part_distance, settings.part_tolerance);
+  EXPECT_EQ(scene.local_models(), 1);
+}
+
+TEST(LocalParts, DeepGroovesHeldAt20NAndDroppedAtHalfANewton) {
+  // 8 x 8 mm grooves (hull / mesh 1.026: concave) under the pads: judged, held at 20 N;
+  // at 0.5 N the grip (2 x 0.5 x 0.5 = 0.5 N of friction) cannot carry 2.2 N of weight.
+  const GroovedBox b = deep_grooves();
+  const TriangleMesh mesh = grooved_box(b);
+  for (double force : {20.0, 0.5}) {
+    ValidationSettings settings;
+    settings.grip_force = force;
+    const ValidationScene scene =
+        build_validation_scene(mesh, mass_of(mesh), Gripper{}, settings, suite_cache());
+    SimulationState state(scene);
+    const GraspPose grasp = top_down({0.0, 0.0, b.z0}, 2 * b.a);
+    for (ValidationProtocol protocol : {ValidationProtocol::kShake, ValidationProtocol::kTug}) {
+      const DirectionResult r =
+          simulate_grasp(scene, state, grasp, grasp.tcp.linear().col(2), protocol);
+      EXPECT_LE(r.pad_part_distance, settings.part_tolerance) << r.reason;
+      if (force > 1.0)
+        EXPECT_EQ(r.result, ValidationOutcome::kHeld)
+            << to_string(protocol) << " " << to_string(r.result) << ": " << r.reason;
+      else
+        EXPECT_TRUE(r.result == ValidationOutcome::kDropped ||
+                    r.result == ValidationOutcome::kSlipped)
+            << to_string(protocol) << " " << to_string(r.result) << ": " << r.reason;
+    }
+  }
+}
