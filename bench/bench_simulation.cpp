@@ -51,6 +51,23 @@ void BM_BuildSceneSoupCan16k(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildSceneSoupCan16k)->Unit(benchmark::kMillisecond);
 
+// The collision model built around one grasp of the soup can (concave, so every grasp gets
+// one): the mesh's pieces under the pads, the coarse parts elsewhere, the MuJoCo compile.
+// The coarse decomposition is computed once, before timing (cached per mesh).
+void BM_GraspCollisionModelSoupCan16k(benchmark::State& state) {
+  const Object o = soup_can();
+  const auto cache = std::make_shared<DecompositionCache>();
+  build_validation_scene(o.mesh, o.mass, Gripper{}, {}, cache);
+  for (auto _ : state) {
+    state.PauseTiming();
+    const ValidationScene scene = build_validation_scene(o.mesh, o.mass, Gripper{}, {}, cache);
+    state.ResumeTiming();
+    build_grasp_collision_model(scene, o.grasp);
+    benchmark::DoNotOptimize(scene.local_models());
+  }
+}
+BENCHMARK(BM_GraspCollisionModelSoupCan16k)->Unit(benchmark::kMillisecond);
+
 void run_tests(benchmark::State& state, const Object& o) {
   const ValidationScene scene = build_validation_scene(o.mesh, o.mass, Gripper{}, {});
   SimulationState data(scene);

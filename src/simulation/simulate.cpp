@@ -336,6 +336,11 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
 }
 
 constexpr const char* kHullLevelName = "mesh";
+
+// The pre-grasp opening: the planned width plus the clearance per side, within the stroke.
+double simulated_opening(const Gripper& g, const ValidationSettings& s, double planned) {
+  return std::clamp(planned + 2.0 * s.pregrasp_clearance, g.min_width, g.max_width);
+}
 constexpr const char* kLocalLevelName = "local";
 
 }  // namespace
@@ -355,6 +360,11 @@ double held_rotation(const Gripper& g, const ValidationSettings& s) {
   return s.max_rotation > 0.0 ? s.max_rotation : 0.5 * std::atan(g.friction);
 }
 
+void build_grasp_collision_model(const ValidationScene& scene, const GraspPose& grasp) {
+  const ValidationScene::Impl& impl = scene.impl();
+  impl.local_level(grasp, simulated_opening(impl.gripper, impl.settings, grasp.width));
+}
+
 DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationState& state,
                                const GraspPose& grasp, const Eigen::Vector3d& gravity,
                                ValidationProtocol protocol) {
@@ -368,7 +378,7 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
   if (planned > g.max_width + s.width_tolerance || planned < g.min_width - s.width_tolerance)
     return with(result, ValidationOutcome::kNotValidated,
                 "the planned width is outside the stroke");
-  const double opening = std::clamp(planned + 2.0 * s.pregrasp_clearance, g.min_width, g.max_width);
+  const double opening = simulated_opening(g, s, planned);
 
   // The coarsest collision level that is the mesh under the pads and at every contact, then
   // the parts built around the grasp; past those, not_validated with the reason and the

@@ -252,6 +252,11 @@ ValidationScene build_validation_scene(const ObjectModel& object, const Gripper&
                                        const ValidationSettings& settings,
                                        std::shared_ptr<DecompositionCache> cache = nullptr);
 
+/// Builds the collision model around the grasp (local_parts.hpp) now, as simulate_grasp does
+/// on the first test of a grasp whose pads are off the mesh's hull (for benchmarks and
+/// warm-up; once per grasp and scene, thread-safe).
+void build_grasp_collision_model(const ValidationScene& scene, const GraspPose& grasp);
+
 /// Runs one test (see the top of this header), resetting `state` first. `protocol` is
 /// kShake or kTug.
 DirectionResult simulate_grasp(const ValidationScene& scene, SimulationState& state,
