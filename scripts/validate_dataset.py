@@ -139,6 +139,11 @@ def main():
                        "mass_source": "masses.csv" if mass is not None else "density",
                        "grasps": len(v["grasps"]), "note": ""}
                 held_by = {}
+                every = [d for g in v["grasps"] for d in g["directions"]]
+                judged = [d for d in every if d["result"] in JUDGED]
+                row["judged"] = len(judged) / len(every) if every else 0.0
+                row["gap_mm"] = (max(d.get("pad_part_distance", 0.0) for d in judged) * 1e3
+                                 if judged else None)
                 for protocol in PROTOCOLS:
                     tests = [d for g in v["grasps"] for d in g["directions"]
                              if d.get("protocol", "shake") == protocol]
@@ -151,9 +156,12 @@ def main():
                             t["held" if r == "held" else "failed"] += 1
                         elif r == "not_validated":
                             t["not_validated"] += 1
-                            reasons.setdefault(name, set()).add(d["reason"])
+                            reasons.setdefault(name, set()).add(
+                                f"{force_label[force]}, {protocol}: {r}: {d['reason']}")
                         else:
                             t["other"] += 1
+                            reasons.setdefault(name, set()).add(
+                                f"{force_label[force]}, {protocol}: {r}: {d['reason']}")
                     row[protocol + "_top1"] = verdict(v["grasps"][0]["directions"], protocol)
                     held = sum(d["result"] == "held" for d in tests)
                     row[protocol + "_held"] = held / len(tests) if tests else 0.0
@@ -175,19 +183,21 @@ def main():
           f" protocols shake and tug.\n", file=out)
     for force in forces:
         print(f"### Grip force: {force_label[force]}\n", file=out)
-        print("| object | mass kg (source) | shake top-1 | shake held (top 5) | tug top-1 | "
-              "tug held (top 5) | Spearman score vs held |", file=out)
-        print("|---|---|---|---|---|---|---|", file=out)
+        print("| object | mass kg (source) | judged (top 5, both) | parts-mesh gap under pads, "
+              "max mm | shake top-1 | shake held (top 5) | tug top-1 | tug held (top 5) | "
+              "Spearman score vs held |", file=out)
+        print("|---|---|---|---|---|---|---|---|---|", file=out)
         for r in rows:
             if r.get("force", force) != force and r["force"] is not None:
                 continue
             if r.get("note") and "mass" not in r:
                 if r["force"] is None or r["force"] == force:
-                    print(f"| {r['object']} | - | {r['note']} | | | | |", file=out)
+                    print(f"| {r['object']} | - | {r['note']} | | | | | | |", file=out)
                 continue
             if r["force"] != force:
                 continue
-            print(f"| {r['object']} | {r['mass']:.3f} ({r['mass_source']}) | {fmt(r['shake_top1'])}"
+            print(f"| {r['object']} | {r['mass']:.3f} ({r['mass_source']}) | {r['judged']:.0%} | "
+                  f"{fmt(r['gap_mm'], 1)} | {fmt(r['shake_top1'])}"
                   f" | {r['shake_held']:.0%} | {fmt(r['tug_top1'])} | {r['tug_held']:.0%} | "
                   f"{fmt(r['rho'])} |", file=out)
         print("", file=out)
@@ -205,7 +215,8 @@ def main():
               f"{fmt(spearman(xs, ys))}; mean within objects {fmt(mean_within)} "
               f"({len(within)} objects with varying held fractions).\n", file=out)
     if reasons:
-        print("not_validated reasons:\n", file=out)
+        print("Results other than a verdict (not_validated, shape_mismatch, collision) and "
+              "why:\n", file=out)
         for name in sorted(reasons):
             for reason in sorted(reasons[name]):
                 print(f"- {name}: {reason}", file=out)

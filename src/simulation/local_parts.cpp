@@ -97,7 +97,8 @@ std::vector<std::vector<int>> convex_pieces(const TriangleMesh& mesh, const std:
     assigned[seed] = true;
     std::deque<int> queue = {static_cast<int>(seed)};
     auto fits = [&](int candidate) {
-      const Eigen::Vector3i& t = mesh.faces[static_cast<size_t>(faces[static_cast<size_t>(candidate)])];
+      const Eigen::Vector3i& t =
+          mesh.faces[static_cast<size_t>(faces[static_cast<size_t>(candidate)])];
       std::vector<int> fresh;
       for (int k = 0; k < 3; ++k)
         if (!vertices.count(t[k])) fresh.push_back(t[k]);
@@ -115,14 +116,16 @@ std::vector<std::vector<int>> convex_pieces(const TriangleMesh& mesh, const std:
     while (!queue.empty()) {
       const int current = queue.front();
       queue.pop_front();
-      const Eigen::Vector3i& t = mesh.faces[static_cast<size_t>(faces[static_cast<size_t>(current)])];
+      const Eigen::Vector3i& t =
+          mesh.faces[static_cast<size_t>(faces[static_cast<size_t>(current)])];
       for (int k = 0; k < 3; ++k) {
         const int a = t[k], b = t[(k + 1) % 3];
         for (int next : edge_faces[{std::min(a, b), std::max(a, b)}]) {
           if (assigned[static_cast<size_t>(next)] || !fits(next)) continue;
           assigned[static_cast<size_t>(next)] = true;
           members.push_back(next);
-          const Eigen::Vector3i& u = mesh.faces[static_cast<size_t>(faces[static_cast<size_t>(next)])];
+          const Eigen::Vector3i& u =
+              mesh.faces[static_cast<size_t>(faces[static_cast<size_t>(next)])];
           for (int j = 0; j < 3; ++j) vertices.insert(u[j]);
           queue.push_back(next);
         }
@@ -160,7 +163,7 @@ std::optional<ConvexPart> swept_piece(const MeshBvh& bvh, const std::vector<int>
 
 struct StandOutRay {
   Eigen::Vector3d origin;
-  double t_mesh = kInf;   // where it meets the mesh (m along d; +inf: misses)
+  double t_mesh = kInf;    // where it meets the mesh (m along d; +inf: misses)
   bool under_pad = false;  // within the pad's footprint plus the margin (where pieces are)
 };
 
@@ -200,7 +203,8 @@ std::optional<ConvexPart> convex_part_of(const std::vector<Eigen::Vector3d>& poi
     const Eigen::Vector3d n = hull.normals.col(f);
     std::vector<int> on;
     for (size_t i = 0; i < points.size(); ++i)
-      if (std::abs(n.dot(points[i]) - hull.offsets[f]) <= kOnPlane) on.push_back(static_cast<int>(i));
+      if (std::abs(n.dot(points[i]) - hull.offsets[f]) <= kOnPlane)
+        on.push_back(static_cast<int>(i));
     if (on.size() < 3 || !seen.insert(on).second) continue;  // coplanar facets: one polygon
     part.planes.emplace_back(n.x(), n.y(), n.z(), -hull.offsets[f]);
     // The facet's polygon, counter-clockwise about n, as a fan.
@@ -228,9 +232,9 @@ std::optional<ConvexPart> convex_part_of(const std::vector<Eigen::Vector3d>& poi
   return part;
 }
 
-LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& base,
-                             const Gripper& g, const Eigen::Isometry3d& tcp, double opening,
-                             double planned_width, const LocalPartsSettings& s) {
+LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& base, const Gripper& g,
+                             const Eigen::Isometry3d& tcp, double opening, double planned_width,
+                             const LocalPartsSettings& s) {
   LocalParts out;
   out.parts.settings = base.settings;
   const Eigen::Vector3d x_axis = tcp.linear().col(0);
@@ -239,7 +243,8 @@ LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& bas
   const double tip_z = 0.5 * g.pad_height, root_z = tip_z - g.finger_length;
   const double half_y = 0.5 * g.pad_width + s.footprint_margin;
   const int ny = std::max(2, static_cast<int>(std::ceil(2 * half_y / kStandOutRaySpacing)) + 1);
-  const double z_lo = std::min(root_z, -tip_z - s.footprint_margin), z_hi = tip_z + s.footprint_margin;
+  const double z_lo = std::min(root_z, -tip_z - s.footprint_margin),
+               z_hi = tip_z + s.footprint_margin;
   const int nz = std::max(2, static_cast<int>(std::ceil((z_hi - z_lo) / kStandOutRaySpacing)) + 1);
   std::vector<StandOutRay> rays[2];
   std::vector<ConvexPart> pieces;
@@ -262,9 +267,8 @@ LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& bas
         side_rays.push_back(ray);
       }
     const double planned_depth = 0.5 * (opening - planned_width);
-    const std::vector<int> faces = faces_under_pad(mesh.mesh(), tcp, g, pad,
-                                                   planned_depth + s.contact_depth,
-                                                   s.footprint_margin);
+    const std::vector<int> faces = faces_under_pad(
+        mesh.mesh(), tcp, g, pad, planned_depth + s.contact_depth, s.footprint_margin);
     for (const std::vector<int>& piece : convex_pieces(mesh.mesh(), faces, 0.5 * s.tolerance))
       if (std::optional<ConvexPart> part = swept_piece(mesh, piece, d, s.contact_depth))
         pieces.push_back(std::move(*part));

@@ -362,8 +362,8 @@ const CollisionLevel& ValidationScene::Impl::local_level(const GraspPose& grasp,
     local.footprint_margin = max_displacement;
     LocalParts parts =
         grasp_local_parts(mesh, *base.parts, gripper, grasp.tcp, opening, grasp.width, local);
-    entry->level = compile_level(
-        *this, std::make_shared<const ConvexDecomposition>(std::move(parts.parts)));
+    entry->level =
+        compile_level(*this, std::make_shared<const ConvexDecomposition>(std::move(parts.parts)));
   });
   return entry->level;
 }

@@ -226,9 +226,23 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
   if (unstable(d))
     return with(result, ValidationOutcome::kNotValidated, "the simulation went unstable");
   const ContactSummary closed = summarise_contacts(m, d, ids);
-  if (!closed.pad_left || !closed.pad_right)
+  // How far the close moved the object (it started at rest at the identity). The collision
+  // geometry is the mesh under the pads within part_tolerance (checked before the test), so
+  // a motion beyond that is the pads pushing the object as they would a real one.
+  result.displacement = (Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * ids.object_body) -
+                         scene.mass.center_of_mass)
+                            .norm();
+  result.rotation = Eigen::AngleAxisd(body_pose(d, ids.object_body).linear()).angle();
+  const bool pushed =
+      result.displacement > s.part_tolerance || result.rotation > scene.max_rotation;
+  if (!closed.pad_left || !closed.pad_right) {
+    if (pushed)
+      return with(result, ValidationOutcome::kDropped,
+                  "the pads pushed the object out while closing (moved " +
+                      millimetres(result.displacement) + ")");
     return with(result, ValidationOutcome::kShapeMismatch,
                 "a pad does not touch the object after closing");
+  }
   {
     const double off = contacts_off_mesh(scene, ids, m, d);
     if (off > s.part_tolerance) {
@@ -242,24 +256,14 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
   // check does not depend on the contact softness.
   result.contact_width = *result.closed_width + closed.indentation_left + closed.indentation_right;
   if (std::abs(*result.contact_width - grasp.width) > s.width_tolerance) {
-    // The collision geometry is the mesh under the pads within part_tolerance (checked
-    // above), so a width off the plan with the object moved farther than that (it started at
-    // rest at the identity) means the pads pushed it aside while closing, as they would a
-    // real one: the planned grasp slipped. Unmoved, the pads met another surface.
-    const Eigen::Isometry3d object_closed = body_pose(d, ids.object_body);
-    const double moved =
-        (Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * ids.object_body) -
-         scene.mass.center_of_mass)
-            .norm();
-    const double turned = Eigen::AngleAxisd(object_closed.linear()).angle();
-    result.displacement = moved;
-    result.rotation = turned;
-    if (moved > s.part_tolerance || turned > scene.max_rotation)
+    // A width off the plan with the object pushed aside: the planned grasp slipped while
+    // the pads closed. Unmoved, the pads met another surface.
+    if (pushed)
       return with(result, ValidationOutcome::kSlipped,
-                  "the object moved " + millimetres(moved) +
+                  "the object moved " + millimetres(result.displacement) +
                       " while the pads closed (contact width " +
-                      millimetres(*result.contact_width) + ", planned " +
-                      millimetres(grasp.width) + ")");
+                      millimetres(*result.contact_width) + ", planned " + millimetres(grasp.width) +
+                      ")");
     return with(result, ValidationOutcome::kShapeMismatch,
                 "the contact width differs from the planned width");
   }
@@ -422,8 +426,8 @@ DirectionResult simulate_grasp(const ValidationScene& scene_handle, SimulationSt
   }
   const CollisionLevel& local = scene.local_level(grasp, opening);
   state.impl().ensure_local(local);
-  attempt_on(local, kLocalLevelName, state.impl().local_model.get(),
-             state.impl().local_data.get(), done);
+  attempt_on(local, kLocalLevelName, state.impl().local_model.get(), state.impl().local_data.get(),
+             done);
   if (done) return last;
   last.collision_model.clear();
   return last;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "grooved_box.hpp"
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/mesh/load.hpp"
@@ -16,7 +17,6 @@
 #include "quadgrasp/simulation/decomposition.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/validate.hpp"
-#include "grooved_box.hpp"
 #include "test_support.hpp"
 
 using namespace quadgrasp;

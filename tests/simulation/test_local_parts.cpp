@@ -73,16 +73,16 @@ TEST(LocalParts, PiecesUnderThePadsAreTheLandsAndGrooveFloors) {
   for (size_t i = static_cast<size_t>(pieces_from); i < local.parts.parts.size(); ++i) {
     // A land piece: 50 (y) x 78 or 18 (z) x 3 mm; a floor piece: 50 x 4 x 3 mm.
     const double v = local.parts.parts[i].volume;
-    const bool land = std::abs(v - 0.05 * 0.078 * 0.003) < 1e-9 ||
-                      std::abs(v - 0.05 * 0.018 * 0.003) < 1e-9;
+    const bool land =
+        std::abs(v - 0.05 * 0.078 * 0.003) < 1e-9 || std::abs(v - 0.05 * 0.018 * 0.003) < 1e-9;
     const bool floor = std::abs(v - 0.05 * 0.004 * 0.003) < 1e-9;
     EXPECT_TRUE(land || floor) << "piece " << i << " volume " << v;
   }
-  const HullAgreement on_coarse = pad_region_on_parts(bvh, *base, gripper, grasp.tcp, opening,
-                                                      s.contact_depth, s.tolerance);
+  const HullAgreement on_coarse =
+      pad_region_on_parts(bvh, *base, gripper, grasp.tcp, opening, s.contact_depth, s.tolerance);
   EXPECT_FALSE(on_coarse.agrees);  // the voxel parts bridge the 3 mm grooves
-  const HullAgreement on_local = pad_region_on_parts(bvh, local.parts, gripper, grasp.tcp,
-                                                     opening, s.contact_depth, s.tolerance);
+  const HullAgreement on_local = pad_region_on_parts(bvh, local.parts, gripper, grasp.tcp, opening,
+                                                     s.contact_depth, s.tolerance);
   EXPECT_TRUE(on_local.agrees) << on_local.reason;
   EXPECT_LT(on_local.worst_gap, 1e-9);
 }
@@ -131,4 +131,35 @@ TEST(LocalParts, DeepGroovesHeldAt20NAndDroppedAtHalfANewton) {
             << to_string(protocol) << " " << to_string(r.result) << ": " << r.reason;
     }
   }
+}
+
+TEST(LocalParts, PadsOnSlopesSteeperThanFrictionPushTheObjectOutAndItIsDropped) {
+  // A square prism turned 45 degrees (a diamond of half-diagonal a in x-z, extruded along
+  // y), gripped across its upper faces: their normals are 45 degrees from the closing axis,
+  // beyond the friction cone (atan 0.5 = 26.6 degrees), so the pads squeeze the weightless
+  // object out along -z while closing: dropped (the pads pushed it out), not a shape mismatch.
+  const double a = 0.03, length = 0.04;
+  TriangleMesh mesh;
+  const std::vector<Eigen::Vector2d> outline = {{0, -a}, {a, 0}, {0, a}, {-a, 0}};  // ccw (x, z)
+  for (double y : {-0.5 * length, 0.5 * length})
+    for (const Eigen::Vector2d& p : outline) mesh.vertices.emplace_back(p.x(), y, p.y());
+  mesh.faces = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    mesh.faces.emplace_back(i, 4 + j, j);
+    mesh.faces.emplace_back(i, 4 + i, 4 + j);
+  }
+  ASSERT_NEAR(mass_of(mesh).volume, 2 * a * a * length, 1e-12);
+  // The open pads (20 mm tall) clear the 45 degree faces only with more than 10 mm per side.
+  ValidationSettings settings;
+  settings.pregrasp_clearance = 0.015;
+  const ValidationScene scene =
+      build_validation_scene(mesh, mass_of(mesh), Gripper{}, settings, suite_cache());
+  EXPECT_FALSE(scene.convexity().concave);
+  SimulationState state(scene);
+  const GraspPose grasp = top_down({0.0, 0.0, 0.5 * a}, a);  // width a at z = a / 2
+  const DirectionResult r = simulate_grasp(scene, state, grasp, grasp.tcp.linear().col(2));
+  EXPECT_EQ(r.result, ValidationOutcome::kDropped) << to_string(r.result) << ": " << r.reason;
+  EXPECT_NE(r.reason.find("pushed the object out"), std::string::npos) << r.reason;
+  EXPECT_GT(r.displacement, ValidationSettings{}.part_tolerance);
 }
