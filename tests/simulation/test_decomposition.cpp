@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "grooved_box.hpp"
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/mesh/load.hpp"
@@ -14,6 +15,7 @@
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
 #include "quadgrasp/plan/plan.hpp"
+#include "quadgrasp/simulation/concavity.hpp"
 #include "quadgrasp/simulation/decomposition.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/validate.hpp"
@@ -81,8 +83,9 @@ TEST(Decomposition, PartsCoverTheGroovedBoxAndTheCacheDecomposesOnce) {
 TEST(Decomposition, GroovedBoxGraspAcrossTheGroovesIsJudged) {
   // 8 x 8 mm grooves in both x faces (hull / mesh volume 1.026: concave). The pads (20 x 20
   // mm, z 0.02 .. 0.04) press both faces across the grooves; the hull bridges them 8 mm off
-  // the mesh, the decomposition's parts do not: the grasp is simulated and judged. (It
-  // comes back dropped at 20 N, which a box of 0.24 kg should not: not understood yet.)
+  // the mesh, the parts built around the grasp do not: the grasp is simulated and judged
+  // (held at 20 N: test_local_parts.cpp; docs/validation.md on why it was dropped on the
+  // coarse parts alone).
   GroovedBox b;
   b.d = 0.008;
   b.w = 0.004;
@@ -102,24 +105,29 @@ TEST(Decomposition, GroovedBoxGraspAcrossTheGroovesIsJudged) {
   EXPECT_FALSE(r.collision_model.empty());
 }
 
-TEST(Decomposition, ShallowGroovesTheDecompositionMissesAreNotValidatedWithTheDistance) {
-  // 3 mm deep, 4 mm tall grooves: hull / mesh 1.005 (below the concave ratio), so the mesh's
-  // hull is tried first; it bridges the grooves 3 mm off the mesh under the pads, and the
-  // voxel decompositions (1.4 and 0.9 mm voxels) bridge them too: not_validated, naming the
-  // 3 mm gap, rather than a pass on a surface that is not there.
-  const TriangleMesh mesh = grooved_box(GroovedBox{});
+TEST(Decomposition, ShallowGroovesTheHullAndTheVoxelPartsBridgeAreOffByTheGrooveDepth) {
+  // 3 mm deep, 4 mm tall grooves: hull / mesh 1.005 (below the concave ratio). The mesh's
+  // hull bridges the grooves under the pads 3 mm off the mesh, and so do the coarse voxel
+  // parts (1.4 mm voxels): neither is simulated there (test_local_parts.cpp: the parts built
+  // around the grasp are).
+  const GroovedBox b;
+  const TriangleMesh mesh = grooved_box(b);
   const ValidationScene scene =
       build_validation_scene(mesh, mass_of(mesh), Gripper{}, with_force(20.0), suite_cache());
   EXPECT_FALSE(scene.convexity().concave);
-  SimulationState state(scene);
-  const GraspPose grasp = top_down({0.0, 0.0, GroovedBox{}.z0}, 2 * GroovedBox{}.a);
-  const DirectionResult r = simulate_grasp(scene, state, grasp, grasp.tcp.linear().col(2));
-  if (r.result == ValidationOutcome::kNotValidated) {
-    EXPECT_NEAR(r.pad_part_distance, GroovedBox{}.d, 0.0005) << r.reason;
-    EXPECT_NE(r.reason.find("3.0 mm"), std::string::npos) << r.reason;
-  } else {  // a decomposition that resolves the grooves: then it must be faithful there
-    EXPECT_LE(r.pad_part_distance, ValidationSettings{}.part_tolerance) << r.reason;
-  }
+  const GraspPose grasp = top_down({0.0, 0.0, b.z0}, 2 * b.a);
+  const ValidationSettings s;
+  const double opening = grasp.width + 2 * s.pregrasp_clearance;
+  const MeshBvh bvh = build_mesh_bvh(mesh);
+  const HullAgreement hull = pad_region_on_hull(bvh, scene.convexity(), Gripper{}, grasp.tcp,
+                                                opening, s.width_tolerance, s.part_tolerance);
+  EXPECT_FALSE(hull.agrees);
+  EXPECT_NEAR(hull.worst_gap, b.d, 1e-9);
+  const auto coarse = suite_cache()->get(mesh, mesh_hash(mesh), coarse_decomposition());
+  const HullAgreement parts = pad_region_on_parts(bvh, *coarse, Gripper{}, grasp.tcp, opening,
+                                                  s.width_tolerance, s.part_tolerance);
+  EXPECT_FALSE(parts.agrees);
+  EXPECT_GT(parts.worst_gap, s.part_tolerance);
 }
 
 TEST(Decomposition, SoupCansTopPlannedGraspsAreSimulatedAndHeld) {
