@@ -6,7 +6,6 @@
 
 #include <cmath>
 
-#include "grooved_box.hpp"
 #include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/hash.hpp"
@@ -19,33 +18,17 @@
 #include "quadgrasp/simulation/decomposition.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/validate.hpp"
+#include "simulation_objects.hpp"
 #include "test_support.hpp"
 
 using namespace quadgrasp;
 using quadgrasp::testing::grooved_box;
 using quadgrasp::testing::GroovedBox;
+using quadgrasp::testing::mass_of;
+using quadgrasp::testing::suite_cache;
+using quadgrasp::testing::top_down;
 
 namespace {
-
-// One decomposition per mesh for the whole suite (ctest runs each test in its own process).
-std::shared_ptr<DecompositionCache> suite_cache() {
-  static const auto cache = std::make_shared<DecompositionCache>(
-      (std::filesystem::temp_directory_path() / "quadgrasp-test-decompositions").string());
-  return cache;
-}
-
-MassProperties mass_of(const TriangleMesh& mesh) {
-  return compute_mass_properties(mesh, compute_topology(mesh), kDefaultDensity);
-}
-
-GraspPose top_down(const Eigen::Vector3d& position, double width) {
-  GraspPose g;
-  g.rank = 1;
-  g.tcp.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  g.tcp.translation() = position;
-  g.width = width;
-  return g;
-}
 
 ValidationSettings with_force(double newtons) {
   ValidationSettings s;

@@ -5,7 +5,6 @@
 
 #include <filesystem>
 
-#include "grooved_box.hpp"
 #include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/mesh/mass.hpp"
@@ -13,31 +12,16 @@
 #include "quadgrasp/simulation/concavity.hpp"
 #include "quadgrasp/simulation/local_parts.hpp"
 #include "quadgrasp/simulation/validate.hpp"
+#include "simulation_objects.hpp"
 
 using namespace quadgrasp;
 using quadgrasp::testing::grooved_box;
 using quadgrasp::testing::GroovedBox;
+using quadgrasp::testing::mass_of;
+using quadgrasp::testing::suite_cache;
+using quadgrasp::testing::top_down;
 
 namespace {
-
-std::shared_ptr<DecompositionCache> suite_cache() {
-  static const auto cache = std::make_shared<DecompositionCache>(
-      (std::filesystem::temp_directory_path() / "quadgrasp-test-decompositions").string());
-  return cache;
-}
-
-GraspPose top_down(const Eigen::Vector3d& position, double width) {
-  GraspPose g;
-  g.rank = 1;
-  g.tcp.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  g.tcp.translation() = position;
-  g.width = width;
-  return g;
-}
-
-MassProperties mass_of(const TriangleMesh& mesh) {
-  return compute_mass_properties(mesh, compute_topology(mesh), kDefaultDensity);
-}
 
 GroovedBox deep_grooves() {
   GroovedBox b;

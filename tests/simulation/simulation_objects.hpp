@@ -1,10 +1,17 @@
-// Analytic concave test objects for the simulation tests.
+// Shared pieces of the simulation tests: the analytic grooved box, top-down grasps, mass
+// properties and one decomposition cache for a test binary.
 #pragma once
 
 #include <Eigen/Core>
+#include <filesystem>
+#include <memory>
 #include <vector>
 
+#include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
+#include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/simulation/decomposition.hpp"
+#include "quadgrasp/simulation/validate.hpp"
 
 namespace quadgrasp::testing {
 
@@ -51,6 +58,28 @@ inline TriangleMesh grooved_box(const GroovedBox& b) {
     mesh.faces.emplace_back(i, n + i, n + j);
   }
   return mesh;
+}
+
+/// One decomposition per mesh for a test binary, on disk too (ctest runs each test in its
+/// own process).
+inline std::shared_ptr<DecompositionCache> suite_cache() {
+  static const auto cache = std::make_shared<DecompositionCache>(
+      (std::filesystem::temp_directory_path() / "quadgrasp-test-decompositions").string());
+  return cache;
+}
+
+/// The TCP at `position` approaching along -z (down), closing along x.
+inline GraspPose top_down(const Eigen::Vector3d& position, double width) {
+  GraspPose g;
+  g.rank = 1;
+  g.tcp.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  g.tcp.translation() = position;
+  g.width = width;
+  return g;
+}
+
+inline MassProperties mass_of(const TriangleMesh& mesh) {
+  return compute_mass_properties(mesh, compute_topology(mesh), kDefaultDensity);
 }
 
 }  // namespace quadgrasp::testing
