@@ -76,8 +76,9 @@ struct ValidationScene::Impl {
   double max_displacement = 0.0;        // m, as judged (settings or the pad default)
   double max_rotation = 0.0;            // rad, as judged
   std::shared_ptr<DecompositionCache> cache;
-  int first_level = kHullLevel;  // kCoarseLevel for a concave object
-  // levels[first_level] is built with the scene, the finer ones on first use (once each).
+  int first_level = kHullLevel;  // kCoarseLevel for a concave object (no grasp on its hull)
+  // levels[first_level] is built with the scene, the coarse parts of a convex object on
+  // first use (once each).
   mutable std::array<CollisionLevel, kLevels> levels;
   mutable std::array<std::once_flag, kLevels> built;
   /// The level, building it on first use (thread-safe).
