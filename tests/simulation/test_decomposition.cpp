@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/mesh/load.hpp"
@@ -13,79 +14,21 @@
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
 #include "quadgrasp/plan/plan.hpp"
+#include "quadgrasp/simulation/concavity.hpp"
 #include "quadgrasp/simulation/decomposition.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/validate.hpp"
+#include "simulation_objects.hpp"
 #include "test_support.hpp"
 
 using namespace quadgrasp;
+using quadgrasp::testing::grooved_box;
+using quadgrasp::testing::GroovedBox;
+using quadgrasp::testing::mass_of;
+using quadgrasp::testing::suite_cache;
+using quadgrasp::testing::top_down;
 
 namespace {
-
-// One decomposition per mesh for the whole suite (ctest runs each test in its own process).
-std::shared_ptr<DecompositionCache> suite_cache() {
-  static const auto cache = std::make_shared<DecompositionCache>(
-      (std::filesystem::temp_directory_path() / "quadgrasp-test-decompositions").string());
-  return cache;
-}
-
-// A box 2a (x) by L (y) by 2h (z) with a groove of depth d and height 2w, centred at z0, cut
-// along y into both x faces: the cross-section in the x-z plane, extruded along y. Its
-// volume is 2a L 2h - 2 d 2w L.
-struct GroovedBox {
-  double a = 0.025, length = 0.05, h = 0.05, d = 0.003, w = 0.002, z0 = 0.03;
-  double volume() const { return 2 * a * length * 2 * h - 2 * d * 2 * w * length; }
-};
-
-TriangleMesh grooved_box(const GroovedBox& b) {
-  // The outline, counter-clockwise in (x, z), and its three convex pieces (bottom slab,
-  // the neck between the grooves, top slab), each listed by outline index.
-  const std::vector<Eigen::Vector2d> outline = {{-b.a, -b.h},
-                                                {b.a, -b.h},
-                                                {b.a, b.z0 - b.w},
-                                                {b.a - b.d, b.z0 - b.w},
-                                                {b.a - b.d, b.z0 + b.w},
-                                                {b.a, b.z0 + b.w},
-                                                {b.a, b.h},
-                                                {-b.a, b.h},
-                                                {-b.a, b.z0 + b.w},
-                                                {-b.a + b.d, b.z0 + b.w},
-                                                {-b.a + b.d, b.z0 - b.w},
-                                                {-b.a, b.z0 - b.w}};
-  const std::vector<std::vector<int>> pieces = {
-      {0, 1, 2, 3, 10, 11}, {10, 3, 4, 9}, {8, 9, 4, 5, 6, 7}};
-  TriangleMesh mesh;
-  const int n = static_cast<int>(outline.size());
-  for (double y : {-0.5 * b.length, 0.5 * b.length})
-    for (const Eigen::Vector2d& p : outline) mesh.vertices.emplace_back(p.x(), y, p.y());
-  // Caps: (p1 - p0) x (p2 - p0) of a counter-clockwise (x, z) triangle points along -y, so
-  // the +y cap is reversed; the walls run each outline edge backwards at -y.
-  for (const std::vector<int>& piece : pieces) {
-    for (size_t k = 1; k + 1 < piece.size(); ++k) {
-      mesh.faces.emplace_back(piece[0], piece[k], piece[k + 1]);
-      mesh.faces.emplace_back(n + piece[0], n + piece[k + 1], n + piece[k]);
-    }
-  }
-  for (int i = 0; i < n; ++i) {  // side walls, outward
-    const int j = (i + 1) % n;
-    mesh.faces.emplace_back(i, n + j, j);
-    mesh.faces.emplace_back(i, n + i, n + j);
-  }
-  return mesh;
-}
-
-MassProperties mass_of(const TriangleMesh& mesh) {
-  return compute_mass_properties(mesh, compute_topology(mesh), kDefaultDensity);
-}
-
-GraspPose top_down(const Eigen::Vector3d& position, double width) {
-  GraspPose g;
-  g.rank = 1;
-  g.tcp.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  g.tcp.translation() = position;
-  g.width = width;
-  return g;
-}
 
 ValidationSettings with_force(double newtons) {
   ValidationSettings s;
@@ -123,8 +66,9 @@ TEST(Decomposition, PartsCoverTheGroovedBoxAndTheCacheDecomposesOnce) {
 TEST(Decomposition, GroovedBoxGraspAcrossTheGroovesIsJudged) {
   // 8 x 8 mm grooves in both x faces (hull / mesh volume 1.026: concave). The pads (20 x 20
   // mm, z 0.02 .. 0.04) press both faces across the grooves; the hull bridges them 8 mm off
-  // the mesh, the decomposition's parts do not: the grasp is simulated and judged. (It
-  // comes back dropped at 20 N, which a box of 0.24 kg should not: not understood yet.)
+  // the mesh, the parts built around the grasp do not: the grasp is simulated and judged
+  // (held at 20 N: test_local_parts.cpp; docs/validation.md on why it was dropped on the
+  // coarse parts alone).
   GroovedBox b;
   b.d = 0.008;
   b.w = 0.004;
@@ -144,24 +88,29 @@ TEST(Decomposition, GroovedBoxGraspAcrossTheGroovesIsJudged) {
   EXPECT_FALSE(r.collision_model.empty());
 }
 
-TEST(Decomposition, ShallowGroovesTheDecompositionMissesAreNotValidatedWithTheDistance) {
-  // 3 mm deep, 4 mm tall grooves: hull / mesh 1.005 (below the concave ratio), so the mesh's
-  // hull is tried first; it bridges the grooves 3 mm off the mesh under the pads, and the
-  // voxel decompositions (1.4 and 0.9 mm voxels) bridge them too: not_validated, naming the
-  // 3 mm gap, rather than a pass on a surface that is not there.
-  const TriangleMesh mesh = grooved_box(GroovedBox{});
+TEST(Decomposition, ShallowGroovesTheHullAndTheVoxelPartsBridgeAreOffByTheGrooveDepth) {
+  // 3 mm deep, 4 mm tall grooves: hull / mesh 1.005 (below the concave ratio). The mesh's
+  // hull bridges the grooves under the pads 3 mm off the mesh, and so do the coarse voxel
+  // parts (1.4 mm voxels): neither is simulated there (test_local_parts.cpp: the parts built
+  // around the grasp are).
+  const GroovedBox b;
+  const TriangleMesh mesh = grooved_box(b);
   const ValidationScene scene =
       build_validation_scene(mesh, mass_of(mesh), Gripper{}, with_force(20.0), suite_cache());
   EXPECT_FALSE(scene.convexity().concave);
-  SimulationState state(scene);
-  const GraspPose grasp = top_down({0.0, 0.0, GroovedBox{}.z0}, 2 * GroovedBox{}.a);
-  const DirectionResult r = simulate_grasp(scene, state, grasp, grasp.tcp.linear().col(2));
-  if (r.result == ValidationOutcome::kNotValidated) {
-    EXPECT_NEAR(r.pad_part_distance, GroovedBox{}.d, 0.0005) << r.reason;
-    EXPECT_NE(r.reason.find("3.0 mm"), std::string::npos) << r.reason;
-  } else {  // a decomposition that resolves the grooves: then it must be faithful there
-    EXPECT_LE(r.pad_part_distance, ValidationSettings{}.part_tolerance) << r.reason;
-  }
+  const GraspPose grasp = top_down({0.0, 0.0, b.z0}, 2 * b.a);
+  const ValidationSettings s;
+  const double opening = grasp.width + 2 * s.pregrasp_clearance;
+  const MeshBvh bvh = build_mesh_bvh(mesh);
+  const HullAgreement hull = pad_region_on_hull(bvh, scene.convexity(), Gripper{}, grasp.tcp,
+                                                opening, s.width_tolerance, s.part_tolerance);
+  EXPECT_FALSE(hull.agrees);
+  EXPECT_NEAR(hull.worst_gap, b.d, 1e-9);
+  const auto coarse = suite_cache()->get(mesh, mesh_hash(mesh), coarse_decomposition());
+  const HullAgreement parts = pad_region_on_parts(bvh, *coarse, Gripper{}, grasp.tcp, opening,
+                                                  s.width_tolerance, s.part_tolerance);
+  EXPECT_FALSE(parts.agrees);
+  EXPECT_GT(parts.worst_gap, s.part_tolerance);
 }
 
 TEST(Decomposition, SoupCansTopPlannedGraspsAreSimulatedAndHeld) {
