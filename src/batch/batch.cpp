@@ -123,6 +123,7 @@ BatchRow run_object(const BatchInput& in, const BatchOptions& o, const std::stri
     ObjectModelOptions model_options;
     model_options.density = o.density;
     model_options.mass = o.plan.mass;
+    model_options.with_hull = o.validate;
     const ObjectModel object =
         build_object_model(loaded.mesh, topology, report.mass, model_options);
     Plan plan = plan_grasps(object, o.gripper, o.plan);

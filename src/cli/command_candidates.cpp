@@ -61,7 +61,10 @@ void register_candidates_command(CLI::App& app, std::vector<CommandRunner>& runn
     const auto& [loaded, topology, report] = input;
     SegmentationOptions segmentation_options;
     segmentation_options.tolerance = options->tolerance;
-    const ObjectModel object = build_object_model(loaded.mesh, topology, report.mass);
+    ObjectModelOptions model_options;
+    model_options.with_hull = false;  // only validation reads it
+    const ObjectModel object =
+        build_object_model(loaded.mesh, topology, report.mass, model_options);
     warn_if_larger_than_gripper(object, gripper);
     const Segmentation segmentation = segment(object.mesh(), object.topology, segmentation_options);
     const std::vector<Candidate> candidates = plan_candidates(

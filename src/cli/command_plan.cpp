@@ -232,6 +232,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     ObjectModelOptions model_options;
     model_options.density = options->mesh.density;
     if (options->mass > 0.0) model_options.mass = options->mass;
+    model_options.with_hull = false;  // only validation reads it
     const ObjectModel object =
         build_object_model(loaded.mesh, topology, report.mass, model_options);
     const double model_s =

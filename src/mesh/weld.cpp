@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <unordered_map>
 
 namespace quadgrasp {
@@ -21,6 +22,27 @@ struct CellHash {
            static_cast<size_t>(k.z * 83492791LL);
   }
 };
+
+// A position by its bits: vertices repeated exactly (an STL file's corners) are found by one
+// lookup instead of the 27-cell search.
+struct ExactKey {
+  std::array<std::uint64_t, 3> bits;
+  bool operator==(const ExactKey& o) const { return bits == o.bits; }
+};
+
+struct ExactHash {
+  size_t operator()(const ExactKey& k) const {
+    return static_cast<size_t>(k.bits[0] * 0x9E3779B97F4A7C15ULL ^
+                               k.bits[1] * 0xC2B2AE3D27D4EB4FULL ^
+                               k.bits[2] * 0x165667B19E3779F9ULL);
+  }
+};
+
+ExactKey exact_key(const Eigen::Vector3d& p) {
+  ExactKey key{};
+  for (int k = 0; k < 3; ++k) std::memcpy(&key.bits[static_cast<size_t>(k)], &p[k], sizeof(double));
+  return key;
+}
 
 struct TripleHash {
   size_t operator()(const std::array<int, 3>& t) const {
@@ -53,6 +75,8 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
   std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
   grid.reserve(static_cast<size_t>(n));
   std::vector<int> remap(static_cast<size_t>(n), -1);
+  std::unordered_map<ExactKey, int, ExactHash> exact_vertex;
+  exact_vertex.reserve(static_cast<size_t>(n));
   auto key_of = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d q = (p - lo) / cell;
     return CellKey{static_cast<std::int64_t>(std::floor(q.x())),
@@ -65,6 +89,14 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
       const int v = t[k];
       if (remap[static_cast<size_t>(v)] >= 0) continue;
       const Eigen::Vector3d& p = positions[static_cast<size_t>(v)];
+      // Output vertices lie more than the tolerance apart, so one at exactly p is the only
+      // one within the tolerance of p: the search below would return it.
+      const auto [exact, is_new] = exact_vertex.try_emplace(exact_key(p), -1);
+      if (!is_new && exact->second >= 0) {
+        remap[static_cast<size_t>(v)] = exact->second;
+        ++result.welded_vertices;
+        continue;
+      }
       const CellKey key = key_of(p);
       int found = -1;
       for (std::int64_t dx = -1; dx <= 1 && found < 0; ++dx) {
@@ -85,6 +117,7 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
         found = result.mesh.vertex_count();
         result.mesh.vertices.push_back(p);
         grid[key].push_back(found);
+        exact->second = found;
       } else {
         ++result.welded_vertices;
       }

@@ -82,7 +82,7 @@ ObjectModel build_object_model(TriangleMesh mesh, Topology topology, MassPropert
   model.torque_scale = torque_scale(model.mesh(), model.center_of_mass());
   model.surface = build_mesh_bvh(model.mesh_data);
   model.collision = build_collision_model(model.surface);
-  model.hull = vertex_hull(model.mesh());
+  if (options.with_hull) model.hull = vertex_hull(model.mesh());
   return model;
 }
 

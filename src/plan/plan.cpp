@@ -118,6 +118,7 @@ Plan plan_grasps(const TriangleMesh& mesh, const Topology& topology,
                  const PlanOptions& options) {
   ObjectModelOptions model_options;
   model_options.mass = options.mass;
+  model_options.with_hull = false;  // planning does not read it
   return plan_grasps(build_object_model(mesh, topology, mass_properties, model_options), gripper,
                      options);
 }

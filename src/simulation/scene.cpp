@@ -412,8 +412,9 @@ ValidationScene build_validation_scene(const TriangleMesh& mesh, const MassPrope
 ValidationScene build_validation_scene(const ObjectModel& object, const Gripper& gripper,
                                        const ValidationSettings& settings,
                                        std::shared_ptr<DecompositionCache> cache) {
-  return build_scene(object.surface, &object.hull, scaled_mass_properties(object), gripper,
-                     settings, std::move(cache));
+  const HalfspaceHull* hull = object.hull ? &*object.hull : nullptr;  // else built there
+  return build_scene(object.surface, hull, scaled_mass_properties(object), gripper, settings,
+                     std::move(cache));
 }
 
 }  // namespace quadgrasp

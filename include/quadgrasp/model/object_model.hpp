@@ -12,8 +12,9 @@
 // (the largest distance from the centre of mass to a vertex: the wrench space's torque unit),
 // the ray-cast BVH (geometry/mesh_bvh.hpp), the collision model for boxes
 // (geometry/collision_model.hpp), the convex hull of the vertices with its volume
-// (geometry/convex_hull.hpp; empty, full_dimensional = false, for a flat mesh), and a slot
-// for a convex decomposition (empty until one is built).
+// (geometry/convex_hull.hpp; empty, full_dimensional = false, for a flat mesh; absent when
+// ObjectModelOptions::with_hull is false), and a slot for a convex decomposition (empty until
+// one is built).
 #pragma once
 
 #include <Eigen/Core>
@@ -33,17 +34,20 @@ namespace quadgrasp {
 struct ObjectModelOptions {
   double density = kDefaultDensity;  ///< kg/m^3, for the mass properties
   std::optional<double> mass;        ///< kg; unset: the mesh's volume x density
+  /// Build the vertex hull (only validation reads it; a quarter of a 100k-face convex
+  /// object's plan went into it). Without it, validation builds its own.
+  bool with_hull = true;
 };
 
 struct ObjectModel {
   std::shared_ptr<const TriangleMesh> mesh_data;  ///< the mesh, shared with the BVHs
   Topology topology;
-  MassProperties mass_properties;  ///< at the density (volume, centre of mass, inertia)
-  double mass = 0.0;               ///< kg, the mass every stage uses (override or computed)
-  double torque_scale = 0.0;       ///< rho, m (see the top)
-  MeshBvh surface;                 ///< ray casts, closest points, point-in-mesh
-  CollisionModel collision;        ///< boxes against the solid (over the BVH, FCL narrow phase)
-  HalfspaceHull hull;              ///< of the vertices, with its volume (m^3)
+  MassProperties mass_properties;     ///< at the density (volume, centre of mass, inertia)
+  double mass = 0.0;                  ///< kg, the mass every stage uses (override or computed)
+  double torque_scale = 0.0;          ///< rho, m (see the top)
+  MeshBvh surface;                    ///< ray casts, closest points, point-in-mesh
+  CollisionModel collision;           ///< boxes against the solid (over the BVH, FCL narrow phase)
+  std::optional<HalfspaceHull> hull;  ///< of the vertices, with its volume (m^3); see with_hull
   /// Convex parts (object frame), empty until a decomposition is built (not yet).
   std::vector<TriangleMesh> convex_parts;
 
