@@ -159,14 +159,14 @@ BENCHMARK(BM_PlanMug16k)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 void BM_MeshPressureSphere16k(benchmark::State& state) {
   const double r = 0.03;
   const TriangleMesh mesh = make_ellipsoid(Eigen::Vector3d::Constant(r), 128, 64);
-  const FaceIndex index(mesh);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
   PadPlane pad;
   pad.center = Eigen::Vector3d(r, 0.0, 0.0);
   pad.closing = -Eigen::Vector3d::UnitX();
   pad.axis_u = Eigen::Vector3d::UnitY();
   pad.axis_v = -Eigen::Vector3d::UnitZ();
   for (auto _ : state) {
-    const auto m = mesh_pressure(mesh, index, pad, 1e6 / 0.003, 20.0, 0.003, 0.003);
+    const auto m = mesh_pressure(bvh, pad, 1e6 / 0.003, 20.0, 0.003, 0.003);
     benchmark::DoNotOptimize(m->pressure.torsion_radius);
   }
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <numeric>
 #include <optional>
 
 #include "posture.hpp"
@@ -49,12 +48,11 @@ std::vector<Sample> sample_surface(const TriangleMesh& mesh, int count) {
 
 }  // namespace
 
-std::vector<Candidate> antipodal_candidates(const TriangleMesh& mesh,
+std::vector<Candidate> antipodal_candidates(const MeshBvh& bvh,
                                             const std::vector<int>& face_surface,
                                             const AntipodalOptions& options) {
+  const TriangleMesh& mesh = bvh.mesh();
   std::vector<Candidate> out;
-  std::vector<int> all(static_cast<size_t>(mesh.face_count()));
-  std::iota(all.begin(), all.end(), 0);
   const double cone = std::cos(std::atan(std::max(options.friction, 0.0)));
   auto surface_of = [&](int f) {
     return f >= 0 && static_cast<size_t>(f) < face_surface.size()
@@ -68,7 +66,7 @@ std::vector<Candidate> antipodal_candidates(const TriangleMesh& mesh,
     if (n.isZero()) continue;
     const Eigen::Vector3d x = -n;  // inward
     std::optional<LineHit> far;
-    for (const LineHit& h : intersect_line(mesh, all, s.point, x)) {
+    for (const LineHit& h : intersect_line(bvh, s.point, x)) {
       if (h.t <= kSelfHit || h.face == s.face) continue;
       if (face_normal(mesh, h.face).dot(x) <= 0.0) continue;  // entering again: not the far side
       far = h;

@@ -5,11 +5,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "quadgrasp/geometry/faces_in_box.hpp"
+
 namespace quadgrasp {
 namespace {
 
-// Bins per axis at most, so the index stays small for any mesh.
-constexpr int kMaxBinsPerAxis = 64;
 // A ray on a shared edge counts for both triangles (the nearer wins): barycentric slack.
 constexpr double kEdgeSlack = 1e-12;
 
@@ -19,66 +19,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 const char* to_string(ContactModel model) {
   return model == ContactModel::kFitted ? "fitted" : "mesh";
-}
-
-FaceIndex::FaceIndex(const TriangleMesh& mesh) {
-  const int n = mesh.face_count();
-  face_lo_.resize(static_cast<size_t>(n));
-  face_hi_.resize(static_cast<size_t>(n));
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
-  for (int f = 0; f < n; ++f) {
-    Eigen::Vector3d a = Eigen::Vector3d::Constant(kInfinity), b = -a;
-    for (const Eigen::Vector3d& p : mesh.corners(f)) {
-      a = a.cwiseMin(p);
-      b = b.cwiseMax(p);
-    }
-    face_lo_[static_cast<size_t>(f)] = a;
-    face_hi_[static_cast<size_t>(f)] = b;
-    lo = lo.cwiseMin(a);
-    hi = hi.cwiseMax(b);
-  }
-  if (n == 0) lo = hi = Eigen::Vector3d::Zero();
-  origin_ = lo;
-  const Eigen::Vector3d extent = (hi - lo).cwiseMax(1e-12);
-  // About one face per bin on a surface mesh: cells ~ extent / sqrt(faces).
-  const double per_axis = std::clamp(std::sqrt(static_cast<double>(std::max(n, 1))), 1.0,
-                                     static_cast<double>(kMaxBinsPerAxis));
-  cell_ = extent.maxCoeff() / per_axis;
-  for (int k = 0; k < 3; ++k)
-    cells_[k] = std::clamp(static_cast<int>(std::ceil(extent[k] / cell_)), 1, kMaxBinsPerAxis);
-  bins_.assign(static_cast<size_t>(cells_.prod()), {});
-  for (int f = 0; f < n; ++f) {
-    const Eigen::Vector3i a = cell_of(face_lo_[static_cast<size_t>(f)]);
-    const Eigen::Vector3i b = cell_of(face_hi_[static_cast<size_t>(f)]);
-    for (int x = a.x(); x <= b.x(); ++x)
-      for (int y = a.y(); y <= b.y(); ++y)
-        for (int z = a.z(); z <= b.z(); ++z)
-          bins_[static_cast<size_t>((x * cells_.y() + y) * cells_.z() + z)].push_back(f);
-  }
-}
-
-Eigen::Vector3i FaceIndex::cell_of(const Eigen::Vector3d& p) const {
-  Eigen::Vector3i c;
-  for (int k = 0; k < 3; ++k)
-    c[k] = std::clamp(static_cast<int>(std::floor((p[k] - origin_[k]) / cell_)), 0, cells_[k] - 1);
-  return c;
-}
-
-std::vector<int> FaceIndex::query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
-  std::vector<int> out;
-  const Eigen::Vector3i a = cell_of(lo), b = cell_of(hi);
-  for (int x = a.x(); x <= b.x(); ++x)
-    for (int y = a.y(); y <= b.y(); ++y)
-      for (int z = a.z(); z <= b.z(); ++z)
-        for (int f : bins_[static_cast<size_t>((x * cells_.y() + y) * cells_.z() + z)]) {
-          const Eigen::Vector3d& fl = face_lo_[static_cast<size_t>(f)];
-          const Eigen::Vector3d& fh = face_hi_[static_cast<size_t>(f)];
-          if ((fl.array() <= hi.array()).all() && (fh.array() >= lo.array()).all())
-            out.push_back(f);
-        }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
 }
 
 int GapField::hits() const {
@@ -91,9 +31,9 @@ double GapField::min_gap() const {
   return g;
 }
 
-GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
-                       const Eigen::Vector2d& window_lo, const Eigen::Vector2d& window_hi, int nu,
-                       int nv, double behind, double ahead) {
+GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, const Eigen::Vector2d& window_lo,
+                       const Eigen::Vector2d& window_hi, int nu, int nv, double behind,
+                       double ahead) {
   if (nu <= 0 || nv <= 0 || !((window_hi - window_lo).array() > 0.0).all())
     throw std::invalid_argument("pad gap window or grid is empty");
   GapField g;
@@ -105,7 +45,8 @@ GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const P
   g.dv = (window_hi.y() - window_lo.y()) / nv;
   g.gap.assign(static_cast<size_t>(nu) * static_cast<size_t>(nv), kInfinity);
   g.face.assign(g.gap.size(), -1);
-  // The prism the rays sweep, as an axis-aligned box for the index.
+  const TriangleMesh& mesh = bvh.mesh();
+  // The prism the rays sweep, as an axis-aligned box for the BVH.
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
   for (double u : {window_lo.x(), window_hi.x()})
     for (double v : {window_lo.y(), window_hi.y()})
@@ -114,7 +55,7 @@ GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const P
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
       }
-  for (int f : index.query(lo, hi)) {
+  for (int f : faces_in_box(bvh, lo, hi)) {
     if (face_area_vector(mesh, f).dot(pad.closing) >= 0.0) continue;  // turned away
     const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
     std::array<Eigen::Vector3d, 3> q;  // (u, v, t) in the pad's frame
@@ -155,9 +96,8 @@ GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const P
   return g;
 }
 
-GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
-                       double behind, double ahead) {
-  return pad_gap_field(mesh, index, pad, Eigen::Vector2d(-pad.half_u, -pad.half_v),
+GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, double behind, double ahead) {
+  return pad_gap_field(bvh, pad, Eigen::Vector2d(-pad.half_u, -pad.half_v),
                        Eigen::Vector2d(pad.half_u, pad.half_v), kPadGapRays, kPadGapRays, behind,
                        ahead);
 }

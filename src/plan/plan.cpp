@@ -144,12 +144,12 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
   candidate_options.pad_height = gripper.pad_height;
   const std::vector<Candidate> seeds = generate_candidates(mesh, surfaces, candidate_options);
   const ContactModel contact_model = options.screening.contacts;
-  const MeshUnderPads under = mesh_under_pads(mesh);
+  const MeshUnderPads under = mesh_under_pads(object.surface);
   const MeshUnderPads* pads_close_on = contact_model == ContactModel::kMesh ? &under : nullptr;
   // Screening closed the pads onto the mesh: what stands out of a pad face by more than the
   // rubber would have collided, so the mesh is looked for no further out than that.
   const MeshContactContext mesh_contacts =
-      make_mesh_contact_context(mesh, *under.index, surfaces, contact_model,
+      make_mesh_contact_context(object.surface, surfaces, contact_model,
                                 options.segmentation.tolerance, gripper.pad_thickness);
   GraspRater rater(object, gripper, options.rating, &mesh_contacts);
   double rating_s = 0.0;
@@ -178,8 +178,8 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
                   [](const PlannedGrasp& g) { return g.candidate.feasible(); });
   if (!any_feasible && candidate_options.antipodal) {
     std::vector<Candidate> sampled =
-        screened_antipodal_candidates(mesh, object.collision, surfaces, gripper, candidate_options,
-                                      options.screening, pads_close_on);
+        screened_antipodal_candidates(object.surface, object.collision, surfaces, gripper,
+                                      candidate_options, options.screening, pads_close_on);
     for (Candidate& c : sampled) {
       PlannedGrasp g;
       g.rating = rate(c);

@@ -154,11 +154,11 @@ struct Sampled {
   std::vector<double> weights;  // m, each cell's compression (pressure / stiffness)
 };
 
-std::optional<Sampled> sample(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
-                              double stiffness, double force, double behind, double ahead) {
+std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double stiffness,
+                              double force, double behind, double ahead) {
   Sampled s;
   s.rubber = ahead;
-  s.full = pad_gap_field(mesh, index, pad, behind, ahead);
+  s.full = pad_gap_field(bvh, pad, behind, ahead);
   if (s.full.hits() == 0) return std::nullopt;
   s.field = s.full;
   Region region;
@@ -173,8 +173,7 @@ std::optional<Sampled> sample(const TriangleMesh& mesh, const FaceIndex& index, 
                              std::max(-pad.half_v, g.v0 + (region.j_lo - 1) * g.dv));
     const Eigen::Vector2d hi(std::min(pad.half_u, g.u0 + (region.i_hi + 2) * g.du),
                              std::min(pad.half_v, g.v0 + (region.j_hi + 2) * g.dv));
-    GapField finer =
-        pad_gap_field(mesh, index, pad, lo, hi, kPadGapRays, kPadGapRays, behind, ahead);
+    GapField finer = pad_gap_field(bvh, pad, lo, hi, kPadGapRays, kPadGapRays, behind, ahead);
     if (finer.hits() == 0) break;
     s.field = std::move(finer);
     s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
@@ -308,7 +307,7 @@ bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, cons
 // A plane's uniform pressure acts only where the plane's faces lie under the pad.
 void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPlane& plane,
                       const MeshContactContext& ctx, double behind, double ahead) {
-  GapField g = pad_gap_field(*ctx.mesh, *ctx.index, plane, behind, ahead);
+  GapField g = pad_gap_field(*ctx.bvh, plane, behind, ahead);
   int covered = 0;
   for (size_t k = 0; k < g.gap.size(); ++k) {
     const bool on =
@@ -333,13 +332,13 @@ void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPl
 
 }  // namespace
 
-MeshContactContext make_mesh_contact_context(const TriangleMesh& mesh, const FaceIndex& index,
+MeshContactContext make_mesh_contact_context(const MeshBvh& bvh,
                                              const std::vector<Surface>& surfaces,
                                              ContactModel model, double fit_tolerance,
                                              double behind) {
+  const TriangleMesh& mesh = bvh.mesh();
   MeshContactContext c;
-  c.mesh = &mesh;
-  c.index = &index;
+  c.bvh = &bvh;
   c.model = model;
   c.fit_tolerance = fit_tolerance;
   c.behind = behind;
@@ -354,20 +353,18 @@ PadPlane pad_plane(const PadFrame& pad) {
   return PadPlane{pad.center, pad.axis_u, pad.axis_v, pad.closing, pad.half_u, pad.half_v};
 }
 
-std::optional<MeshPressure> mesh_pressure(const TriangleMesh& mesh, const FaceIndex& index,
-                                          const PadPlane& pad, double stiffness, double force,
-                                          double behind, double ahead) {
+std::optional<MeshPressure> mesh_pressure(const MeshBvh& bvh, const PadPlane& pad, double stiffness,
+                                          double force, double behind, double ahead) {
   if (!(stiffness > 0.0) || !(force > 0.0))
     throw std::invalid_argument("pad stiffness and grip force must be positive");
-  const std::optional<Sampled> s = sample(mesh, index, pad, stiffness, force, behind, ahead);
+  const std::optional<Sampled> s = sample(bvh, pad, stiffness, force, behind, ahead);
   if (!s) return std::nullopt;
-  return to_mesh_pressure(mesh, pad, *s);
+  return to_mesh_pressure(bvh.mesh(), pad, *s);
 }
 
 RatedContact rate_contact_on_mesh(const GraspContact& contact, const PadFrame& pad,
                                   const Gripper& gripper, const MeshContactContext& ctx) {
-  if (ctx.mesh == nullptr || ctx.index == nullptr)
-    throw std::invalid_argument("mesh contact context has no mesh");
+  if (ctx.bvh == nullptr) throw std::invalid_argument("mesh contact context has no mesh");
   const PadPlane plane = pad_plane(pad);
   const double stiffness = gripper.pad_modulus / gripper.pad_thickness;
   const double ahead = gripper.pad_thickness;
@@ -379,7 +376,7 @@ RatedContact rate_contact_on_mesh(const GraspContact& contact, const PadFrame& p
     return r;
   }
   const std::optional<Sampled> sampled =
-      sample(*ctx.mesh, *ctx.index, plane, stiffness, gripper.grip_force, ctx.behind, ahead);
+      sample(*ctx.bvh, plane, stiffness, gripper.grip_force, ctx.behind, ahead);
   if (!sampled) {
     if (s == nullptr) throw std::invalid_argument("no surface and no mesh under the pad");
     return rate_contact(contact, pad, gripper);  // nothing under the pad: the fit
@@ -388,7 +385,7 @@ RatedContact rate_contact_on_mesh(const GraspContact& contact, const PadFrame& p
     RatedContact fitted = rate_contact(contact, pad, gripper);
     if (lies_on_patch(contact, fitted, *sampled, plane, pad, ctx)) return fitted;
   }
-  return from_mesh(to_mesh_pressure(*ctx.mesh, plane, *sampled), contact, pad);
+  return from_mesh(to_mesh_pressure(ctx.bvh->mesh(), plane, *sampled), contact, pad);
 }
 
 }  // namespace quadgrasp

@@ -11,9 +11,7 @@
 
 namespace quadgrasp {
 
-MeshUnderPads mesh_under_pads(const TriangleMesh& mesh) {
-  return MeshUnderPads{&mesh, std::make_shared<const FaceIndex>(mesh)};
-}
+MeshUnderPads mesh_under_pads(const MeshBvh& bvh) { return MeshUnderPads{&bvh}; }
 
 SupportPlane lowest_support(const TriangleMesh& mesh) {
   SupportPlane plane;
@@ -110,7 +108,7 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
     pad.closing = -side * axes.col(0);
     pad.half_u = 0.5 * gripper.pad_width;
     pad.half_v = 0.5 * gripper.pad_height;
-    const GapField g = pad_gap_field(*under.mesh, *under.index, pad, behind, gripper.pad_thickness);
+    const GapField g = pad_gap_field(*under.bvh, pad, behind, gripper.pad_thickness);
     size_t k = 0;
     for (size_t n = 0; n < g.gap.size(); ++n)
       if (g.gap[n] < g.gap[k]) k = n;
@@ -120,7 +118,7 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
     touch[static_cast<size_t>(i)] = g.gap[k];
     point[static_cast<size_t>(i)] =
         pad.center + uv.x() * pad.axis_u + uv.y() * pad.axis_v + g.gap[k] * pad.closing;
-    normal[static_cast<size_t>(i)] = face_normal(*under.mesh, g.face[k]);
+    normal[static_cast<size_t>(i)] = face_normal(under.bvh->mesh(), g.face[k]);
   }
   c.width -= touch[0] + touch[1];
   c.tcp.translation() += 0.5 * (touch[0] - touch[1]) * axes.col(0);
@@ -190,9 +188,10 @@ std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
 }
 
 std::vector<Candidate> screened_antipodal_candidates(
-    const TriangleMesh& mesh, const CollisionModel& object, const std::vector<Surface>& surfaces,
+    const MeshBvh& surface, const CollisionModel& object, const std::vector<Surface>& surfaces,
     const Gripper& gripper, const CandidateOptions& candidate_options,
     const ScreeningOptions& screening_options, const MeshUnderPads* under) {
+  const TriangleMesh& mesh = surface.mesh();
   std::vector<int> face_surface(static_cast<size_t>(mesh.face_count()), -1);
   for (const Surface& s : surfaces)
     for (int f : s.faces)
@@ -201,19 +200,20 @@ std::vector<Candidate> screened_antipodal_candidates(
   sampling.friction = gripper.friction;
   sampling.min_width = gripper.min_width;
   sampling.max_width = gripper.max_width - screening_options.width_margin;
-  return screen_candidates(antipodal_candidates(mesh, face_surface, sampling), object, gripper,
+  return screen_candidates(antipodal_candidates(surface, face_surface, sampling), object, gripper,
                            screening_options, surfaces, under);
 }
 
 namespace {
 
 // Generates and screens; when nothing is feasible, antipodal pairs too (see the header).
-std::vector<Candidate> generate_and_screen(const TriangleMesh& mesh, const CollisionModel& object,
+std::vector<Candidate> generate_and_screen(const MeshBvh& surface, const CollisionModel& object,
                                            const std::vector<Surface>& surfaces,
                                            const Gripper& gripper,
                                            const CandidateOptions& candidate_options,
                                            const ScreeningOptions& screening_options) {
-  const MeshUnderPads under = mesh_under_pads(mesh);
+  const TriangleMesh& mesh = surface.mesh();
+  const MeshUnderPads under = mesh_under_pads(surface);
   std::vector<Candidate> out =
       screen_candidates(generate_candidates(mesh, surfaces, candidate_options), object, gripper,
                         screening_options, surfaces, &under);
@@ -221,7 +221,7 @@ std::vector<Candidate> generate_and_screen(const TriangleMesh& mesh, const Colli
       std::any_of(out.begin(), out.end(), [](const Candidate& c) { return c.feasible(); });
   if (any || !candidate_options.antipodal) return out;
   std::vector<Candidate> more = screened_antipodal_candidates(
-      mesh, object, surfaces, gripper, candidate_options, screening_options, &under);
+      surface, object, surfaces, gripper, candidate_options, screening_options, &under);
   out.insert(out.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   return out;
 }
@@ -232,7 +232,7 @@ std::vector<Candidate> plan_candidates(const ObjectModel& object,
                                        const std::vector<Surface>& surfaces, const Gripper& gripper,
                                        const CandidateOptions& candidate_options,
                                        const ScreeningOptions& screening_options) {
-  return generate_and_screen(object.mesh(), object.collision, surfaces, gripper, candidate_options,
+  return generate_and_screen(object.surface, object.collision, surfaces, gripper, candidate_options,
                              screening_options);
 }
 
@@ -240,7 +240,8 @@ std::vector<Candidate> plan_candidates(const TriangleMesh& mesh,
                                        const std::vector<Surface>& surfaces, const Gripper& gripper,
                                        const CandidateOptions& candidate_options,
                                        const ScreeningOptions& screening_options) {
-  return generate_and_screen(mesh, build_collision_model(mesh), surfaces, gripper,
+  const MeshBvh surface = build_mesh_bvh(mesh);
+  return generate_and_screen(surface, build_collision_model(surface), surfaces, gripper,
                              candidate_options, screening_options);
 }
 

@@ -2,6 +2,7 @@
 // (make_uv_sphere), single triangles; and the BVH queries against a loop over every face.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -10,6 +11,7 @@
 #include "quadgrasp/geometry/closest_point_mesh.hpp"
 #include "quadgrasp/geometry/closest_point_triangle.hpp"
 #include "quadgrasp/geometry/convex_hull.hpp"
+#include "quadgrasp/geometry/faces_in_box.hpp"
 #include "quadgrasp/geometry/line_hits.hpp"
 #include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/geometry/point_in_mesh.hpp"
@@ -196,4 +198,43 @@ TEST(RayConvex, EntersACubeWhereItsFaceIs) {
   // Parallel to the faces it crosses, outside the slab of x: a miss; pointing away: a miss.
   EXPECT_FALSE(ray_convex_entry(cube, Eigen::Vector3d(0.6, 0.0, -2.0), Eigen::Vector3d::UnitZ()));
   EXPECT_FALSE(ray_convex_entry(cube, Eigen::Vector3d(-2.0, 0.0, 0.0), -Eigen::Vector3d::UnitX()));
+}
+
+TEST(FacesInBox, BvhEqualsTheLoopOverEveryFace) {
+  // A sphere of radius 50 mm (24 x 12 UV): boxes of pad size (20 x 18 x 6 mm) and long
+  // prisms (20 x 18 x 60 mm) about points spread over and beyond it, boxes touching a face's
+  // box at a single coordinate, an empty box and one around everything.
+  const TriangleMesh sphere = make_ellipsoid(Eigen::Vector3d::Constant(0.05), 24, 12);
+  const MeshBvh bvh = build_mesh_bvh(sphere);
+  auto loop = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    std::vector<int> out;
+    for (int f = 0; f < sphere.face_count(); ++f) {
+      const auto [a, b, c] = sphere.corners(f);
+      const Eigen::Vector3d flo = a.cwiseMin(b).cwiseMin(c), fhi = a.cwiseMax(b).cwiseMax(c);
+      if ((flo.array() <= hi.array()).all() && (fhi.array() >= lo.array()).all()) out.push_back(f);
+    }
+    return out;
+  };
+  int nonempty = 0;
+  for (int i = 0; i < sphere.vertex_count(); i += 5) {
+    const Eigen::Vector3d p = (0.8 + 0.1 * (i % 5)) * sphere.vertices[static_cast<size_t>(i)];
+    for (const Eigen::Vector3d& half :
+         {Eigen::Vector3d(0.010, 0.009, 0.003), Eigen::Vector3d(0.010, 0.009, 0.030)}) {
+      const std::vector<int> tree = faces_in_box(bvh, p - half, p + half);
+      EXPECT_EQ(tree, loop(p - half, p + half)) << "vertex " << i;
+      nonempty += tree.empty() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(nonempty, 10);
+  // A box whose lower x is exactly a face's largest x still meets it (closed boxes).
+  const auto [a, b, c] = sphere.corners(7);
+  const double x_max = std::max({a.x(), b.x(), c.x()});
+  const Eigen::Vector3d lo(x_max, -1.0, -1.0), hi(x_max + 0.001, 1.0, 1.0);
+  const std::vector<int> touching = faces_in_box(bvh, lo, hi);
+  EXPECT_EQ(touching, loop(lo, hi));
+  EXPECT_TRUE(std::binary_search(touching.begin(), touching.end(), 7));
+  // Nothing in an inverted box; every face in a box around the mesh.
+  EXPECT_TRUE(faces_in_box(bvh, Eigen::Vector3d::Constant(0.01), Eigen::Vector3d::Zero()).empty());
+  EXPECT_EQ(faces_in_box(bvh, Eigen::Vector3d::Constant(-1.0), Eigen::Vector3d::Constant(1.0)),
+            all_faces(sphere));
 }

@@ -44,9 +44,9 @@ void expect_agrees(const MeshPressure& m, const ContactPressure& closed) {
 TEST(MeshContact, SphereAgreesWithParaboloid) {
   const double r = 0.03;
   const TriangleMesh mesh = make_ellipsoid(Eigen::Vector3d::Constant(r), 256, 128);
-  const FaceIndex index(mesh);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
   const PadPlane pad = pad_at({r, 0.0, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
-  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  const auto m = mesh_pressure(bvh, pad, kStiffness, kForce, 0.01, 0.003);
   ASSERT_TRUE(m);
   const ContactPressure closed =
       winkler_pressure(PressureModel::kParaboloid, Eigen::Matrix2d::Identity() / r,
@@ -62,10 +62,10 @@ TEST(MeshContact, SphereAgreesWithParaboloid) {
 TEST(MeshContact, CylinderAgreesWithParabolicCylinder) {
   const double r = 0.025;
   const TriangleMesh mesh = make_elliptic_cylinder(r, r, 0.08, 512, 8);
-  const FaceIndex index(mesh);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
   // u across the axis, v along it (z).
   const PadPlane pad = pad_at({r, 0.0, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
-  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  const auto m = mesh_pressure(bvh, pad, kStiffness, kForce, 0.01, 0.003);
   ASSERT_TRUE(m);
   Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
   h(0, 0) = 1.0 / r;
@@ -78,10 +78,10 @@ TEST(MeshContact, CylinderAgreesWithParabolicCylinder) {
 
 TEST(MeshContact, PlaneAgreesWithUniform) {
   const TriangleMesh mesh = make_box(Eigen::Vector3d(0.06, 0.06, 0.06), 6);
-  const FaceIndex index(mesh);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
   const PadPlane pad =
       pad_at({0.03, 0.004, -0.002}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
-  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  const auto m = mesh_pressure(bvh, pad, kStiffness, kForce, 0.01, 0.003);
   ASSERT_TRUE(m);
   const ContactPressure closed =
       winkler_pressure(PressureModel::kUniform, Eigen::Matrix2d::Zero(),
@@ -93,10 +93,10 @@ TEST(MeshContact, PlaneAgreesWithUniform) {
 TEST(MeshContact, PadOverAnEdgeCarriesTheForceOnTheHalfThatTouches) {
   // The pad's centre on the box's edge: half the pad on the face, the force on that half.
   const TriangleMesh mesh = make_box(Eigen::Vector3d(0.06, 0.06, 0.06), 6);
-  const FaceIndex index(mesh);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
   const PadPlane pad =
       pad_at({0.03, 0.03, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
-  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  const auto m = mesh_pressure(bvh, pad, kStiffness, kForce, 0.01, 0.003);
   ASSERT_TRUE(m);
   EXPECT_LT(rel(m->pressure.area, 2e-4), kAgreement);  // 10 x 20 mm
   EXPECT_LT(rel(m->pressure.delta, kForce / (kStiffness * 2e-4)), kAgreement);
@@ -116,9 +116,9 @@ TEST(MeshContact, RecessedFaceTouchesTheRimFirst) {
   for (const Eigen::Vector3i& f : step.faces)
     mesh.faces.push_back(f + Eigen::Vector3i::Constant(offset));
   // The step's top face is at x = 0.027 over y in [-0.005, 0.035]; the box's face at x = 0.02.
-  const FaceIndex index(mesh);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
   const PadPlane pad = pad_at({0.02, 0.0, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
-  const auto m = mesh_pressure(mesh, index, pad, kStiffness, kForce, 0.01, 0.003);
+  const auto m = mesh_pressure(bvh, pad, kStiffness, kForce, 0.01, 0.003);
   ASSERT_TRUE(m);
   EXPECT_NEAR(m->touch_gap, -0.007, 1e-9);
   EXPECT_NEAR(m->center_of_pressure.x(), 0.027, 1e-9);
@@ -166,13 +166,13 @@ PadFrame tip_pad() {
 
 TEST(MeshContact, SmallFlatTipIsRatedAsTheTipNotThePad) {
   const Tip tip;
-  const FaceIndex index(tip.mesh);
+  const MeshBvh bvh = build_mesh_bvh(tip.mesh);
   const Gripper gripper = pad_gripper();
   const GraspContact contact{&tip.plane, Eigen::Vector3d(0.03, 0.0, 0.0), Eigen::Vector3d::UnitX()};
   for (ContactModel model : {ContactModel::kFitted, ContactModel::kMesh}) {
     SCOPED_TRACE(to_string(model));
     const MeshContactContext ctx =
-        make_mesh_contact_context(tip.mesh, index, {tip.plane}, model, 0.0015, 0.003);
+        make_mesh_contact_context(bvh, {tip.plane}, model, 0.0015, 0.003);
     const RatedContact r = rate_contact_on_mesh(contact, tip_pad(), gripper, ctx);
     EXPECT_LT(rel(r.pressure.area, 1e-4), kAgreement);  // 1 cm^2, not the pad's 4 cm^2
     EXPECT_LT(rel(r.pressure.torsion_radius, torsion_radius_uniform_rectangle(0.005, 0.005)),
@@ -191,9 +191,9 @@ TEST(MeshContact, PadWhollyOnItsPlaneKeepsTheClosedForm) {
   tip.plane.faces.clear();
   for (int f = 0; f < tip.mesh.face_count(); ++f)
     if (face_normal(tip.mesh, f).x() > 0.99) tip.plane.faces.push_back(f);
-  const FaceIndex index(tip.mesh);
+  const MeshBvh bvh = build_mesh_bvh(tip.mesh);
   const MeshContactContext ctx =
-      make_mesh_contact_context(tip.mesh, index, {tip.plane}, ContactModel::kMesh, 0.0015, 0.003);
+      make_mesh_contact_context(bvh, {tip.plane}, ContactModel::kMesh, 0.0015, 0.003);
   const GraspContact contact{&tip.plane, Eigen::Vector3d(0.03, 0.0, 0.0), Eigen::Vector3d::UnitX()};
   const RatedContact r = rate_contact_on_mesh(contact, tip_pad(), pad_gripper(), ctx);
   EXPECT_EQ(r.pressure.model, PressureModel::kUniform);

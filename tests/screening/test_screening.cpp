@@ -129,7 +129,8 @@ TEST(Screening, PadsClosedOnlyHalfwayIntoTheGrippedFaceCollide) {
   EXPECT_TRUE(screen_candidate(manual_candidate(tcp, 0.029), object, franka, fitted).feasible());
   // Contacts from the mesh (the default): each pad closes onto the face under it, so the
   // squeezed posture opens to the box's 30 mm, centred on it.
-  const MeshUnderPads under = mesh_under_pads(box);
+  const MeshBvh box_bvh = build_mesh_bvh(box);
+  const MeshUnderPads under = mesh_under_pads(box_bvh);
   const Candidate closed =
       screen_candidate(manual_candidate(tcp, 0.024), object, franka, {}, 0.0, &under);
   ASSERT_TRUE(closed.feasible()) << to_string(closed.rejection);

@@ -1,7 +1,8 @@
 // Antipodal pairs sampled on the mesh: the generator of Dex-Net and GPD, for objects whose
 // surfaces give no pair (a further generator, not the paper's).
 //
-// Input: the mesh (object frame, metres), the surface id of each face (-1 where none), and
+// Input: the mesh's BVH (object frame, metres; the far side is found by intersect_line over
+// it, geometry/line_hits.hpp), the surface id of each face (-1 where none), and
 // AntipodalOptions. Output: postures of kind antipodal. Sampling, deterministic: `points`
 // points spread over the surface by area (point k at the (k + 1/2)/points quantile of the
 // cumulative face area; inside its face by the square-root barycentric map of that quantile
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "quadgrasp/candidates/candidate.hpp"
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 
 namespace quadgrasp {
@@ -30,7 +32,7 @@ struct AntipodalOptions {
   double min_width = 0.0;   ///< m
 };
 
-std::vector<Candidate> antipodal_candidates(const TriangleMesh& mesh,
+std::vector<Candidate> antipodal_candidates(const MeshBvh& bvh,
                                             const std::vector<int>& face_surface,
                                             const AntipodalOptions& options = {});
 

@@ -4,7 +4,8 @@
 // depth raster (each triangle projected on the pad's plane writes the rays it covers), which
 // costs O(faces under the pad + rays) instead of rays x faces.
 //
-// Inputs: the mesh (object frame, metres) with a FaceIndex built once, the pad's face
+// Inputs: the mesh's BVH (geometry/mesh_bvh.hpp: object frame, metres; the faces under the
+// pad come from its box query, geometry/faces_in_box.hpp), the pad's face
 // (centre, in-plane axes, closing direction toward the object), the window of the pad
 // rectangle to sample, the grid size and the depth range. Output: a GapField value.
 // Only faces turned toward the pad (outward normal against the closing direction) are seen:
@@ -14,6 +15,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 
 namespace quadgrasp {
@@ -24,23 +26,6 @@ enum class ContactModel { kFitted, kMesh };
 
 /// "fitted", "mesh".
 const char* to_string(ContactModel model);
-
-/// Faces binned by their bounding boxes in a uniform grid over the mesh's bounding box,
-/// built once per mesh. Immutable.
-class FaceIndex {
- public:
-  explicit FaceIndex(const TriangleMesh& mesh);
-  /// Faces whose bounding box meets the box [lo, hi], ascending, each once.
-  std::vector<int> query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
-
- private:
-  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
-  double cell_ = 1.0;
-  Eigen::Vector3i cells_ = Eigen::Vector3i::Ones();
-  std::vector<std::vector<int>> bins_;
-  std::vector<Eigen::Vector3d> face_lo_, face_hi_;
-  Eigen::Vector3i cell_of(const Eigen::Vector3d& p) const;
-};
 
 /// A pad's contact face in the object frame.
 struct PadPlane {
@@ -72,13 +57,12 @@ struct GapField {
 /// Samples the gap over the window [u_lo, u_hi] x [v_lo, v_hi] (pad coordinates, m) on an
 /// nu x nv grid, seeing faces with gap in [-behind, ahead] (m). Throws std::invalid_argument
 /// for an empty window or grid.
-GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
-                       const Eigen::Vector2d& window_lo, const Eigen::Vector2d& window_hi, int nu,
-                       int nv, double behind, double ahead);
+GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, const Eigen::Vector2d& window_lo,
+                       const Eigen::Vector2d& window_hi, int nu, int nv, double behind,
+                       double ahead);
 
 /// The whole pad rectangle at the default resolution.
-GapField pad_gap_field(const TriangleMesh& mesh, const FaceIndex& index, const PadPlane& pad,
-                       double behind, double ahead);
+GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, double behind, double ahead);
 
 /// Rays per pad side in pad_gap_field's default: 32 x 32 rays, cells of 0.6 mm on a 20 mm pad.
 inline constexpr int kPadGapRays = 32;

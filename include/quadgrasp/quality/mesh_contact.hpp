@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "quadgrasp/candidates/pad_gap.hpp"
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/quality/pressure.hpp"
@@ -36,11 +37,10 @@
 
 namespace quadgrasp {
 
-/// What the mesh contact model needs of the object, built once per plan. Not owning: mesh and
-/// index outlive it.
+/// What the mesh contact model needs of the object, built once per plan. Not owning: the BVH
+/// (the object model's, geometry/mesh_bvh.hpp, with its mesh) outlives it.
 struct MeshContactContext {
-  const TriangleMesh* mesh = nullptr;
-  const FaceIndex* index = nullptr;
+  const MeshBvh* bvh = nullptr;
   std::vector<int> face_surface;  ///< Surface::id of each face, -1 where none
   ContactModel model = ContactModel::kMesh;
   /// m: the fitted surface counts as the mesh under the pad when the touched mesh points lie
@@ -52,7 +52,7 @@ struct MeshContactContext {
 };
 
 /// The context for a mesh and its surfaces (face_surface from the surfaces' faces).
-MeshContactContext make_mesh_contact_context(const TriangleMesh& mesh, const FaceIndex& index,
+MeshContactContext make_mesh_contact_context(const MeshBvh& bvh,
                                              const std::vector<Surface>& surfaces,
                                              ContactModel model, double fit_tolerance,
                                              double behind);
@@ -71,9 +71,8 @@ struct MeshPressure {
 /// The Winkler pressure of the pad on the mesh; none when no mesh face lies under the pad
 /// within [-behind, ahead] of its face (ahead: the rubber thickness, which is also the most
 /// it compresses). stiffness k > 0, force > 0.
-std::optional<MeshPressure> mesh_pressure(const TriangleMesh& mesh, const FaceIndex& index,
-                                          const PadPlane& pad, double stiffness, double force,
-                                          double behind, double ahead);
+std::optional<MeshPressure> mesh_pressure(const MeshBvh& bvh, const PadPlane& pad, double stiffness,
+                                          double force, double behind, double ahead);
 
 /// The pad's face as pad_gap sees it.
 PadPlane pad_plane(const PadFrame& pad);

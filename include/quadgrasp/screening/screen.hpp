@@ -39,6 +39,7 @@
 #include "quadgrasp/candidates/generate.hpp"
 #include "quadgrasp/candidates/pad_gap.hpp"
 #include "quadgrasp/geometry/collision_model.hpp"
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/model/object_model.hpp"
@@ -87,14 +88,14 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
 /// Screens one candidate (see the top of this header). surface_deviation: m, how far the mesh
 /// may stand out of the candidate's fitted contact surfaces (the largest of their max_error);
 /// 0 tests the width only.
-/// The mesh under the pads, for contacts = mesh: the mesh (not owned) and its face index.
+/// The mesh under the pads, for contacts = mesh: the object's BVH (not owned; the object
+/// model's, ObjectModel::surface).
 struct MeshUnderPads {
-  const TriangleMesh* mesh = nullptr;
-  std::shared_ptr<const FaceIndex> index;
+  const MeshBvh* bvh = nullptr;
 };
 
-/// Builds the face index of the mesh (which must outlive the result).
-MeshUnderPads mesh_under_pads(const TriangleMesh& mesh);
+/// The mesh under the pads from the BVH (which must outlive the result).
+MeshUnderPads mesh_under_pads(const MeshBvh& bvh);
 
 /// under: the mesh under the pads; without it the pads are not closed onto the mesh (as with
 /// contacts = fitted).
@@ -113,7 +114,7 @@ std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
 /// Antipodal pairs sampled on the mesh (candidates/antipodal.hpp; the gripper's friction and
 /// opening), screened: the generator for objects whose surfaces give no feasible posture.
 std::vector<Candidate> screened_antipodal_candidates(
-    const TriangleMesh& mesh, const CollisionModel& object, const std::vector<Surface>& surfaces,
+    const MeshBvh& surface, const CollisionModel& object, const std::vector<Surface>& surfaces,
     const Gripper& gripper, const CandidateOptions& candidate_options,
     const ScreeningOptions& screening_options, const MeshUnderPads* under);
 

@@ -1,0 +1,20 @@
+// The faces whose bounding boxes meet an axis-aligned box: the candidates for any query that
+// sweeps a known region (the pad gap raster of candidates/pad_gap.hpp projects every face
+// under a pad's prism).
+//
+// Input: the mesh's BVH (mesh_bvh.hpp) and the box's corners lo <= hi (m, object frame).
+// Output: the faces, ascending, each once: exactly those whose corners' bounding box (double
+// precision, unpadded) meets the closed box, the same as a loop over every face.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "quadgrasp/geometry/mesh_bvh.hpp"
+
+namespace quadgrasp {
+
+std::vector<int> faces_in_box(const MeshBvh& bvh, const Eigen::Vector3d& lo,
+                              const Eigen::Vector3d& hi);
+
+}  // namespace quadgrasp
