@@ -59,9 +59,14 @@ std::vector<Candidate> antipodal_candidates(const MeshBvh& bvh,
                ? face_surface[static_cast<size_t>(f)]
                : -1;
   };
-  int pairs = 0;
+  struct Pair {
+    Sample near;
+    LineHit far;
+    double com_distance = 0.0;  // m, from the centre of mass to the closing line
+  };
+  std::vector<Pair> pairs;
   for (const Sample& s : sample_surface(mesh, std::max(options.points, 0))) {
-    if (pairs >= options.max_pairs) break;
+    if (!options.center_of_mass && static_cast<int>(pairs.size()) >= options.max_pairs) break;
     const Eigen::Vector3d n = face_normal(mesh, s.face);
     if (n.isZero()) continue;
     const Eigen::Vector3d x = -n;  // inward
@@ -73,18 +78,34 @@ std::vector<Candidate> antipodal_candidates(const MeshBvh& bvh,
       break;
     }
     if (!far || far->t > options.max_width || far->t < options.min_width) continue;
-    const Eigen::Vector3d far_normal = face_normal(mesh, far->face);
-    if (far_normal.dot(x) < cone) continue;  // outside the friction cone
-    ++pairs;
-    const int a = surface_of(s.face), b = surface_of(far->face);
+    if (face_normal(mesh, far->face).dot(x) < cone) continue;  // outside the friction cone
+    double distance = 0.0;
+    if (options.center_of_mass) {
+      const Eigen::Vector3d d = *options.center_of_mass - s.point;
+      distance = (d - d.dot(x) * x).norm();
+    }
+    pairs.push_back({s, *far, distance});
+  }
+  if (options.center_of_mass)
+    std::stable_sort(pairs.begin(), pairs.end(),
+                     [](const Pair& a, const Pair& b) { return a.com_distance < b.com_distance; });
+  if (static_cast<int>(pairs.size()) > options.max_pairs)
+    pairs.resize(static_cast<size_t>(std::max(options.max_pairs, 0)));
+  for (const Pair& p : pairs) {
+    const Sample& s = p.near;
+    const LineHit& far = p.far;
+    const Eigen::Vector3d n = face_normal(mesh, s.face);
+    const Eigen::Vector3d x = -n;
+    const Eigen::Vector3d far_normal = face_normal(mesh, far.face);
+    const int a = surface_of(s.face), b = surface_of(far.face);
     const std::vector<Contact> contacts = {Contact{a, s.point, n},
-                                           Contact{b, far->point, far_normal}};
+                                           Contact{b, far.point, far_normal}};
     const Eigen::Vector3d r0 = x.unitOrthogonal(), r1 = x.cross(r0);
     for (int k = 0; k < options.approaches; ++k) {
       const double phi = 2.0 * std::numbers::pi * k / options.approaches;
       const Eigen::Vector3d approach = std::cos(phi) * r0 + std::sin(phi) * r1;
       out.push_back(detail::make_posture(CandidateKind::kAntipodal, {a, b}, x, approach, s.point,
-                                         far->point, contacts, Rejection::kNone));
+                                         far.point, contacts, Rejection::kNone));
     }
   }
   return out;

@@ -172,11 +172,15 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
     g.seed = static_cast<int>(i);
     plan.grasps.push_back(std::move(g));
   }
-  // Where the surfaces give no feasible posture: antipodal pairs sampled on the mesh.
-  const bool any_feasible =
-      std::any_of(plan.grasps.begin(), plan.grasps.end(),
-                  [](const PlannedGrasp& g) { return g.candidate.feasible(); });
-  if (!any_feasible && candidate_options.antipodal) {
+  // Where the surfaces give no feasible posture that can hold the weight (the class the
+  // rating's upper bounds allow is none for each): antipodal pairs sampled on the mesh, those
+  // whose closing lines pass nearest the centre of mass (the weight's torque arm).
+  const bool any_holding =
+      std::any_of(plan.grasps.begin(), plan.grasps.end(), [](const PlannedGrasp& g) {
+        return g.candidate.feasible() && g.rating && g.rating->hold_class_bound != HoldClass::kNone;
+      });
+  if (!any_holding && candidate_options.antipodal) {
+    candidate_options.antipodal_sampling.center_of_mass = plan.center_of_mass;
     std::vector<Candidate> sampled =
         screened_antipodal_candidates(object.surface, object.collision, surfaces, gripper,
                                       candidate_options, options.screening, pads_close_on);

@@ -1,5 +1,6 @@
 #include "quadgrasp/plan/search.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -34,6 +35,49 @@ int hold_rank(const GraspRating& r) { return static_cast<int>(r.hold_class_bound
 bool better(const GraspRating& a, const GraspRating& b) {
   if (hold_rank(a) != hold_rank(b)) return hold_rank(a) < hold_rank(b);
   return a.score > b.score;
+}
+
+// rad: a closing axis this close to the planes' common normal is already aligned with it.
+constexpr double kAlignedAxis = 1e-9;
+
+// A plane-plane posture with its closing axis turned onto the planes' common normal (the
+// bisector of the two outward normals), the TCP kept, the contacts where the new closing line
+// through the TCP meets the planes. The paper closes along the line between the patches'
+// boundary centroids; on two faces whose centroids are not opposite (a scanned box face seen
+// in part) that line is tilted against the faces, and two parallel flat pads then touch them
+// along one edge each: a pad of side a tilted by theta leaves a gap a sin(theta) across it
+// (2.4 mm for 20 mm at 7 degrees, ten times the 0.2 mm the rubber compresses under the grip
+// force). Along the normal both pads lie flat on their faces. None when the seed is aligned.
+std::optional<Candidate> aligned_to_normals(const Candidate& seed) {
+  if (seed.kind != CandidateKind::kPlanePlane || seed.contacts.size() != 2) return std::nullopt;
+  const Eigen::Vector3d x = seed.tcp.linear().col(0);
+  const Contact& c0 = seed.contacts[0];  // the left (-x) pad's
+  const Contact& c1 = seed.contacts[1];
+  const Eigen::Vector3d bisector = c1.normal - c0.normal;
+  if (!(bisector.norm() > 0.0)) return std::nullopt;
+  const Eigen::Vector3d x_new = bisector.normalized();
+  if (!(x_new.dot(x) > 0.0) || (x_new - x).norm() < kAlignedAxis) return std::nullopt;
+  const Eigen::Vector3d t = seed.tcp.translation();
+  std::array<double, 2> along{};
+  for (size_t i = 0; i < 2; ++i) {
+    const Contact& c = seed.contacts[i];
+    const double denom = c.normal.dot(x_new);
+    if (std::abs(denom) < kMinNormalAlongClosing) return std::nullopt;
+    along[i] = c.normal.dot(c.position - t) / denom;
+  }
+  if (!(along[1] > along[0])) return std::nullopt;
+  Candidate c = seed;
+  const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(x, x_new).toRotationMatrix();
+  Eigen::Matrix3d frame = turn * seed.tcp.linear();
+  frame.col(0) = x_new;
+  frame.col(2) = (frame.col(2) - frame.col(2).dot(x_new) * x_new).normalized();
+  frame.col(1) = frame.col(2).cross(x_new);
+  c.tcp.linear() = frame;
+  for (size_t i = 0; i < 2; ++i) c.contacts[i].position = t + along[i] * x_new;
+  c.width = along[1] - along[0];
+  c.tcp.translation() = t + 0.5 * (along[0] + along[1]) * x_new;
+  c.placement = Placement::kSearched;
+  return c;
 }
 
 struct PlacementKey {
@@ -162,7 +206,13 @@ Candidate PostureSearch::screened(Candidate c) const {
   return screen_candidate(std::move(c), object_, gripper_, screening_, deviation, under_);
 }
 
-SearchResult PostureSearch::search(const Candidate& seed, const PostureRating& rate) {
+SearchResult PostureSearch::search(const Candidate& paper_seed, const PostureRating& rate) {
+  // Two planes are taken along their common normal (aligned_to_normals), the paper's closing
+  // line being tilted against them where their centroids are not opposite.
+  std::optional<Candidate> aligned;
+  if (options_.enabled && paper_seed.rejection == Rejection::kNone)
+    aligned = aligned_to_normals(paper_seed);
+  const Candidate& seed = aligned ? *aligned : paper_seed;
   SearchResult result;
   result.candidate = screened(seed);
   result.screened = 1;

@@ -24,6 +24,10 @@ constexpr double kClosedFormAgreement = 0.02;
 constexpr double kRigidTouch = 0.01;
 // Relative slack on "inside the closed form's contact region" (its gap below delta).
 constexpr double kRegionSlack = 1e-9;
+// A cell whose compression is below this fraction of the indentation carries no pressure:
+// its gap equals delta up to rounding (a recessed lid exactly as deep as the rubber is thick,
+// under a crushed pad), and it is not contact area.
+constexpr double kContactRoundoff = 1e-9;
 
 struct Region {
   int i_lo = 0, i_hi = -1, j_lo = 0, j_hi = -1;  // cells with p > 0 (inclusive)
@@ -76,7 +80,7 @@ double contact_area(const GapField& g, double g_min, double delta) {
       if (spread > 0.0)
         cells += std::clamp(0.5 + (delta - h) / spread, 0.0, 1.0);
       else
-        cells += h < delta ? 1.0 : 0.0;
+        cells += h < delta * (1.0 - kContactRoundoff) ? 1.0 : 0.0;
     }
   return cells * g.cell_area();
 }

@@ -69,11 +69,10 @@ TEST(MeshContactsPlan, RecessedCanIsTakenAcrossItsHeightOnTheRims) {
     ++across_height;
   }
   EXPECT_GT(across_height, 0);
-  // Known defect (docs/mesh-contacts.md): with the posture search the feasible placements
-  // crush one pad through its 3 mm of rubber, exactly the lid's depth, and contact_area then
-  // counts the lid cells at zero pressure as contact, so no grasp has both areas under half a
-  // pad. The centres of pressure above stay on the rims. The count is reported, not asserted.
-  RecordProperty("grasps_with_rim_only_areas", rim_only);
+  // The pads carry the force on the rims alone, so each contact's area is the rim's strip
+  // under the pad, below half the pad, also where a pad is crushed through its 3 mm of rubber
+  // (exactly the lid's depth: the lid's cells then have zero compression and are no contact).
+  EXPECT_EQ(rim_only, across_height);
 }
 
 TEST(MeshContactsPlan, RecessedCanWithFittedContactsHasNoGrasp) {

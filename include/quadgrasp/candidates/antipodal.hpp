@@ -10,11 +10,17 @@
 // first face it leaves the object through (the far side); the pair is kept when it is at most
 // max_width apart and the far side's outward normal lies inside the friction cone about the
 // line (angle <= atan(mu); the near side is on the line's axis by construction). At most
-// max_pairs pairs, in sample order; for each, `approaches` approach directions evenly spaced
-// about the closing axis (from Eigen's unitOrthogonal of the closing axis). Contacts: the two
-// sample points with their face normals; the left (-x) pad on the sampled point.
+// max_pairs pairs: in sample order, or with a centre of mass those whose closing lines pass
+// nearest it (ties in sample order; a soft finger resists the weight's torque about the
+// contacts only by torsional friction, mu N e with e a few mm, so the weight's arm, the
+// line's distance from the centre of mass, decides whether a pair can hold it); for each,
+// `approaches` approach directions evenly spaced about the closing axis (from Eigen's
+// unitOrthogonal of the closing axis). Contacts: the two sample points with their face normals; the
+// left (-x) pad on the sampled point.
 #pragma once
 
+#include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "quadgrasp/candidates/candidate.hpp"
@@ -30,6 +36,8 @@ struct AntipodalOptions {
   double friction = 0.5;    ///< mu: the friction cone's half-angle is atan(mu)
   double max_width = 0.08;  ///< m, the widest pair kept (the gripper's opening)
   double min_width = 0.0;   ///< m
+  /// m, object frame: when set, the pairs kept are those whose lines pass nearest it.
+  std::optional<Eigen::Vector3d> center_of_mass;
 };
 
 std::vector<Candidate> antipodal_candidates(const MeshBvh& bvh,
