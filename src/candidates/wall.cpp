@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -35,6 +36,27 @@ std::optional<LineHit> nearest_between(const std::vector<LineHit>& hits, double 
     if (!best || std::abs(h.t - t_ref) < std::abs(best->t - t_ref)) best = h;
   }
   return best;
+}
+
+// Where the wall ends under a pad closing along `normal` at `base` (on the outer wall): the
+// mesh's extent along the unit axis a (largest a . v for end +1, smallest for end -1) over
+// the vertices in the pad's slab (within half_width of the closing plane along `tangent`) and
+// within `reach` of base along the closing line. A scanned rim often flares out beyond the
+// fitted cylinder's end (the shared mug's lip stands ~5 mm out over its top 3-4 mm): a pad
+// whose edge is level with the fitted patch's end then presses the lip's underside, whose
+// normal tilts out of the friction cone; level with the mesh's rim it takes the lip's
+// outermost band, where the normal is along the closing line. fallback when no vertex lies
+// there.
+double mesh_rim(const TriangleMesh& mesh, const Eigen::Vector3d& a, const Eigen::Vector3d& base,
+                const Eigen::Vector3d& normal, const Eigen::Vector3d& tangent, double half_width,
+                double reach, int end, double fallback) {
+  double rim = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    const Eigen::Vector3d d = v - base;
+    if (std::abs(d.dot(tangent)) > half_width || std::abs(d.dot(normal)) > reach) continue;
+    rim = std::max(rim, end * v.dot(a));
+  }
+  return std::isfinite(rim) ? end * rim : fallback;
 }
 
 }  // namespace
@@ -86,10 +108,20 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
           std::pair{tangent, 0.5 * options.pad_width},
           std::pair{Eigen::Vector3d(-tangent), 0.5 * options.pad_width}};
       for (const auto& [approach, half] : approaches) {
-        for (int step = 0; step < kWallLevels; ++step) {
-          // The pad's edge level with the rim, then one pad further in (below a flared lip).
-          const double level = std::clamp(rim - end * (2 * step + 1) * half, lo, hi);
-          const Eigen::Vector3d p = base + level * a;
+        // The pad's extent across the closing plane: the other side of the pad.
+        const double across =
+            half == 0.5 * options.pad_height ? 0.5 * options.pad_width : 0.5 * options.pad_height;
+        const double edge = mesh_rim(mesh, a, base, normal, tangent, across, reach, end, rim);
+        for (int quarters : kWallLevelQuarters) {
+          // The pad's centre quarters of its extent in from the mesh's rim (wall.hpp). The
+          // contacts are looked for on the patches at the nearest level they cover, and moved
+          // along the axis to the pad's (screening closes the pads onto the mesh).
+          const double level = edge - end * 0.5 * quarters * half;
+          // Half a pad inside the patch's ends: a line at the very end may miss its faces.
+          const double inset = std::min(half, 0.5 * (hi - lo));
+          const double on_patch = std::clamp(level, lo + inset, hi - inset);
+          const Eigen::Vector3d p = base + on_patch * a;
+          const Eigen::Vector3d shift = (level - on_patch) * a;
           const std::vector<LineHit> outer_hits = intersect_line(mesh, outer.faces, p, normal);
           const std::vector<LineHit> inner_hits = intersect_line(mesh, inner.faces, p, normal);
           const std::optional<LineHit> ho = nearest_between(outer_hits, 0.0, -reach, reach);
@@ -99,8 +131,8 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
           Eigen::Vector3d po = p, pi = p - (mean_radius(outer) - mean_radius(inner)) * normal;
           std::vector<Contact> contacts;
           if (ho && hi_hit) {
-            po = ho->point;
-            pi = hi_hit->point;
+            po = ho->point + shift;
+            pi = hi_hit->point + shift;
             contacts = {detail::make_contact(inner, pi), detail::make_contact(outer, po)};
           } else {
             rejection = Rejection::kMissedSurface;

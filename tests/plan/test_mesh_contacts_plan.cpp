@@ -3,6 +3,8 @@
 // (wall pairs), and the contact model switch.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "quadgrasp/gripper/load.hpp"
@@ -101,6 +103,14 @@ TEST(MeshContactsPlan, OpenCupGetsARimGraspAcrossTheWall) {
     const double sagitta = ri - std::sqrt(ri * ri - 0.01 * 0.01);
     EXPECT_GE(c.width, kWall - kWidthTolerance);
     EXPECT_LE(c.width, kWall + sagitta + kWidthTolerance);
+    // One pad inside, one outside: one contact on the inner wall (radius ri), one on the
+    // outer (kRadius), within the width tolerance plus the inner sagitta.
+    ASSERT_EQ(c.contacts.size(), 2u);
+    std::array<double, 2> radii{c.contacts[0].position.head<2>().norm(),
+                                c.contacts[1].position.head<2>().norm()};
+    std::sort(radii.begin(), radii.end());
+    EXPECT_NEAR(radii[0], ri, sagitta + kWidthTolerance);
+    EXPECT_NEAR(radii[1], kRadius, kWidthTolerance);
     // Closing along the wall's normal (radial), the contacts near the rim.
     const Eigen::Vector3d radial(c.tcp.translation().x(), c.tcp.translation().y(), 0.0);
     EXPECT_GT(std::abs(c.tcp.linear().col(0).dot(radial.normalized())), std::cos(0.05));

@@ -12,6 +12,7 @@
 // nearest hit inward of the outer one); missed_surface when it meets either not at all.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "quadgrasp/candidates/candidate.hpp"
@@ -23,9 +24,16 @@ namespace quadgrasp {
 
 /// Approach directions per rim point: along the axis, and along the rim's tangent both ways.
 inline constexpr int kWallApproaches = 3;
-/// Depths per approach: the pad's edge level with the rim, and one pad's extent further in
-/// (a scanned rim is often rounded or flared over the pad's first extent).
-inline constexpr int kWallLevels = 2;
+/// Depths per approach: the pad's centre this many quarters of its extent along the axis in
+/// from the mesh's rim. A quarter above the rim (only the top quarter of the pad on the
+/// walls) and centred on it: on a flared lip the outer pad presses only the lip's band at the
+/// top, and the inner pad must press the inner wall's top band too, else the two centres of
+/// pressure lie one above the other, the grasp line leaves both friction cones and the grasp
+/// has no force closure (the shared mug: 4 mm apart in height, 6.5 mm across the wall, 30-39
+/// degrees off the normals with the pad centred on the rim, outside mu = 0.5's 26.6). Then the
+/// pad's edge level with the rim, and one pad's extent further in (below a rounded rim).
+inline constexpr std::array<int, 4> kWallLevelQuarters = {-1, 0, 2, 6};
+inline constexpr int kWallLevels = static_cast<int>(kWallLevelQuarters.size());
 
 /// Whether the two surfaces bound one wall (see the top); outer convex, inner concave.
 bool is_wall_pair(const Surface& outer, const Surface& inner, const CandidateOptions& options);
