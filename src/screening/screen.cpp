@@ -200,8 +200,32 @@ std::vector<Candidate> screened_antipodal_candidates(
   sampling.friction = gripper.friction;
   sampling.min_width = gripper.min_width;
   sampling.max_width = gripper.max_width - screening_options.width_margin;
-  return screen_candidates(antipodal_candidates(surface, face_surface, sampling), object, gripper,
-                           screening_options, surfaces, under);
+  if (!sampling.center_of_mass)
+    return screen_candidates(antipodal_candidates(surface, face_surface, sampling), object, gripper,
+                             screening_options, surfaces, under);
+  // Nearest the centre of mass first: every pair is generated in that order and screened until
+  // max_pairs pairs have a feasible posture (the lines nearest the centre of mass are often
+  // out of the hand's reach: through a bowl's base, the palm meets its rim).
+  const int wanted = sampling.max_pairs;
+  sampling.max_pairs = std::max(sampling.points, 0);
+  const std::vector<Candidate> all = antipodal_candidates(surface, face_surface, sampling);
+  const size_t per_pair = static_cast<size_t>(std::max(sampling.approaches, 1));
+  std::vector<Candidate> out;
+  int kept = 0;
+  for (size_t first = 0; first < all.size() && kept < wanted; first += per_pair) {
+    const std::vector<Candidate> pair(
+        all.begin() + static_cast<std::ptrdiff_t>(first),
+        all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), first + per_pair)));
+    std::vector<Candidate> screened =
+        screen_candidates(pair, object, gripper, screening_options, surfaces, under);
+    kept += std::any_of(screened.begin(), screened.end(),
+                        [](const Candidate& c) { return c.feasible(); })
+                ? 1
+                : 0;
+    out.insert(out.end(), std::make_move_iterator(screened.begin()),
+               std::make_move_iterator(screened.end()));
+  }
+  return out;
 }
 
 namespace {

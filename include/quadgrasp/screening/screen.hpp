@@ -113,6 +113,9 @@ std::vector<Candidate> screen_candidates(std::vector<Candidate> candidates,
 
 /// Antipodal pairs sampled on the mesh (candidates/antipodal.hpp; the gripper's friction and
 /// opening), screened: the generator for objects whose surfaces give no feasible posture.
+/// With the sampling's centre of mass set, every pair is taken nearest it first and screened
+/// until antipodal_sampling.max_pairs pairs have a feasible posture (those screened and
+/// rejected on the way are returned too).
 std::vector<Candidate> screened_antipodal_candidates(
     const MeshBvh& surface, const CollisionModel& object, const std::vector<Surface>& surfaces,
     const Gripper& gripper, const CandidateOptions& candidate_options,
