@@ -17,7 +17,11 @@ std::string test_data(const std::string& relative) {
 }
 
 std::string shared_mesh(const std::string& relative) {
-  const std::string path = std::string(QUADGRASP_SHARED_MESH_DIR) + "/" + relative;
+  // The environment may name the corpus where ../shared is not beside the checkout (a git
+  // worktree elsewhere).
+  const char* dir = std::getenv("QUADGRASP_SHARED_MESH_DIR");
+  const std::string root = dir != nullptr && *dir != '\0' ? dir : QUADGRASP_SHARED_MESH_DIR;
+  const std::string path = root + "/" + relative;
   return std::filesystem::exists(path) ? path : std::string();
 }
 

@@ -10,7 +10,8 @@ namespace quadgrasp::testing {
 /// Path of a file under tests/data.
 std::string test_data(const std::string& relative);
 
-/// Path of a file under ../shared/data/meshes, or "" when the shared corpus is absent.
+/// Path of a file under ../shared/data/meshes (or under $QUADGRASP_SHARED_MESH_DIR when set),
+/// or "" when the shared corpus is absent.
 std::string shared_mesh(const std::string& relative);
 
 struct CommandResult {

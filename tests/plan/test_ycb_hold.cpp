@@ -1,0 +1,79 @@
+// The first-ranked grasp holds the object's weight by the planner's own per-finger check, on
+// shared YCB scans planned with their measured masses (masses.csv), where the causes were
+// physical: a plane pair closed off its faces' normal (sugar box), surface grasps far from the
+// centre of mass (mustard bottle, hammer). Skipped when ../shared is absent.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "plan_object.hpp"
+#include "quadgrasp/gripper/load.hpp"
+#include "quadgrasp/mesh/load.hpp"
+#include "quadgrasp/plan/plan.hpp"
+#include "test_support.hpp"
+
+using namespace quadgrasp;
+
+namespace {
+
+Plan plan_scan(const std::string& path, double mass) {
+  const quadgrasp::testing::Object o = quadgrasp::testing::make_object(load_mesh(path).mesh);
+  PlanOptions options;
+  options.mass = mass;
+  return plan_grasps(o.mesh, o.topology, o.mass, load_gripper("franka"), options);
+}
+
+// The first-ranked grasp's rating: feasible, exact per-finger figures, holding the mass.
+void expect_first_holds(const Plan& plan, double mass) {
+  ASSERT_FALSE(plan.grasps.empty());
+  const PlannedGrasp& first = plan.grasps.front();
+  ASSERT_TRUE(first.candidate.feasible());
+  ASSERT_TRUE(first.rating);
+  EXPECT_TRUE(first.rating->weight_exact);
+  EXPECT_NE(first.rating->hold_class, HoldClass::kNone);
+  const double held = first.rating->hold_class == HoldClass::kEveryOrientation
+                          ? first.rating->max_mass
+                          : first.rating->max_mass_approach_down;
+  EXPECT_GE(held, mass);
+}
+
+}  // namespace
+
+TEST(YcbHold, SugarBoxIsTakenAlongItsFacesNormal) {
+  const std::string path = quadgrasp::testing::shared_mesh("ycb/004_sugar_box/nontextured.stl");
+  QUADGRASP_REQUIRE_SHARED(path);
+  constexpr double kMass = 0.514;
+  const Plan plan = plan_scan(path, kMass);
+  expect_first_holds(plan, kMass);
+  const PlannedGrasp& first = plan.grasps.front();
+  ASSERT_EQ(first.candidate.kind, CandidateKind::kPlanePlane);
+  // The closing axis is the bisector of the two planes' normals (within 0.1 deg: the planes
+  // are fitted to the scan, 3 deg apart at most), so both pads lie flat on their faces.
+  const std::vector<Surface>& s = plan.segmentation.surfaces;
+  const Eigen::Vector3d n0 = s[static_cast<size_t>(first.candidate.surfaces[0])].normal;
+  const Eigen::Vector3d n1 = s[static_cast<size_t>(first.candidate.surfaces[1])].normal;
+  const Eigen::Vector3d bisector = (n1 - n0).normalized();
+  const double along = std::abs(first.candidate.tcp.linear().col(0).dot(bisector));
+  EXPECT_GT(along, std::cos(0.1 * 3.14159265358979323846 / 180.0));
+  // Each pad's contact covers most of the pad (the tilted pads touched an edge strip).
+  for (const RatedContact& c : first.rating->contacts)
+    EXPECT_GT(c.pressure.area, 0.5 * 0.02 * 0.018);
+}
+
+TEST(YcbHold, MustardBottleAndHammerAreTakenNearTheirCentresOfMass) {
+  for (const auto& [name, mass] :
+       {std::pair{"006_mustard_bottle", 0.603}, std::pair{"048_hammer", 0.665}}) {
+    SCOPED_TRACE(name);
+    const std::string path =
+        quadgrasp::testing::shared_mesh(std::string("ycb/") + name + "/nontextured.stl");
+    QUADGRASP_REQUIRE_SHARED(path);
+    const Plan plan = plan_scan(path, mass);
+    expect_first_holds(plan, mass);
+    // Soft fingers resist the weight's torque about the grasp line by torsional friction,
+    // 2 mu N e: with e at most the pad's half-diagonal (13.5 mm), m g d <= 2 x 0.5 x 20 N x
+    // 13.5 mm bounds the line's distance d from the centre of mass (46 mm at 0.6 kg).
+    const double bound = 2.0 * 0.5 * 20.0 * 0.0135 / (mass * 9.80665);
+    EXPECT_LT(plan.grasps.front().rating->com_offset, bound);
+  }
+}
