@@ -3,6 +3,8 @@
 // (wall pairs), and the contact model switch.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "quadgrasp/gripper/load.hpp"
@@ -69,11 +71,10 @@ TEST(MeshContactsPlan, RecessedCanIsTakenAcrossItsHeightOnTheRims) {
     ++across_height;
   }
   EXPECT_GT(across_height, 0);
-  // Known defect (docs/mesh-contacts.md): with the posture search the feasible placements
-  // crush one pad through its 3 mm of rubber, exactly the lid's depth, and contact_area then
-  // counts the lid cells at zero pressure as contact, so no grasp has both areas under half a
-  // pad. The centres of pressure above stay on the rims. The count is reported, not asserted.
-  RecordProperty("grasps_with_rim_only_areas", rim_only);
+  // The pads carry the force on the rims alone, so each contact's area is the rim's strip
+  // under the pad, below half the pad, also where a pad is crushed through its 3 mm of rubber
+  // (exactly the lid's depth: the lid's cells then have zero compression and are no contact).
+  EXPECT_EQ(rim_only, across_height);
 }
 
 TEST(MeshContactsPlan, RecessedCanWithFittedContactsHasNoGrasp) {
@@ -102,6 +103,14 @@ TEST(MeshContactsPlan, OpenCupGetsARimGraspAcrossTheWall) {
     const double sagitta = ri - std::sqrt(ri * ri - 0.01 * 0.01);
     EXPECT_GE(c.width, kWall - kWidthTolerance);
     EXPECT_LE(c.width, kWall + sagitta + kWidthTolerance);
+    // One pad inside, one outside: one contact on the inner wall (radius ri), one on the
+    // outer (kRadius), within the width tolerance plus the inner sagitta.
+    ASSERT_EQ(c.contacts.size(), 2u);
+    std::array<double, 2> radii{c.contacts[0].position.head<2>().norm(),
+                                c.contacts[1].position.head<2>().norm()};
+    std::sort(radii.begin(), radii.end());
+    EXPECT_NEAR(radii[0], ri, sagitta + kWidthTolerance);
+    EXPECT_NEAR(radii[1], kRadius, kWidthTolerance);
     // Closing along the wall's normal (radial), the contacts near the rim.
     const Eigen::Vector3d radial(c.tcp.translation().x(), c.tcp.translation().y(), 0.0);
     EXPECT_GT(std::abs(c.tcp.linear().col(0).dot(radial.normalized())), std::cos(0.05));
