@@ -68,6 +68,29 @@ void BM_GraspCollisionModelSoupCan16k(benchmark::State& state) {
 }
 BENCHMARK(BM_GraspCollisionModelSoupCan16k)->Unit(benchmark::kMillisecond);
 
+// The base decomposition of the soup can alone (V-HACD at coarse_decomposition(), no cache):
+// the once-per-mesh part of the collision model.
+void BM_BaseDecompositionSoupCan16k(benchmark::State& state) {
+  const Object o = soup_can();
+  for (auto _ : state) {
+    const ConvexDecomposition d = decompose_convex(o.mesh, coarse_decomposition());
+    benchmark::DoNotOptimize(d.parts_volume);
+  }
+}
+BENCHMARK(BM_BaseDecompositionSoupCan16k)->Unit(benchmark::kMillisecond);
+
+// The whole collision model of one grasp of the soup can from nothing cached: the scene (its
+// base decomposition) and the parts built around the grasp.
+void BM_CollisionModelUncachedSoupCan16k(benchmark::State& state) {
+  const Object o = soup_can();
+  for (auto _ : state) {
+    const ValidationScene scene = build_validation_scene(o.mesh, o.mass, Gripper{}, {});
+    build_grasp_collision_model(scene, o.grasp);
+    benchmark::DoNotOptimize(scene.local_models());
+  }
+}
+BENCHMARK(BM_CollisionModelUncachedSoupCan16k)->Unit(benchmark::kMillisecond);
+
 void run_tests(benchmark::State& state, const Object& o) {
   const ValidationScene scene = build_validation_scene(o.mesh, o.mass, Gripper{}, {});
   SimulationState data(scene);

@@ -21,6 +21,7 @@ namespace quadgrasp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kCoarseRecursionDepth = 6;    // V-HACD halvings: up to 64 leaves
 constexpr double kDegenerateFacet = 1e-20;  // m^2 (twice the area): no plane from it
 
 struct VhacdDeleter {
@@ -53,7 +54,14 @@ ConvexPart part_from_hull(const VHACD::IVHACD::ConvexHull& hull) {
 
 }  // namespace
 
-DecompositionSettings coarse_decomposition() { return DecompositionSettings{}; }
+DecompositionSettings coarse_decomposition() {
+  DecompositionSettings s;
+  // 2^6 = 64 leaves, twice the parts kept: V-HACD's merge of up to 2^10 leaves down to 32
+  // parts was most of its time (docs/validation.md: 3.4 s -> 2.0 s CPU on a 16k-face scan,
+  // the same voxel size and distance to the mesh).
+  s.max_recursion_depth = kCoarseRecursionDepth;
+  return s;
+}
 
 DecompositionSettings refined_decomposition() {
   DecompositionSettings s;
@@ -78,6 +86,7 @@ ConvexDecomposition decompose_convex(const TriangleMesh& mesh,
   p.m_resolution = static_cast<uint32_t>(std::max(1000, settings.resolution));
   p.m_maxNumVerticesPerCH = static_cast<uint32_t>(std::max(8, settings.max_vertices_per_part));
   p.m_minimumVolumePercentErrorAllowed = settings.volume_error_percent;
+  p.m_maxRecursionDepth = static_cast<uint32_t>(std::max(1, settings.max_recursion_depth));
   p.m_asyncACD = false;
   std::unique_ptr<VHACD::IVHACD, VhacdDeleter> vhacd(VHACD::CreateVHACD());
   if (!vhacd->Compute(points.data(), static_cast<uint32_t>(mesh.vertices.size()), triangles.data(),
@@ -99,7 +108,7 @@ ConvexDecomposition decompose_convex(const TriangleMesh& mesh,
 
 std::uint64_t settings_hash(const DecompositionSettings& s) {
   const std::int64_t values[] = {s.max_parts, s.resolution, s.max_vertices_per_part,
-                                 std::llround(s.volume_error_percent * 1e6)};
+                                 std::llround(s.volume_error_percent * 1e6), s.max_recursion_depth};
   return fnv1a(values, sizeof(values));
 }
 

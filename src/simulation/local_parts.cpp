@@ -184,6 +184,33 @@ bool left_out(const ConvexPart& part, const std::vector<StandOutRay>& rays,
 
 }  // namespace
 
+PalmClearance palm_clearance(const MeshBvh& mesh, const ConvexDecomposition& parts,
+                             const Gripper& g, const Eigen::Isometry3d& tcp, double spacing,
+                             double tolerance) {
+  PalmClearance out{kInf, kInf, 0.0, kInf};
+  const Eigen::Vector3d d = tcp.linear().col(2);  // approach: from the palm toward the object
+  const double root_z = 0.5 * g.pad_height - g.finger_length;
+  const double half_x = 0.5 * g.palm_size.x(), half_y = 0.5 * g.palm_size.y();
+  const int nx = std::max(2, static_cast<int>(std::ceil(2 * half_x / spacing)) + 1);
+  const int ny = std::max(2, static_cast<int>(std::ceil(2 * half_y / spacing)) + 1);
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const Eigen::Vector3d origin =
+          tcp * Eigen::Vector3d(-half_x + 2 * half_x * i / (nx - 1.0),
+                                -half_y + 2 * half_y * j / (ny - 1.0), root_z);
+      const std::optional<LineHit> hit = first_ray_hit(mesh, origin, d);
+      const double t_mesh = hit ? hit->t : kInf;
+      const double t_parts = ray_parts_entry(parts, origin, d);
+      out.mesh = std::min(out.mesh, t_mesh);
+      out.parts = std::min(out.parts, t_parts);
+      if (t_parts < t_mesh && t_mesh < kInf)
+        out.stand_out = std::max(out.stand_out, t_mesh - t_parts);
+      if (t_parts < t_mesh - tolerance)
+        out.standing_out_gap = std::min(out.standing_out_gap, t_parts);
+    }
+  return out;
+}
+
 std::optional<ConvexPart> convex_part_of(const std::vector<Eigen::Vector3d>& points) {
   if (points.size() < 4) return std::nullopt;
   Eigen::MatrixXd m(3, static_cast<Eigen::Index>(points.size()));

@@ -32,6 +32,9 @@ struct DecompositionSettings {
   int resolution = 100000;            ///< voxels over the object's bounding box
   int max_vertices_per_part = 64;     ///< V-HACD m_maxNumVerticesPerCH
   double volume_error_percent = 1.0;  ///< V-HACD m_minimumVolumePercentErrorAllowed
+  /// V-HACD m_maxRecursionDepth: the voxel splitting stops after this many halvings (up to
+  /// 2^depth leaves, which V-HACD then merges down to max_parts).
+  int max_recursion_depth = 10;
 };
 
 /// The coarse level every concave object gets, and the refined level tried for a grasp whose

@@ -49,6 +49,24 @@ LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& bas
                              const Gripper& gripper, const Eigen::Isometry3d& tcp, double opening,
                              double planned_width, const LocalPartsSettings& settings);
 
+struct PalmClearance {
+  double mesh = 0.0;       ///< m, smallest gap from the palm's front face to the mesh
+  double parts = 0.0;      ///< m, the same to the parts
+  double stand_out = 0.0;  ///< m, largest (mesh gap - parts gap) over the rays, >= 0
+  /// m, smallest parts gap over the rays where the parts stand out by more than the
+  /// tolerance: how far the object must move toward the palm before the palm meets a part
+  /// where the mesh is not (+infinity: nowhere).
+  double standing_out_gap = 0.0;
+};
+
+/// How far the parts stand out of the mesh toward the palm: rays along the approach
+/// direction from the palm's front face (gripper_boxes' palm, a grid at `spacing` m), each
+/// compared where it meets the mesh and where it meets the first part (+infinity: neither).
+/// grasp_local_parts() does not remove parts on it (docs/validation.md measures why not).
+PalmClearance palm_clearance(const MeshBvh& mesh, const ConvexDecomposition& parts,
+                             const Gripper& gripper, const Eigen::Isometry3d& tcp, double spacing,
+                             double tolerance);
+
 /// A convex part (vertices, outward triangles, facet planes, volume) from the hull of the
 /// points (geometry/convex_hull.hpp); nullopt when the points are flat.
 std::optional<ConvexPart> convex_part_of(const std::vector<Eigen::Vector3d>& points);
