@@ -22,6 +22,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kCoarseRecursionDepth = 6;    // V-HACD halvings: up to 64 leaves
+constexpr int kCoarseResolution = 50000;    // voxels over the bounding box
 constexpr double kDegenerateFacet = 1e-20;  // m^2 (twice the area): no plane from it
 
 struct VhacdDeleter {
@@ -60,6 +61,7 @@ DecompositionSettings coarse_decomposition() {
   // parts was most of its time (docs/validation.md: 3.4 s -> 2.0 s CPU on a 16k-face scan,
   // the same voxel size and distance to the mesh).
   s.max_recursion_depth = kCoarseRecursionDepth;
+  s.resolution = kCoarseResolution;
   return s;
 }
 

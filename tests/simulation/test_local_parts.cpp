@@ -3,11 +3,13 @@
 // bridge a groove are left out, and grasps across the grooves are judged.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/mesh/mass.hpp"
+#include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
 #include "quadgrasp/simulation/concavity.hpp"
 #include "quadgrasp/simulation/local_parts.hpp"
@@ -146,4 +148,36 @@ TEST(LocalParts, PadsOnSlopesSteeperThanFrictionPushTheObjectOutAndItIsDropped) 
   EXPECT_EQ(r.result, ValidationOutcome::kDropped) << to_string(r.result) << ": " << r.reason;
   EXPECT_NE(r.reason.find("pushed the object out"), std::string::npos) << r.reason;
   EXPECT_GT(r.displacement, ValidationSettings{}.part_tolerance);
+}
+
+TEST(LocalParts, PalmClearanceMeasuresPartsStandingOutTowardThePalm) {
+  // The 50 x 50 x 100 mm box (top at z = 50 mm) gripped top-down with the TCP at z = 30 mm:
+  // the palm's front face lies finger_length - pad_height / 2 = 40 mm above the TCP, at
+  // z = 70 mm, 20 mm above the top. As its own hull the box stands out nowhere; a 40 x 40 mm
+  // slab reaching 2 mm above the top stands out 2 mm, 18 mm from the palm, which counts as
+  // standing out at a 1.5 mm tolerance and not at 2.5 mm.
+  const TriangleMesh mesh = make_box({0.05, 0.05, 0.1}, 2);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
+  const Gripper gripper;
+  const GraspPose grasp = top_down({0.0, 0.0, 0.03}, 0.05);
+  constexpr double kSpacing = 0.002;  // m
+  ConvexDecomposition parts;
+  parts.parts.push_back(*convex_part_of(mesh.vertices));
+  const PalmClearance own = palm_clearance(bvh, parts, gripper, grasp.tcp, kSpacing, 0.0015);
+  EXPECT_NEAR(own.mesh, 0.020, 1e-9);
+  EXPECT_NEAR(own.parts, 0.020, 1e-9);
+  EXPECT_NEAR(own.stand_out, 0.0, 1e-9);
+  EXPECT_TRUE(std::isinf(own.standing_out_gap));
+  std::vector<Eigen::Vector3d> slab;
+  for (double x : {-0.02, 0.02})
+    for (double y : {-0.02, 0.02})
+      for (double z : {0.04, 0.052}) slab.emplace_back(x, y, z);
+  parts.parts.push_back(*convex_part_of(slab));
+  const PalmClearance proud = palm_clearance(bvh, parts, gripper, grasp.tcp, kSpacing, 0.0015);
+  EXPECT_NEAR(proud.mesh, 0.020, 1e-9);
+  EXPECT_NEAR(proud.parts, 0.018, 1e-9);
+  EXPECT_NEAR(proud.stand_out, 0.002, 1e-9);
+  EXPECT_NEAR(proud.standing_out_gap, 0.018, 1e-9);
+  const PalmClearance loose = palm_clearance(bvh, parts, gripper, grasp.tcp, kSpacing, 0.0025);
+  EXPECT_TRUE(std::isinf(loose.standing_out_gap));
 }
