@@ -95,17 +95,17 @@ int main(int argc, char** argv) {
     const ConvexityAnalysis hull = analyse_convexity(mesh, mass.volume);
     row("convex hull (Qhull)", hull_as_parts(hull), cpu_seconds(start));
     // V-HACD's defaults but for parts and voxels (depth 10) at 16/50k and 32/50k, the last
-    // round's coarse level (32/100k, depth 10), the coarse level now (depth 6) and 50k voxels
-    // at that depth.
+    // round's coarse level (32/100k, depth 10), 100k voxels at depth 6 and the coarse level
+    // now (32/50k, depth 6).
     DecompositionSettings cheap;
     cheap.max_parts = 16;
     cheap.resolution = 50000;
     DecompositionSettings fewer_voxels;
     fewer_voxels.resolution = 50000;
-    DecompositionSettings shallow_few = coarse_decomposition();
-    shallow_few.resolution = 50000;
+    DecompositionSettings shallow = coarse_decomposition();
+    shallow.resolution = DecompositionSettings{}.resolution;
     for (const DecompositionSettings& settings :
-         {cheap, fewer_voxels, shallow_few, DecompositionSettings{}, coarse_decomposition(),
+         {cheap, fewer_voxels, DecompositionSettings{}, shallow, coarse_decomposition(),
           refined_decomposition()}) {
       if (argc > 1 && std::getenv("QUADGRASP_REPORT_SKIP_REFINED") &&
           settings.resolution == refined_decomposition().resolution)

@@ -300,9 +300,27 @@ LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& bas
       if (std::optional<ConvexPart> part = swept_piece(mesh, piece, d, s.contact_depth))
         pieces.push_back(std::move(*part));
   }
+  // The palm's front face, toward the object along the approach: a part standing out there
+  // would meet the palm where the object is not (docs/validation.md: on the shared scans a
+  // palm started inside such a part).
+  const Eigen::Vector3d approach = tcp.linear().col(2);
+  const double palm_x = 0.5 * g.palm_size.x(), palm_y = 0.5 * g.palm_size.y();
+  const int px = std::max(2, static_cast<int>(std::ceil(2 * palm_x / kStandOutRaySpacing)) + 1);
+  const int py = std::max(2, static_cast<int>(std::ceil(2 * palm_y / kStandOutRaySpacing)) + 1);
+  std::vector<StandOutRay> palm_rays;
+  for (int i = 0; i < px; ++i)
+    for (int j = 0; j < py; ++j) {
+      StandOutRay ray;
+      ray.origin = tcp * Eigen::Vector3d(-palm_x + 2 * palm_x * i / (px - 1.0),
+                                         -palm_y + 2 * palm_y * j / (py - 1.0), root_z);
+      const std::optional<LineHit> hit = first_ray_hit(mesh, ray.origin, approach);
+      ray.t_mesh = hit ? hit->t : kInf;
+      palm_rays.push_back(ray);
+    }
   for (const ConvexPart& part : base.parts) {
     if (left_out(part, rays[0], x_axis, s.tolerance, s.contact_depth) ||
-        left_out(part, rays[1], -x_axis, s.tolerance, s.contact_depth)) {
+        left_out(part, rays[1], -x_axis, s.tolerance, s.contact_depth) ||
+        left_out(part, palm_rays, approach, s.tolerance, s.contact_depth)) {
       ++out.base_removed;
       continue;
     }

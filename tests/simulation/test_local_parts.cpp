@@ -181,3 +181,36 @@ TEST(LocalParts, PalmClearanceMeasuresPartsStandingOutTowardThePalm) {
   const PalmClearance loose = palm_clearance(bvh, parts, gripper, grasp.tcp, kSpacing, 0.0025);
   EXPECT_TRUE(std::isinf(loose.standing_out_gap));
 }
+
+TEST(LocalParts, BasePartsStandingOutTowardThePalmAreLeftOut) {
+  // The box gripped top-down as above (palm 20 mm above its top, 60 mm wide along y; the
+  // 20 mm wide fingers and their stand-out rays span y +-10 mm). A base part at y 15-24 mm
+  // (beside the fingers, under the palm) inside the box under its top (z 40-49 mm) is kept;
+  // one reaching 2 mm above the top (more than the 1.5 mm tolerance) would meet the palm
+  // where the box is not and is left out; the pieces under the pads are built either way.
+  const TriangleMesh mesh = make_box({0.05, 0.05, 0.1}, 2);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
+  const Gripper gripper;
+  const GraspPose grasp = top_down({0.0, 0.0, 0.03}, 0.05);
+  const double opening = grasp.width + 2 * ValidationSettings{}.pregrasp_clearance;
+  auto slab_to = [](double top) {
+    std::vector<Eigen::Vector3d> slab;
+    for (double x : {-0.02, 0.02})
+      for (double y : {0.015, 0.024})
+        for (double z : {0.04, top}) slab.emplace_back(x, y, z);
+    ConvexDecomposition base;
+    base.parts.push_back(*convex_part_of(slab));
+    return base;
+  };
+  const LocalPartsSettings s;
+  const LocalParts inside =
+      grasp_local_parts(bvh, slab_to(0.049), gripper, grasp.tcp, opening, grasp.width, s);
+  EXPECT_EQ(inside.base_kept, 1);
+  EXPECT_EQ(inside.base_removed, 0);
+  EXPECT_GT(inside.pad_pieces, 0);
+  const LocalParts proud =
+      grasp_local_parts(bvh, slab_to(0.052), gripper, grasp.tcp, opening, grasp.width, s);
+  EXPECT_EQ(proud.base_kept, 0);
+  EXPECT_EQ(proud.base_removed, 1);
+  EXPECT_EQ(proud.pad_pieces, inside.pad_pieces);
+}

@@ -14,8 +14,9 @@
 //    (a ray from each of its vertices to the mesh's far side), at most `contact_depth`, so the
 //    part lies inside the object and is deeper than any indentation the width check accepts;
 //  - a base part that stands out of the mesh by more than `tolerance` on a ray from a pad or
-//    finger face (same footprint) toward the object is left out (it would meet the pad or the
-//    finger where the object is not); the other base parts stay, for the rest of the object.
+//    finger face (same footprint), or from the palm's front face along the approach, toward
+//    the object is left out (it would meet the pad, the finger or the palm where the object is
+//    not); the other base parts stay, for the rest of the object.
 // The result is then checked like any decomposition (concavity.hpp's pad_region_on_parts).
 //
 // Input: mesh BVH and base parts (metres, object frame), gripper, TCP pose, the simulated
@@ -62,7 +63,8 @@ struct PalmClearance {
 /// How far the parts stand out of the mesh toward the palm: rays along the approach
 /// direction from the palm's front face (gripper_boxes' palm, a grid at `spacing` m), each
 /// compared where it meets the mesh and where it meets the first part (+infinity: neither).
-/// grasp_local_parts() does not remove parts on it (docs/validation.md measures why not).
+/// grasp_local_parts() leaves out the base parts that stand out there by more than its
+/// tolerance; this measures what is left (docs/validation.md).
 PalmClearance palm_clearance(const MeshBvh& mesh, const ConvexDecomposition& parts,
                              const Gripper& gripper, const Eigen::Isometry3d& tcp, double spacing,
                              double tolerance);
