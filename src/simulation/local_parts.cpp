@@ -182,6 +182,22 @@ bool left_out(const ConvexPart& part, const std::vector<StandOutRay>& rays,
   return false;
 }
 
+// Ray origins on the palm's front face (the fingers' root plane, gripper_boxes' palm), a
+// grid at `spacing` over its x-y extent, in the object frame.
+std::vector<Eigen::Vector3d> palm_ray_origins(const Gripper& g, const Eigen::Isometry3d& tcp,
+                                              double spacing) {
+  const double root_z = 0.5 * g.pad_height - g.finger_length;
+  const double half_x = 0.5 * g.palm_size.x(), half_y = 0.5 * g.palm_size.y();
+  const int nx = std::max(2, static_cast<int>(std::ceil(2 * half_x / spacing)) + 1);
+  const int ny = std::max(2, static_cast<int>(std::ceil(2 * half_y / spacing)) + 1);
+  std::vector<Eigen::Vector3d> origins;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      origins.push_back(tcp * Eigen::Vector3d(-half_x + 2 * half_x * i / (nx - 1.0),
+                                              -half_y + 2 * half_y * j / (ny - 1.0), root_z));
+  return origins;
+}
+
 }  // namespace
 
 PalmClearance palm_clearance(const MeshBvh& mesh, const ConvexDecomposition& parts,
@@ -189,25 +205,17 @@ PalmClearance palm_clearance(const MeshBvh& mesh, const ConvexDecomposition& par
                              double tolerance) {
   PalmClearance out{kInf, kInf, 0.0, kInf};
   const Eigen::Vector3d d = tcp.linear().col(2);  // approach: from the palm toward the object
-  const double root_z = 0.5 * g.pad_height - g.finger_length;
-  const double half_x = 0.5 * g.palm_size.x(), half_y = 0.5 * g.palm_size.y();
-  const int nx = std::max(2, static_cast<int>(std::ceil(2 * half_x / spacing)) + 1);
-  const int ny = std::max(2, static_cast<int>(std::ceil(2 * half_y / spacing)) + 1);
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j) {
-      const Eigen::Vector3d origin =
-          tcp * Eigen::Vector3d(-half_x + 2 * half_x * i / (nx - 1.0),
-                                -half_y + 2 * half_y * j / (ny - 1.0), root_z);
-      const std::optional<LineHit> hit = first_ray_hit(mesh, origin, d);
-      const double t_mesh = hit ? hit->t : kInf;
-      const double t_parts = ray_parts_entry(parts, origin, d);
-      out.mesh = std::min(out.mesh, t_mesh);
-      out.parts = std::min(out.parts, t_parts);
-      if (t_parts < t_mesh && t_mesh < kInf)
-        out.stand_out = std::max(out.stand_out, t_mesh - t_parts);
-      if (t_parts < t_mesh - tolerance)
-        out.standing_out_gap = std::min(out.standing_out_gap, t_parts);
-    }
+  for (const Eigen::Vector3d& origin : palm_ray_origins(g, tcp, spacing)) {
+    const std::optional<LineHit> hit = first_ray_hit(mesh, origin, d);
+    const double t_mesh = hit ? hit->t : kInf;
+    const double t_parts = ray_parts_entry(parts, origin, d);
+    out.mesh = std::min(out.mesh, t_mesh);
+    out.parts = std::min(out.parts, t_parts);
+    if (t_parts < t_mesh && t_mesh < kInf)
+      out.stand_out = std::max(out.stand_out, t_mesh - t_parts);
+    if (t_parts < t_mesh - tolerance)
+      out.standing_out_gap = std::min(out.standing_out_gap, t_parts);
+  }
   return out;
 }
 
@@ -304,19 +312,14 @@ LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& bas
   // would meet the palm where the object is not (docs/validation.md: on the shared scans a
   // palm started inside such a part).
   const Eigen::Vector3d approach = tcp.linear().col(2);
-  const double palm_x = 0.5 * g.palm_size.x(), palm_y = 0.5 * g.palm_size.y();
-  const int px = std::max(2, static_cast<int>(std::ceil(2 * palm_x / kStandOutRaySpacing)) + 1);
-  const int py = std::max(2, static_cast<int>(std::ceil(2 * palm_y / kStandOutRaySpacing)) + 1);
   std::vector<StandOutRay> palm_rays;
-  for (int i = 0; i < px; ++i)
-    for (int j = 0; j < py; ++j) {
-      StandOutRay ray;
-      ray.origin = tcp * Eigen::Vector3d(-palm_x + 2 * palm_x * i / (px - 1.0),
-                                         -palm_y + 2 * palm_y * j / (py - 1.0), root_z);
-      const std::optional<LineHit> hit = first_ray_hit(mesh, ray.origin, approach);
-      ray.t_mesh = hit ? hit->t : kInf;
-      palm_rays.push_back(ray);
-    }
+  for (const Eigen::Vector3d& origin : palm_ray_origins(g, tcp, kStandOutRaySpacing)) {
+    StandOutRay ray;
+    ray.origin = origin;
+    const std::optional<LineHit> hit = first_ray_hit(mesh, origin, approach);
+    ray.t_mesh = hit ? hit->t : kInf;
+    palm_rays.push_back(ray);
+  }
   for (const ConvexPart& part : base.parts) {
     if (left_out(part, rays[0], x_axis, s.tolerance, s.contact_depth) ||
         left_out(part, rays[1], -x_axis, s.tolerance, s.contact_depth) ||
