@@ -57,9 +57,12 @@ ConvexPart part_from_hull(const VHACD::IVHACD::ConvexHull& hull) {
 
 DecompositionSettings coarse_decomposition() {
   DecompositionSettings s;
-  // 2^6 = 64 leaves, twice the parts kept: V-HACD's merge of up to 2^10 leaves down to 32
-  // parts was most of its time (docs/validation.md: 3.4 s -> 2.0 s CPU on a 16k-face scan,
-  // the same voxel size and distance to the mesh).
+  // The base only keeps the object out of the fingers and palm away from the pads (the pads
+  // get the mesh's own pieces, local_parts.hpp), so its time matters more than its detail:
+  // 2^6 = 64 leaves, twice the parts kept (V-HACD's merge of up to 2^10 leaves down to 32
+  // parts was most of its time), and 50k voxels (docs/validation.md: 3.4 s -> 1.2 s CPU on
+  // the soup can, 6.9 s -> 2.1 s on the tennis ball, the mean distance to the mesh within
+  // 0.1 mm).
   s.max_recursion_depth = kCoarseRecursionDepth;
   s.resolution = kCoarseResolution;
   return s;
