@@ -3,11 +3,13 @@
 // bridge a groove are left out, and grasps across the grooves are judged.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/mesh/mass.hpp"
+#include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
 #include "quadgrasp/simulation/concavity.hpp"
 #include "quadgrasp/simulation/local_parts.hpp"
@@ -146,4 +148,69 @@ TEST(LocalParts, PadsOnSlopesSteeperThanFrictionPushTheObjectOutAndItIsDropped) 
   EXPECT_EQ(r.result, ValidationOutcome::kDropped) << to_string(r.result) << ": " << r.reason;
   EXPECT_NE(r.reason.find("pushed the object out"), std::string::npos) << r.reason;
   EXPECT_GT(r.displacement, ValidationSettings{}.part_tolerance);
+}
+
+TEST(LocalParts, PalmClearanceMeasuresPartsStandingOutTowardThePalm) {
+  // The 50 x 50 x 100 mm box (top at z = 50 mm) gripped top-down with the TCP at z = 30 mm:
+  // the palm's front face lies finger_length - pad_height / 2 = 40 mm above the TCP, at
+  // z = 70 mm, 20 mm above the top. As its own hull the box stands out nowhere; a 40 x 40 mm
+  // slab reaching 2 mm above the top stands out 2 mm, 18 mm from the palm, which counts as
+  // standing out at a 1.5 mm tolerance and not at 2.5 mm.
+  const TriangleMesh mesh = make_box({0.05, 0.05, 0.1}, 2);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
+  const Gripper gripper;
+  const GraspPose grasp = top_down({0.0, 0.0, 0.03}, 0.05);
+  constexpr double kSpacing = 0.002;  // m
+  ConvexDecomposition parts;
+  parts.parts.push_back(*convex_part_of(mesh.vertices));
+  const PalmClearance own = palm_clearance(bvh, parts, gripper, grasp.tcp, kSpacing, 0.0015);
+  EXPECT_NEAR(own.mesh, 0.020, 1e-9);
+  EXPECT_NEAR(own.parts, 0.020, 1e-9);
+  EXPECT_NEAR(own.stand_out, 0.0, 1e-9);
+  EXPECT_TRUE(std::isinf(own.standing_out_gap));
+  std::vector<Eigen::Vector3d> slab;
+  for (double x : {-0.02, 0.02})
+    for (double y : {-0.02, 0.02})
+      for (double z : {0.04, 0.052}) slab.emplace_back(x, y, z);
+  parts.parts.push_back(*convex_part_of(slab));
+  const PalmClearance proud = palm_clearance(bvh, parts, gripper, grasp.tcp, kSpacing, 0.0015);
+  EXPECT_NEAR(proud.mesh, 0.020, 1e-9);
+  EXPECT_NEAR(proud.parts, 0.018, 1e-9);
+  EXPECT_NEAR(proud.stand_out, 0.002, 1e-9);
+  EXPECT_NEAR(proud.standing_out_gap, 0.018, 1e-9);
+  const PalmClearance loose = palm_clearance(bvh, parts, gripper, grasp.tcp, kSpacing, 0.0025);
+  EXPECT_TRUE(std::isinf(loose.standing_out_gap));
+}
+
+TEST(LocalParts, BasePartsStandingOutTowardThePalmAreLeftOut) {
+  // The box gripped top-down as above (palm 20 mm above its top, 60 mm wide along y; the
+  // 20 mm wide fingers and their stand-out rays span y +-10 mm). A base part at y 15-24 mm
+  // (beside the fingers, under the palm) inside the box under its top (z 40-49 mm) is kept;
+  // one reaching 2 mm above the top (more than the 1.5 mm tolerance) would meet the palm
+  // where the box is not and is left out; the pieces under the pads are built either way.
+  const TriangleMesh mesh = make_box({0.05, 0.05, 0.1}, 2);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
+  const Gripper gripper;
+  const GraspPose grasp = top_down({0.0, 0.0, 0.03}, 0.05);
+  const double opening = grasp.width + 2 * ValidationSettings{}.pregrasp_clearance;
+  auto slab_to = [](double top) {
+    std::vector<Eigen::Vector3d> slab;
+    for (double x : {-0.02, 0.02})
+      for (double y : {0.015, 0.024})
+        for (double z : {0.04, top}) slab.emplace_back(x, y, z);
+    ConvexDecomposition base;
+    base.parts.push_back(*convex_part_of(slab));
+    return base;
+  };
+  const LocalPartsSettings s;
+  const LocalParts inside =
+      grasp_local_parts(bvh, slab_to(0.049), gripper, grasp.tcp, opening, grasp.width, s);
+  EXPECT_EQ(inside.base_kept, 1);
+  EXPECT_EQ(inside.base_removed, 0);
+  EXPECT_GT(inside.pad_pieces, 0);
+  const LocalParts proud =
+      grasp_local_parts(bvh, slab_to(0.052), gripper, grasp.tcp, opening, grasp.width, s);
+  EXPECT_EQ(proud.base_kept, 0);
+  EXPECT_EQ(proud.base_removed, 1);
+  EXPECT_EQ(proud.pad_pieces, inside.pad_pieces);
 }

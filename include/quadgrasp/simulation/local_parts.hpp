@@ -14,8 +14,9 @@
 //    (a ray from each of its vertices to the mesh's far side), at most `contact_depth`, so the
 //    part lies inside the object and is deeper than any indentation the width check accepts;
 //  - a base part that stands out of the mesh by more than `tolerance` on a ray from a pad or
-//    finger face (same footprint) toward the object is left out (it would meet the pad or the
-//    finger where the object is not); the other base parts stay, for the rest of the object.
+//    finger face (same footprint), or from the palm's front face along the approach, toward
+//    the object is left out (it would meet the pad, the finger or the palm where the object is
+//    not); the other base parts stay, for the rest of the object.
 // The result is then checked like any decomposition (concavity.hpp's pad_region_on_parts).
 //
 // Input: mesh BVH and base parts (metres, object frame), gripper, TCP pose, the simulated
@@ -48,6 +49,25 @@ struct LocalParts {
 LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& base,
                              const Gripper& gripper, const Eigen::Isometry3d& tcp, double opening,
                              double planned_width, const LocalPartsSettings& settings);
+
+struct PalmClearance {
+  double mesh = 0.0;       ///< m, smallest gap from the palm's front face to the mesh
+  double parts = 0.0;      ///< m, the same to the parts
+  double stand_out = 0.0;  ///< m, largest (mesh gap - parts gap) over the rays, >= 0
+  /// m, smallest parts gap over the rays where the parts stand out by more than the
+  /// tolerance: how far the object must move toward the palm before the palm meets a part
+  /// where the mesh is not (+infinity: nowhere).
+  double standing_out_gap = 0.0;
+};
+
+/// How far the parts stand out of the mesh toward the palm: rays along the approach
+/// direction from the palm's front face (gripper_boxes' palm, a grid at `spacing` m), each
+/// compared where it meets the mesh and where it meets the first part (+infinity: neither).
+/// grasp_local_parts() leaves out the base parts that stand out there by more than its
+/// tolerance; this measures what is left (docs/validation.md).
+PalmClearance palm_clearance(const MeshBvh& mesh, const ConvexDecomposition& parts,
+                             const Gripper& gripper, const Eigen::Isometry3d& tcp, double spacing,
+                             double tolerance);
 
 /// A convex part (vertices, outward triangles, facet planes, volume) from the hull of the
 /// points (geometry/convex_hull.hpp); nullopt when the points are flat.
