@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "scene_impl.hpp"
 
@@ -165,6 +166,20 @@ std::string millimetres(double metres) {
 
 // The test at one collision level. `off_mesh` is set when a contact lies off the mesh (the
 // caller may retry on a finer level).
+// A hand contact farther than the part tolerance from the mesh: the collision parts are not
+// the object there, so the test says nothing (not_validated, with the distance).
+std::optional<DirectionResult> off_mesh_result(const ValidationScene::Impl& scene,
+                                               const SceneIds& ids, const mjModel* m,
+                                               const mjData* d, const ValidationSettings& s,
+                                               DirectionResult& result, bool& off_mesh) {
+  const double off = contacts_off_mesh(scene, ids, m, d);
+  if (!(off > s.part_tolerance)) return std::nullopt;
+  off_mesh = true;
+  result.pad_part_distance = std::max(result.pad_part_distance, off);
+  return with(result, ValidationOutcome::kNotValidated,
+              "concave: a contact lies " + millimetres(off) + " off the mesh");
+}
+
 DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLevel& level,
                          mjModel* m, mjData* d, const GraspPose& grasp, DirectionResult result,
                          double opening, bool& off_mesh) {
@@ -243,15 +258,7 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
     return with(result, ValidationOutcome::kShapeMismatch,
                 "a pad does not touch the object after closing");
   }
-  {
-    const double off = contacts_off_mesh(scene, ids, m, d);
-    if (off > s.part_tolerance) {
-      off_mesh = true;
-      result.pad_part_distance = std::max(result.pad_part_distance, off);
-      return with(result, ValidationOutcome::kNotValidated,
-                  "concave: a contact lies " + millimetres(off) + " off the mesh");
-    }
-  }
+  if (auto off = off_mesh_result(scene, ids, m, d, s, result, off_mesh)) return *off;
   // Where the object's surface is: the pads' gap plus how deep each pad sank in, so the
   // check does not depend on the contact softness.
   result.contact_width = *result.closed_width + closed.indentation_left + closed.indentation_right;
@@ -321,15 +328,7 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
   const ContactSummary after = summarise_contacts(m, d, ids);
   if (lost || !after.pad_left || !after.pad_right)
     return with(result, ValidationOutcome::kDropped, "the object left a pad");
-  {
-    const double off = contacts_off_mesh(scene, ids, m, d);
-    if (off > s.part_tolerance) {
-      off_mesh = true;
-      result.pad_part_distance = std::max(result.pad_part_distance, off);
-      return with(result, ValidationOutcome::kNotValidated,
-                  "concave: a contact lies " + millimetres(off) + " off the mesh");
-    }
-  }
+  if (auto off = off_mesh_result(scene, ids, m, d, s, result, off_mesh)) return *off;
   if (after.palm) return with(result, ValidationOutcome::kOnPalm, "the object rests on the palm");
   if (!tug && result.displacement > scene.max_displacement)
     return with(result, ValidationOutcome::kSlipped, "the object moved on the pads");
