@@ -61,6 +61,7 @@ HullAgreement pad_region_check(const MeshBvh& mesh, Entry entry, const Gripper& 
   for (int side : {-1, 1}) {
     struct Ray {
       double t_model, t_mesh;
+      Eigen::Vector3d origin;
     };
     std::vector<Ray> rays;
     const Eigen::Vector3d direction = -side * x_axis;  // from the pad toward the object
@@ -79,7 +80,7 @@ HullAgreement pad_region_check(const MeshBvh& mesh, Entry entry, const Gripper& 
         // A ray that meets neither cannot be pressed; one that meets only the mesh is a
         // place where the pad would press the object and the stand-in has nothing.
         if (!std::isfinite(t) && !hit) continue;
-        rays.push_back({t, hit ? hit->t : kInf});
+        rays.push_back({t, hit ? hit->t : kInf, origin});
       }
     }
     if (rays.empty()) continue;  // this pad meets nothing: the simulation will tell
@@ -91,9 +92,18 @@ HullAgreement pad_region_check(const MeshBvh& mesh, Entry entry, const Gripper& 
     for (const Ray& r : rays) {
       // Where the pad presses the stand-in, or would press the mesh.
       if (r.t_model > model_min + contact_depth && r.t_mesh > mesh_min + contact_depth) continue;
-      const double gap = std::isfinite(r.t_mesh) && std::isfinite(r.t_model)
-                             ? std::abs(r.t_mesh - r.t_model)
-                             : kInf;
+      // The stand-in met behind the mesh: how much farther the pad travels. Met first (the
+      // entry is outside the object): how far that surface is from the mesh, which on a ray
+      // grazing past the mesh (level with a rim's top: the mesh met far away or not at all)
+      // is much less than the difference along the ray. Only the mesh met: the pad would
+      // press where the stand-in has nothing.
+      double gap = kInf;
+      if (std::isfinite(r.t_model) && r.t_model >= r.t_mesh) {
+        gap = r.t_model - r.t_mesh;
+      } else if (std::isfinite(r.t_model)) {
+        gap = std::min(r.t_mesh - r.t_model,
+                       distance_to_mesh(mesh, r.origin + r.t_model * direction));
+      }
       result.worst_gap = std::max(result.worst_gap, gap);
       if (gap > tolerance) {
         result.agrees = false;

@@ -152,6 +152,14 @@ std::optional<ConvexPart> swept_piece(const MeshBvh& bvh, const std::vector<int>
       depth = std::min(depth, hit->t + kRayStart);
     for (int k = 0; k < 3; ++k) ids.insert(mesh.faces[static_cast<size_t>(f)][k]);
   }
+  // And from the vertices the sweep moves: where the wall thins toward a rim, a vertex's
+  // swept copy would otherwise come out of the far side.
+  for (int v : ids) {
+    const Eigen::Vector3d& p = mesh.vertices[static_cast<size_t>(v)];
+    if (const std::optional<LineHit> hit = first_ray_hit(bvh, p + kRayStart * d, d);
+        hit && hit->t + kRayStart >= kMinPartThickness)
+      depth = std::min(depth, hit->t + kRayStart);
+  }
   if (depth < kMinPartThickness) return std::nullopt;
   std::vector<Eigen::Vector3d> points;
   for (int v : ids) {

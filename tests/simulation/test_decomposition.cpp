@@ -2,9 +2,9 @@
 // on it: a box with grooves under the pads (analytic), the soup can's planned grasps.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/gripper/load.hpp"
@@ -90,7 +90,7 @@ TEST(Decomposition, GroovedBoxGraspAcrossTheGroovesIsJudged) {
 
 TEST(Decomposition, ShallowGroovesTheHullAndTheVoxelPartsBridgeAreOffByTheGrooveDepth) {
   // 3 mm deep, 4 mm tall grooves: hull / mesh 1.005 (below the concave ratio). The mesh's
-  // hull bridges the grooves under the pads 3 mm off the mesh, and so do the coarse voxel
+  // hull bridges the grooves under the pads 2-3 mm off the mesh, and so do the coarse voxel
   // parts (1.4 mm voxels): neither is simulated there (test_local_parts.cpp: the parts built
   // around the grasp are).
   const GroovedBox b;
@@ -105,7 +105,9 @@ TEST(Decomposition, ShallowGroovesTheHullAndTheVoxelPartsBridgeAreOffByTheGroove
   const HullAgreement hull = pad_region_on_hull(bvh, scene.convexity(), Gripper{}, grasp.tcp,
                                                 opening, s.width_tolerance, s.part_tolerance);
   EXPECT_FALSE(hull.agrees);
-  EXPECT_NEAR(hull.worst_gap, b.d, 1e-9);
+  // The hull's face over a groove's mouth, where the pads' middle ray meets it, lies the
+  // groove's half height (w) from its walls and d from its floor.
+  EXPECT_NEAR(hull.worst_gap, std::min(b.d, b.w), 1e-9);
   const auto coarse = suite_cache()->get(mesh, mesh_hash(mesh), coarse_decomposition());
   const HullAgreement parts = pad_region_on_parts(bvh, *coarse, Gripper{}, grasp.tcp, opening,
                                                   s.width_tolerance, s.part_tolerance);
