@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "quadgrasp/candidates/candidate.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp::detail {
 

@@ -7,9 +7,9 @@
 #include <numeric>
 
 #include "cluster.hpp"
+#include "quadgrasp/segmentation/boundary.hpp"
 #include "quadgrasp/segmentation/classify.hpp"
 #include "quadgrasp/segmentation/refine.hpp"
-#include "quadgrasp/surfaces/boundary.hpp"
 
 namespace quadgrasp::segmentation {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp::testing {
 

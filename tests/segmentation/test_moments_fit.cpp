@@ -5,9 +5,9 @@
 #include <numbers>
 
 #include "quadgrasp/mesh/primitives.hpp"
+#include "quadgrasp/segmentation/canonical.hpp"
 #include "quadgrasp/segmentation/fit.hpp"
 #include "quadgrasp/segmentation/moments.hpp"
-#include "quadgrasp/surfaces/canonical.hpp"
 
 using namespace quadgrasp;
 using namespace quadgrasp::segmentation;

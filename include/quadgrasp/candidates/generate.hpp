@@ -37,7 +37,7 @@
 #include "quadgrasp/candidates/antipodal.hpp"
 #include "quadgrasp/candidates/candidate.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

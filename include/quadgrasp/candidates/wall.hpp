@@ -18,7 +18,7 @@
 #include "quadgrasp/candidates/candidate.hpp"
 #include "quadgrasp/candidates/generate.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

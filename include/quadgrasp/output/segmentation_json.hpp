@@ -19,7 +19,7 @@
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/mesh/report.hpp"
 #include "quadgrasp/segmentation/segment.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

@@ -42,7 +42,7 @@
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/quality/rating.hpp"
 #include "quadgrasp/screening/screen.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

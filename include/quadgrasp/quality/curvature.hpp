@@ -16,7 +16,7 @@
 
 #include <Eigen/Core>
 
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

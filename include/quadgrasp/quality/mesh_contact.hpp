@@ -33,7 +33,7 @@
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/quality/pressure.hpp"
 #include "quadgrasp/quality/rating.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

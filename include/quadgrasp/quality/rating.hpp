@@ -50,7 +50,7 @@
 #include "quadgrasp/model/object_model.hpp"
 #include "quadgrasp/quality/pressure.hpp"
 #include "quadgrasp/quality/wrench_space.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

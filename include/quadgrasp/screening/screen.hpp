@@ -43,7 +43,7 @@
 #include "quadgrasp/gripper/gripper.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/model/object_model.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

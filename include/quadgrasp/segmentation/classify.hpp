@@ -23,9 +23,9 @@
 #include <vector>
 
 #include "quadgrasp/mesh/mesh.hpp"
+#include "quadgrasp/segmentation/canonical.hpp"
 #include "quadgrasp/segmentation/fit.hpp"
 #include "quadgrasp/segmentation/segment.hpp"
-#include "quadgrasp/surfaces/canonical.hpp"
 
 namespace quadgrasp::segmentation {
 

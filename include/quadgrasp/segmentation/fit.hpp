@@ -18,7 +18,7 @@
 
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/segmentation/moments.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp::segmentation {
 

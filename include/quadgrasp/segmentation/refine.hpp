@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "quadgrasp/mesh/mesh.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp::segmentation {
 

@@ -29,8 +29,8 @@
 
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/mesh/topology.hpp"
-#include "quadgrasp/surfaces/canonical.hpp"
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/canonical.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

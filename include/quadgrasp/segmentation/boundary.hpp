@@ -5,7 +5,7 @@
 // normal. Output: BoundaryEllipse: centre, major/minor axes in the plane and semi-axes.
 #pragma once
 
-#include "quadgrasp/surfaces/surface.hpp"
+#include "quadgrasp/segmentation/surface.hpp"
 
 namespace quadgrasp {
 

@@ -1,4 +1,4 @@
-#include "quadgrasp/surfaces/canonical.hpp"
+#include "quadgrasp/segmentation/canonical.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "quadgrasp/surfaces/boundary.hpp"
+#include "quadgrasp/segmentation/boundary.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
