@@ -22,8 +22,8 @@ Surface plane_surface(int id, const Eigen::Vector3d& normal, double offset) {
   Surface s;
   s.id = id;
   s.type = SurfaceType::kPlane;
-  s.normal = normal;
-  s.offset = offset;
+  s.plane().normal = normal;
+  s.plane().offset = offset;
   s.quadric.b = normal;
   s.quadric.c = -offset;
   return s;
@@ -35,6 +35,10 @@ Surface ellipsoid_surface(int id, const Eigen::Vector3d& radii) {
   s.type = SurfaceType::kEllipsoid;
   s.quadric.A = radii.cwiseInverse().cwiseAbs2().asDiagonal();
   s.quadric.c = -1.0;
+  QuadricPart part;
+  part.coefficients = radii.cwiseInverse().cwiseAbs2();
+  part.radii = radii;
+  s.part = part;
   return s;
 }
 

@@ -34,7 +34,7 @@ void run_refinement(benchmark::State& state, const std::string& path) {
   initial.cylinder = surface.type == SurfaceType::kEllipticCylinder;
   initial.center = surface.center;
   initial.rotation = surface.rotation;
-  initial.radii = surface.radii;
+  initial.radii = surface.radii();
   if (initial.cylinder) initial.radii[2] = 1.0;
   std::vector<int> slot_of_vertex(static_cast<size_t>(loaded.mesh.vertex_count()), -1);
   for (auto _ : state) {

@@ -54,7 +54,7 @@ class Surface:
     rotation: npt.NDArray[np.float64]
     radii: npt.NDArray[np.float64]
     axis: npt.NDArray[np.float64]
-    normal: npt.NDArray[np.float64]
+    normal: Optional[npt.NDArray[np.float64]]
     convex: bool
     neighbors: list[int]
 

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <map>
+#include <optional>
 
 #include "bindings.hpp"
 #include "quadgrasp/core/error.hpp"
@@ -256,10 +257,18 @@ void bind_mesh(py::module_& m) {
       .def_readonly("rms_error", &Surface::rms_error, "m, the faces' RMS distance to the fit")
       .def_readonly("center", &Surface::center, "(3,) m: canonical frame origin")
       .def_readonly("rotation", &Surface::rotation, "(3, 3): canonical axes as columns")
-      .def_readonly("radii", &Surface::radii, "(3,) m, semi-axes (inf where flat)")
-      .def_readonly("axis", &Surface::axis, "(3,) unit: cylinder / hyperboloid axis")
-      .def_readonly("normal", &Surface::normal, "(3,) unit: a plane's outward normal")
-      .def_readonly("convex", &Surface::convex)
+      .def_property_readonly("radii", &Surface::radii, "(3,) m, semi-axes (inf where flat)")
+      .def_property_readonly("axis", &Surface::axis,
+                             "(3,) unit: cylinder / hyperboloid axis (a plane: its normal)")
+      .def_property_readonly(
+          "normal",
+          [](const Surface& s) -> std::optional<Eigen::Vector3d> {
+            if (!s.is_plane_fit()) return std::nullopt;
+            return s.plane().normal;
+          },
+          "(3,) unit: a plane's outward normal; None for a quadric")
+      .def_property_readonly("convex", &Surface::convex,
+                             "the object lies inside the surface over the patch")
       .def_readonly("neighbors", &Surface::neighbors)
       .def("__repr__", [](const Surface& s) {
         return "<quadgrasp.Surface " + std::to_string(s.id) + " " + to_string(s.type) + ", " +

@@ -18,10 +18,11 @@ constexpr double kDegenerateApproachNorm = 1e-6;
 // Quadrics: the gradient of the canonical form a x^2 + b y^2 + c z^2 - 1, flipped for concave
 // patches (the object lies outside the quadric there).
 Eigen::Vector3d object_normal(const Surface& s, const Eigen::Vector3d& x) {
-  if (s.type == SurfaceType::kPlane) return s.normal;
+  if (s.is_plane_fit()) return s.plane().normal;
+  const QuadricPart& q = s.quadric_part();
   const Eigen::Vector3d local = s.rotation.transpose() * (x - s.center);
-  Eigen::Vector3d n = s.rotation * s.canonical_coefficients.cwiseProduct(local);
-  if (!s.convex) n = -n;
+  Eigen::Vector3d n = s.rotation * q.coefficients.cwiseProduct(local);
+  if (!q.convex) n = -n;
   const double norm = n.norm();
   return norm > 0.0 ? Eigen::Vector3d(n / norm) : Eigen::Vector3d::Zero();
 }
@@ -91,7 +92,7 @@ std::vector<Candidate> pair_postures(const TriangleMesh& mesh, CandidateKind kin
   const Eigen::Vector3d span = ref_b - ref_a;
   const double length = span.norm();
   const Eigen::Vector3d dir =
-      length > kCoincidentPoints ? Eigen::Vector3d(span / length) : a.normal * -1.0;
+      length > kCoincidentPoints ? Eigen::Vector3d(span / length) : -a.plane().normal;
   Rejection rejection = pair_rejection;
   Eigen::Vector3d pa = ref_a;
   Eigen::Vector3d pb = ref_b;
@@ -214,13 +215,15 @@ std::vector<Candidate> quadric_plane_candidates(const TriangleMesh& mesh, const 
   const bool ellipsoid = quadric.type == SurfaceType::kEllipsoid;
   const bool cylinder = quadric.type == SurfaceType::kEllipticCylinder;
   if (!ellipsoid && !cylinder) return {};
-  const Eigen::Vector3d& coeff = quadric.canonical_coefficients;
+  const QuadricPart& shape = quadric.quadric_part();
+  const PlanePart& flat = plane.plane();
+  const Eigen::Vector3d& coeff = shape.coefficients;
   if (!all_positive(coeff, ellipsoid ? 3 : 2)) return {};
 
   // Wanted: the quadric point whose object normal is -n_p. In the canonical frame the
   // quadric's own outward normal at x is D x (D = diag(a, b, c)); concave patches flip it.
-  Eigen::Vector3d m = quadric.rotation.transpose() * (-plane.normal);
-  if (!quadric.convex) m = -m;
+  Eigen::Vector3d m = quadric.rotation.transpose() * (-flat.normal);
+  if (!shape.convex) m = -m;
   const Eigen::Vector3d g_p = reference_point(plane);
   Eigen::Vector3d local;
   if (ellipsoid) {
@@ -236,18 +239,18 @@ std::vector<Candidate> quadric_plane_candidates(const TriangleMesh& mesh, const 
     const Eigen::Vector3d dinv_m(m_xy.x() / coeff.x(), m_xy.y() / coeff.y(), 0.0);
     local = dinv_m / std::sqrt(m_xy.dot(dinv_m));
     const double z = quadric.rotation.col(2).dot(g_p - quadric.center);
-    local.z() = std::clamp(z, quadric.axis_min, std::max(quadric.axis_min, quadric.axis_max));
+    local.z() = std::clamp(z, shape.axis_min, std::max(shape.axis_min, shape.axis_max));
   }
   const Eigen::Vector3d p_e = quadric.center + quadric.rotation * local;
 
   // The perpendicular from p_e toward the plane must meet the quadric's own cluster near p_e.
   Rejection rejection = Rejection::kNone;
   const std::optional<LineHit> foot =
-      nearest_hit(intersect_line(mesh, quadric.faces, p_e, plane.normal), 0.0);
+      nearest_hit(intersect_line(mesh, quadric.faces, p_e, flat.normal), 0.0);
   if (!foot || std::abs(foot->t) > options.on_surface_distance) {
     rejection = Rejection::kOffSurface;
   }
-  const BoundaryEllipse& e = plane.boundary_ellipse;
+  const BoundaryEllipse& e = flat.boundary_ellipse;
   return pair_postures(mesh,
                        ellipsoid ? CandidateKind::kEllipsoidPlane : CandidateKind::kCylinderPlane,
                        plane, g_p, quadric, p_e, {e.major_axis, e.minor_axis}, rejection);
@@ -257,18 +260,20 @@ std::vector<Candidate> plane_plane_candidates(const TriangleMesh& mesh, const Su
                                               const Surface& second,
                                               const CandidateOptions& options) {
   if (first.type != SurfaceType::kPlane || second.type != SurfaceType::kPlane) return {};
-  if (first.normal.dot(second.normal) > -std::cos(options.parallel_tolerance)) return {};
+  const PlanePart& p1 = first.plane();
+  const PlanePart& p2 = second.plane();
+  if (p1.normal.dot(p2.normal) > -std::cos(options.parallel_tolerance)) return {};
   const Eigen::Vector3d g1 = reference_point(first);
   const Eigen::Vector3d g2 = reference_point(second);
   const Eigen::Vector3d m_p = 0.5 * (g1 + g2);
   // Overlap: the perpendiculars from m_p onto both planes land on both clusters.
   Rejection rejection = Rejection::kNone;
-  if (intersect_line(mesh, first.faces, m_p, first.normal).empty() ||
-      intersect_line(mesh, second.faces, m_p, second.normal).empty()) {
+  if (intersect_line(mesh, first.faces, m_p, p1.normal).empty() ||
+      intersect_line(mesh, second.faces, m_p, p2.normal).empty()) {
     rejection = Rejection::kNoOverlap;
   }
-  const BoundaryEllipse& e1 = first.boundary_ellipse;
-  const BoundaryEllipse& e2 = second.boundary_ellipse;
+  const BoundaryEllipse& e1 = p1.boundary_ellipse;
+  const BoundaryEllipse& e2 = p2.boundary_ellipse;
   return pair_postures(mesh, CandidateKind::kPlanePlane, first, g1, second, g2,
                        {e1.major_axis, e1.minor_axis, e2.major_axis, e2.minor_axis}, rejection);
 }
@@ -276,26 +281,25 @@ std::vector<Candidate> plane_plane_candidates(const TriangleMesh& mesh, const Su
 std::vector<Candidate> single_surface_candidates(const TriangleMesh& mesh, const Surface& s,
                                                  const CandidateOptions& options) {
   std::vector<Candidate> out;
-  if (!s.convex) return out;
+  if (s.is_plane_fit() || !s.convex()) return out;
+  const QuadricPart& q = s.quadric_part();
   const Eigen::Matrix3d& r = s.rotation;
-  if (s.type == SurfaceType::kEllipsoid && all_positive(s.canonical_coefficients, 3)) {
+  if (s.type == SurfaceType::kEllipsoid && all_positive(q.coefficients, 3)) {
     for (int i = 0; i < 3; ++i) {
       single_postures(mesh, CandidateKind::kEllipsoid, s, s.center, r.col(i),
                       {r.col((i + 1) % 3), r.col((i + 2) % 3)}, out);
     }
-  } else if (s.type == SurfaceType::kEllipticCylinder &&
-             all_positive(s.canonical_coefficients, 2)) {
+  } else if (s.type == SurfaceType::kEllipticCylinder && all_positive(q.coefficients, 2)) {
     const int n = std::max(options.cylinder_positions, 0);
     for (int k = 0; k < n; ++k) {
-      const double along = s.axis_min + (k + 0.5) / n * (s.axis_max - s.axis_min);
+      const double along = q.axis_min + (k + 0.5) / n * (q.axis_max - q.axis_min);
       const Eigen::Vector3d through = s.center + along * r.col(2);
       for (int i = 0; i < 2; ++i) {
         single_postures(mesh, CandidateKind::kCylinder, s, through, r.col(i),
                         {r.col(1 - i), r.col(2)}, out);
       }
     }
-  } else if (s.type == SurfaceType::kHyperboloidOneSheet &&
-             all_positive(s.canonical_coefficients, 2)) {
+  } else if (s.type == SurfaceType::kHyperboloidOneSheet && all_positive(q.coefficients, 2)) {
     for (int i = 0; i < 2; ++i) {
       single_postures(mesh, CandidateKind::kHyperboloid, s, s.center, r.col(i),
                       {r.col(1 - i), r.col(2)}, out);

@@ -13,17 +13,21 @@ namespace quadgrasp {
 namespace {
 
 bool positive_section(const Surface& s) {
-  return s.type == SurfaceType::kEllipticCylinder && s.canonical_coefficients.x() > 0.0 &&
-         s.canonical_coefficients.y() > 0.0;
+  return s.type == SurfaceType::kEllipticCylinder && s.quadric_part().coefficients.x() > 0.0 &&
+         s.quadric_part().coefficients.y() > 0.0;
 }
 
-double mean_radius(const Surface& s) { return std::sqrt(s.radii.x() * s.radii.y()); }
+double mean_radius(const Surface& s) {
+  const Eigen::Vector3d& r = s.quadric_part().radii;
+  return std::sqrt(r.x() * r.y());
+}
 
 // The patch's extent along the unit axis `a`, as distances along a from the origin.
 std::pair<double, double> axial_extent(const Surface& s, const Eigen::Vector3d& a) {
   const double c = s.center.dot(a);
-  const double sign = s.axis.dot(a) >= 0.0 ? 1.0 : -1.0;
-  const double lo = c + sign * s.axis_min, hi = c + sign * s.axis_max;
+  const double sign = s.axis().dot(a) >= 0.0 ? 1.0 : -1.0;
+  const QuadricPart& q = s.quadric_part();
+  const double lo = c + sign * q.axis_min, hi = c + sign * q.axis_max;
   return {std::min(lo, hi), std::max(lo, hi)};
 }
 
@@ -63,16 +67,17 @@ double mesh_rim(const TriangleMesh& mesh, const Eigen::Vector3d& a, const Eigen:
 
 bool is_wall_pair(const Surface& outer, const Surface& inner, const CandidateOptions& options) {
   if (!positive_section(outer) || !positive_section(inner)) return false;
-  if (!outer.convex || inner.convex) return false;
-  if (std::abs(outer.axis.dot(inner.axis)) < std::cos(options.parallel_tolerance)) return false;
+  if (!outer.convex() || inner.convex()) return false;
+  const Eigen::Vector3d axis = outer.axis();
+  if (std::abs(axis.dot(inner.axis())) < std::cos(options.parallel_tolerance)) return false;
   const double big = mean_radius(outer), small = mean_radius(inner);
   if (!(small < big)) return false;
   // The inner section lies inside the outer one when its axis is within R - r of the outer's.
   const Eigen::Vector3d d = inner.center - outer.center;
-  const double offset = (d - d.dot(outer.axis) * outer.axis).norm();
+  const double offset = (d - d.dot(axis) * axis).norm();
   if (offset > big - small) return false;
-  const auto [lo_o, hi_o] = axial_extent(outer, outer.axis);
-  const auto [lo_i, hi_i] = axial_extent(inner, outer.axis);
+  const auto [lo_o, hi_o] = axial_extent(outer, axis);
+  const auto [lo_i, hi_i] = axial_extent(inner, axis);
   return std::min(hi_o, hi_i) > std::max(lo_o, lo_i);
 }
 
@@ -80,11 +85,11 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
                                        const Surface& inner, const CandidateOptions& options) {
   std::vector<Candidate> out;
   if (!is_wall_pair(outer, inner, options)) return out;
-  const Eigen::Vector3d a = outer.axis.normalized();
+  const Eigen::Vector3d a = outer.axis().normalized();
   const auto [lo_o, hi_o] = axial_extent(outer, a);
   const auto [lo_i, hi_i] = axial_extent(inner, a);
   const double lo = std::max(lo_o, lo_i), hi = std::min(hi_o, hi_i);
-  const double r0 = outer.radii.x(), r1 = outer.radii.y();
+  const double r0 = outer.quadric_part().radii.x(), r1 = outer.quadric_part().radii.y();
   const Eigen::Vector3d e0 = outer.rotation.col(0), e1 = outer.rotation.col(1);
   // The closing line runs from outside the outer wall to inside the inner one.
   const double reach =

@@ -17,25 +17,26 @@ nlohmann::json to_json(const Surface& s) {
   j["max_error"] = s.max_error;
   j["center"] = to_json(s.center);
   j["rotation"] = to_json(s.rotation);
-  j["canonical_coefficients"] = to_json(s.canonical_coefficients);
-  j["convex"] = s.convex;
+  j["canonical_coefficients"] = to_json(s.canonical_coefficients());
+  j["convex"] = s.convex();
   j["boundary_centroid"] = to_json(s.boundary_centroid);
   j["boundary_point_count"] = static_cast<int>(s.boundary_points.size());
   j["neighbors"] = s.neighbors;
   j["graspable"] = is_graspable(s.type);
   nlohmann::json radii = nlohmann::json::array();
+  const Eigen::Vector3d semi_axes = s.radii();
   for (int i = 0; i < 3; ++i)
-    if (std::isfinite(s.radii[i])) radii.push_back(s.radii[i]);
+    if (std::isfinite(semi_axes[i])) radii.push_back(semi_axes[i]);
   if (s.type != SurfaceType::kPlane) j["radii"] = radii;
   if (s.type == SurfaceType::kEllipticCylinder || s.type == SurfaceType::kHyperboloidOneSheet) {
-    j["axis"] = to_json(s.axis);
-    j["axis_min"] = s.axis_min;
-    j["axis_max"] = s.axis_max;
+    j["axis"] = to_json(s.axis());
+    j["axis_min"] = s.quadric_part().axis_min;
+    j["axis_max"] = s.quadric_part().axis_max;
   }
   if (s.type == SurfaceType::kPlane) {
-    j["normal"] = to_json(s.normal);
-    j["offset"] = s.offset;
-    const BoundaryEllipse& e = s.boundary_ellipse;
+    j["normal"] = to_json(s.plane().normal);
+    j["offset"] = s.plane().offset;
+    const BoundaryEllipse& e = s.plane().boundary_ellipse;
     j["boundary_ellipse"] = {{"center", to_json(e.center)},
                              {"major_axis", to_json(e.major_axis)},
                              {"minor_axis", to_json(e.minor_axis)},

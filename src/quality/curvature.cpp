@@ -90,7 +90,7 @@ LocalShape surface_local_shape(const Surface& surface, const Eigen::Vector3d& po
     case SurfaceType::kPlane:
       return shape_from_hessian(Eigen::Matrix3d::Zero(), normal, normal, pad_u, pad_v);
     case SurfaceType::kEllipticCylinder: {
-      const Eigen::Vector3d a = surface.axis.normalized();
+      const Eigen::Vector3d a = surface.axis().normalized();
       const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - a * a.transpose();
       return shape_from_hessian(across * (2.0 * surface.quadric.A) * across,
                                 surface.quadric.gradient(point), normal, pad_u, pad_v);

@@ -282,7 +282,7 @@ bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, cons
                    const PadPlane& plane, const PadFrame& pad, const MeshContactContext& ctx) {
   const Surface& surface = *contact.surface;
   // The paper's closed forms are for a pad pressed on a convex patch at the fitted point.
-  if (!surface.convex || !(fitted.pressure.delta > 0.0)) return false;
+  if (!surface.convex() || !(fitted.pressure.delta > 0.0)) return false;
   const double fit_gap = (contact.position - plane.center).dot(plane.closing);
   const double agreement = kClosedFormAgreement * fitted.pressure.delta;
   if (std::abs(s.full.min_gap() - fit_gap) > agreement) return false;

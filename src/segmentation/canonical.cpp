@@ -182,7 +182,7 @@ PrincipalCurvatures principal_curvatures(const Quadric& q, const Eigen::Vector3d
 PrincipalCurvatures principal_curvatures(const Surface& surface, const Eigen::Vector3d& x) {
   if (surface.type == SurfaceType::kPlane) {
     PrincipalCurvatures pc;
-    pc.normal = surface.normal;
+    pc.normal = surface.plane().normal;
     pc.direction1 = surface.rotation.col(0);
     pc.direction2 = surface.rotation.col(1);
     return pc;

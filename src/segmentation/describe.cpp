@@ -58,28 +58,28 @@ void describe_plane(const Cluster& cluster, const FitFrame& frame, Surface& s) {
   const PlaneFit plane = fit_plane(cluster.moments);
   const double area = cluster.moments.area();
   s.type = area > 0.0 ? SurfaceType::kPlane : SurfaceType::kDegenerate;
-  s.normal = plane.normal;
+  PlanePart part;
+  part.normal = plane.normal;
   const Eigen::Vector3d mean =
       area > 0.0 ? Eigen::Vector3d(cluster.moments.first() / area) : Eigen::Vector3d::Zero();
   s.center = frame.origin + frame.scale * mean;
-  s.offset = s.normal.dot(s.center) - frame.scale * (s.normal.dot(mean) - plane.offset);
-  s.quadric = plane_quadric(s.normal, s.offset);
+  part.offset = part.normal.dot(s.center) - frame.scale * (part.normal.dot(mean) - plane.offset);
+  s.quadric = plane_quadric(part.normal, part.offset);
   // In-plane principal axes of the patch: major first, column 2 the normal.
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   if (area > 0.0) covariance = cluster.moments.second() / area - mean * mean.transpose();
-  const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - s.normal * s.normal.transpose();
+  const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - part.normal * part.normal.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(P * covariance * P);
   Eigen::Vector3d major = eigen.eigenvectors().col(2);
-  major = (major - major.dot(s.normal) * s.normal);
-  if (!(major.norm() > 1e-9)) major = s.normal.unitOrthogonal();
+  major = (major - major.dot(part.normal) * part.normal);
+  if (!(major.norm() > 1e-9)) major = part.normal.unitOrthogonal();
   major.normalize();
   s.rotation.col(0) = major;
-  s.rotation.col(1) = s.normal.cross(major);
-  s.rotation.col(2) = s.normal;
-  s.boundary_ellipse = region_ellipse(s.center, frame.scale * frame.scale * covariance, s.normal);
-  s.canonical_coefficients.setZero();
-  s.radii.setConstant(std::numeric_limits<double>::infinity());
-  s.convex = true;
+  s.rotation.col(1) = part.normal.cross(major);
+  s.rotation.col(2) = part.normal;
+  part.boundary_ellipse =
+      region_ellipse(s.center, frame.scale * frame.scale * covariance, part.normal);
+  s.part = part;
 }
 
 void apply_form(const CanonicalForm& form, const Quadric& q, Surface& s) {
@@ -87,10 +87,11 @@ void apply_form(const CanonicalForm& form, const Quadric& q, Surface& s) {
   s.quadric = q;
   s.center = form.center;
   s.rotation = form.rotation;
-  s.canonical_coefficients = form.coefficients;
-  s.radii = form.radii;
-  s.convex = form.convex;
-  s.axis = form.rotation.col(2);
+  QuadricPart part;
+  part.coefficients = form.coefficients;
+  part.radii = form.radii;
+  part.convex = form.convex;
+  s.part = part;
 }
 
 // The orthogonal-distance refinement of an ellipsoid or elliptic cylinder (refine.hpp), kept
@@ -100,12 +101,13 @@ void refine_surface(const TriangleMesh& mesh, const SegmentationOptions& options
   const bool cylinder = s.type == SurfaceType::kEllipticCylinder;
   if (options.refinement_iterations <= 0 || (!cylinder && s.type != SurfaceType::kEllipsoid))
     return;
+  QuadricPart& part = std::get<QuadricPart>(s.part);
   const WeightedPoints samples = vertex_samples(mesh, s.faces, slot_of_vertex);
   CanonicalShape initial;
   initial.cylinder = cylinder;
   initial.center = s.center;
   initial.rotation = s.rotation;
-  initial.radii = s.radii;
+  initial.radii = part.radii;
   if (cylinder) initial.radii[2] = 1.0;  // unused
   if (!initial.radii.allFinite()) return;
   RefinementOptions refinement;
@@ -114,14 +116,13 @@ void refine_surface(const TriangleMesh& mesh, const SegmentationOptions& options
   if (!(r.rms_after < r.rms_before)) return;
   s.center = r.shape.center;
   s.rotation = r.shape.rotation;
-  s.radii = r.shape.radii;
-  s.canonical_coefficients = r.shape.radii.cwiseProduct(r.shape.radii).cwiseInverse();
+  part.radii = r.shape.radii;
+  part.coefficients = r.shape.radii.cwiseProduct(r.shape.radii).cwiseInverse();
   if (cylinder) {
-    s.radii[2] = std::numeric_limits<double>::infinity();
-    s.canonical_coefficients[2] = 0.0;
+    part.radii[2] = std::numeric_limits<double>::infinity();
+    part.coefficients[2] = 0.0;
   }
-  s.axis = s.rotation.col(2);
-  s.quadric = shape_quadric(r.shape, s.convex, samples);
+  s.quadric = shape_quadric(r.shape, part.convex, samples);
 }
 
 // The surface of one cluster: classified, refined, measured. Returns whether it fits where the
@@ -140,7 +141,6 @@ bool describe_cluster(const TriangleMesh& mesh, const FitFrame& frame, const Clu
     apply_form(kind.form, kind.quadric, s);
     refine_surface(mesh, options, slot_of_vertex, s);
     if (measure_errors(mesh, s.faces, s.quadric, limit, s) <= allowed) return true;
-    s.axis = Surface{}.axis;  // the only field describe_plane leaves as the quadric set it
   }
   describe_plane(cluster, frame, s);
   return measure_errors(mesh, s.faces, s.quadric, limit, s) <= allowed;
@@ -290,22 +290,24 @@ Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topolog
     // Extent along the axis for the types that have one; a cylinder's centre moves to the
     // middle of its extent.
     if (s.type == SurfaceType::kEllipticCylinder || s.type == SurfaceType::kHyperboloidOneSheet) {
+      const Eigen::Vector3d axis = s.axis();
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (int f : s.faces)
         for (int k = 0; k < 3; ++k) {
-          const double t = s.axis.dot(
+          const double t = axis.dot(
               mesh.vertices[static_cast<size_t>(mesh.faces[static_cast<size_t>(f)][k])] - s.center);
           lo = std::min(lo, t);
           hi = std::max(hi, t);
         }
       if (s.type == SurfaceType::kEllipticCylinder) {
         const double mid = 0.5 * (lo + hi);
-        s.center += mid * s.axis;
+        s.center += mid * axis;
         lo -= mid;
         hi -= mid;
       }
-      s.axis_min = lo;
-      s.axis_max = hi;
+      QuadricPart& part = std::get<QuadricPart>(s.part);
+      part.axis_min = lo;
+      part.axis_max = hi;
     }
   }
   return result;

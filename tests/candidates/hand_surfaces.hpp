@@ -54,11 +54,12 @@ inline Surface plane_surface(const TriangleMesh& mesh, std::vector<int> faces, i
     centroid += face_area(mesh, f) * face_centroid(mesh, f);
     s.area += face_area(mesh, f);
   }
-  s.normal = area_vector.normalized();
+  PlanePart plane;
+  plane.normal = area_vector.normalized();
   s.center = centroid / s.area;
-  s.offset = s.normal.dot(s.center);
-  s.quadric.b = s.normal;
-  s.quadric.c = -s.offset;
+  plane.offset = plane.normal.dot(s.center);
+  s.quadric.b = plane.normal;
+  s.quadric.c = -plane.offset;
   set_boundary(mesh, s);
   // Boundary ellipse by PCA of the boundary points in the plane.
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
@@ -67,18 +68,20 @@ inline Surface plane_surface(const TriangleMesh& mesh, std::vector<int> faces, i
     cov += d * d.transpose();
   }
   cov /= double(s.boundary_points.size());
-  const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - s.normal * s.normal.transpose();
+  const Eigen::Matrix3d proj =
+      Eigen::Matrix3d::Identity() - plane.normal * plane.normal.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(proj * cov * proj);
   const Eigen::Vector3d major = eig.eigenvectors().col(2).normalized();
-  BoundaryEllipse& e = s.boundary_ellipse;
+  BoundaryEllipse& e = plane.boundary_ellipse;
   e.center = s.boundary_centroid;
   e.major_axis = major;
-  e.minor_axis = s.normal.cross(major);
+  e.minor_axis = plane.normal.cross(major);
   e.major_radius = std::sqrt(2.0 * eig.eigenvalues()(2));
   e.minor_radius = std::sqrt(2.0 * eig.eigenvalues()(1));
   s.rotation.col(0) = e.major_axis;
   s.rotation.col(1) = e.minor_axis;
-  s.rotation.col(2) = s.normal;
+  s.rotation.col(2) = plane.normal;
+  s.part = plane;
   return s;
 }
 
@@ -93,15 +96,15 @@ inline Surface quadric_surface(const TriangleMesh& mesh, std::vector<int> faces,
   for (int f : s.faces) s.area += face_area(mesh, f);
   s.center = center;
   s.rotation.setIdentity();
-  s.canonical_coefficients = coefficients;
+  QuadricPart part;
+  part.coefficients = coefficients;
   for (int i = 0; i < 3; ++i) {
-    s.radii[i] = std::abs(coefficients[i]) > 0.0 ? 1.0 / std::sqrt(std::abs(coefficients[i]))
-                                                 : std::numeric_limits<double>::infinity();
+    part.radii[i] = std::abs(coefficients[i]) > 0.0 ? 1.0 / std::sqrt(std::abs(coefficients[i]))
+                                                    : std::numeric_limits<double>::infinity();
   }
   s.quadric.A = coefficients.asDiagonal();
   s.quadric.b = -2.0 * (s.quadric.A * center);
   s.quadric.c = center.dot(s.quadric.A * center) - 1.0;
-  s.axis = Eigen::Vector3d::UnitZ();
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (int f : s.faces) {
@@ -110,9 +113,10 @@ inline Surface quadric_surface(const TriangleMesh& mesh, std::vector<int> faces,
       hi = std::max(hi, p.z() - center.z());
     }
   }
-  s.axis_min = lo;
-  s.axis_max = hi;
-  s.convex = true;
+  part.axis_min = lo;
+  part.axis_max = hi;
+  part.convex = true;
+  s.part = part;
   set_boundary(mesh, s);
   return s;
 }

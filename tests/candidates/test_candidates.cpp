@@ -226,9 +226,9 @@ TEST(Candidates, ConcaveAndUnsupportedSurfacesGiveNoSinglePostures) {
   const TriangleMesh mesh = make_ellipsoid(Eigen::Vector3d(0.03, 0.03, 0.03), 24, 12);
   Surface s = quadgrasp::testing::quadric_surface(mesh, {0, 1, 2}, 0, SurfaceType::kEllipsoid,
                                                   Eigen::Vector3d::Constant(1 / 9e-4));
-  s.convex = false;
+  s.quadric_part().convex = false;
   EXPECT_TRUE(single_surface_candidates(mesh, s).empty());
-  s.convex = true;
+  s.quadric_part().convex = true;
   s.type = SurfaceType::kCone;
   EXPECT_TRUE(single_surface_candidates(mesh, s).empty());
 }

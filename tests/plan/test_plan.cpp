@@ -85,7 +85,7 @@ TriangleMesh rounded_box(double x, double y, double z, double r, int arc = 12, i
 
 const Surface* find_plane(const Plan& plan, const Eigen::Vector3d& normal) {
   for (const Surface& s : plan.segmentation.surfaces)
-    if (s.type == SurfaceType::kPlane && s.normal.dot(normal) > 0.999) return &s;
+    if (s.type == SurfaceType::kPlane && s.plane().normal.dot(normal) > 0.999) return &s;
   return nullptr;
 }
 
@@ -204,10 +204,10 @@ TEST(Plan, NarrowWidthOfARoundedBoxBeatsAGraspOntoItsEdges) {
   if (!(edge0 && edge1)) {
     for (const Surface& s : plan.segmentation.surfaces)
       std::cerr << s.id << " " << to_string(s.type) << " centre " << s.center.transpose()
-                << " radii " << s.radii.transpose() << " faces " << s.faces.size() << "\n";
+                << " radii " << s.radii().transpose() << " faces " << s.faces.size() << "\n";
   }
   ASSERT_TRUE(edge0 && edge1) << "the segmentation finds the rounded edges as cylinders";
-  EXPECT_NEAR(edge0->radii.x(), r, 0.1 * r);
+  EXPECT_NEAR(edge0->radii().x(), r, 0.1 * r);
   const double width = (p1 - p0).norm();
   const GraspRating edge = rate_grasp(
       {GraspContact{edge0, p0, -n}, GraspContact{edge1, p1, n}},
@@ -273,8 +273,8 @@ TEST(Plan, SoupCanIsGraspedAroundItsSideNotAcrossItsRecessedCaps) {
   int top = -1, bottom = -1;
   for (const Surface& s : plan.segmentation.surfaces) {
     if (s.type != SurfaceType::kPlane) continue;
-    if (s.normal.z() > one_degree) top = s.id;
-    if (s.normal.z() < -one_degree) bottom = s.id;
+    if (s.plane().normal.z() > one_degree) top = s.id;
+    if (s.plane().normal.z() < -one_degree) bottom = s.id;
   }
   ASSERT_GE(top, 0);
   ASSERT_GE(bottom, 0);

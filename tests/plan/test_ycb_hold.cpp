@@ -51,8 +51,8 @@ TEST(YcbHold, SugarBoxIsTakenAlongItsFacesNormal) {
   // The closing axis is the bisector of the two planes' normals (within 0.1 deg: the planes
   // are fitted to the scan, 3 deg apart at most), so both pads lie flat on their faces.
   const std::vector<Surface>& s = plan.segmentation.surfaces;
-  const Eigen::Vector3d n0 = s[static_cast<size_t>(first.candidate.surfaces[0])].normal;
-  const Eigen::Vector3d n1 = s[static_cast<size_t>(first.candidate.surfaces[1])].normal;
+  const Eigen::Vector3d n0 = s[static_cast<size_t>(first.candidate.surfaces[0])].plane().normal;
+  const Eigen::Vector3d n1 = s[static_cast<size_t>(first.candidate.surfaces[1])].plane().normal;
   const Eigen::Vector3d bisector = (n1 - n0).normalized();
   const double along = std::abs(first.candidate.tcp.linear().col(0).dot(bisector));
   EXPECT_GT(along, std::cos(0.1 * 3.14159265358979323846 / 180.0));

@@ -105,7 +105,7 @@ TEST(Curvature, CylinderModelDropsTheFitsCurvatureAlongTheAxis) {
   // A fit with a small spurious coefficient along z.
   cyl.quadric.A = Eigen::Vector3d(1 / (r * r), 1 / (r * r), 1e-3).asDiagonal();
   cyl.quadric.c = -1;
-  cyl.axis = Eigen::Vector3d::UnitZ();
+  cyl.axis() = Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d p(r, 0, 0), n(1, 0, 0);
   const LocalShape raw =
       quadric_local_shape(cyl.quadric, p, n, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ());

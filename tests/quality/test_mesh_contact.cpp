@@ -134,10 +134,10 @@ struct Tip {
   Tip() {
     plane.id = 0;
     plane.type = SurfaceType::kPlane;
-    plane.normal = Eigen::Vector3d::UnitX();
-    plane.offset = 0.03;
-    plane.quadric.b = plane.normal;
-    plane.quadric.c = -plane.offset;
+    plane.plane().normal = Eigen::Vector3d::UnitX();
+    plane.plane().offset = 0.03;
+    plane.quadric.b = plane.plane().normal;
+    plane.quadric.c = -plane.plane().offset;
     for (int f = 0; f < mesh.face_count(); ++f)
       if (face_normal(mesh, f).x() > 0.99) plane.faces.push_back(f);
   }

@@ -19,8 +19,8 @@ Surface plane(int id, const Eigen::Vector3d& normal, double offset) {
   Surface s;
   s.id = id;
   s.type = SurfaceType::kPlane;
-  s.normal = normal;
-  s.offset = offset;
+  s.plane().normal = normal;
+  s.plane().offset = offset;
   s.quadric.b = normal;
   s.quadric.c = -offset;
   return s;
@@ -32,7 +32,10 @@ Surface sphere(int id, double r) {
   s.type = SurfaceType::kEllipsoid;
   s.quadric.A = Eigen::Matrix3d::Identity() / (r * r);
   s.quadric.c = -1;
-  s.radii = Eigen::Vector3d::Constant(r);
+  QuadricPart part;
+  part.radii = Eigen::Vector3d::Constant(r);
+  part.coefficients = Eigen::Vector3d::Constant(1.0 / (r * r));
+  s.part = part;
   return s;
 }
 

@@ -36,7 +36,7 @@ TEST(LargeMesh, MillionFaceEllipsoidGivesItsVolumeAndOneEllipsoid) {
   EXPECT_EQ(s.type, SurfaceType::kEllipsoid);
   EXPECT_EQ(static_cast<int>(s.faces.size()), mesh.face_count());
   // radii are reported in decreasing order
-  EXPECT_NEAR(s.radii[0], 0.05, 0.05 * 0.01);
-  EXPECT_NEAR(s.radii[1], 0.04, 0.04 * 0.01);
-  EXPECT_NEAR(s.radii[2], 0.03, 0.03 * 0.01);
+  EXPECT_NEAR(s.radii()[0], 0.05, 0.05 * 0.01);
+  EXPECT_NEAR(s.radii()[1], 0.04, 0.04 * 0.01);
+  EXPECT_NEAR(s.radii()[2], 0.03, 0.03 * 0.01);
 }

@@ -113,21 +113,22 @@ TEST(NumericalEdges, ParallelPlaneTestIsInclusiveExactlyAtTheTolerance) {
   const TriangleMesh box = make_box(Eigen::Vector3d(0.05, 0.03, 0.09), 4);
   std::vector<Surface> s = quadgrasp::testing::box_surfaces(box);
   const CandidateOptions options;
-  ASSERT_NEAR(s[0].normal.dot(s[1].normal), -1.0, 1e-12);
+  ASSERT_NEAR(s[0].plane().normal.dot(s[1].plane().normal), -1.0, 1e-12);
   // The second plane's normal turned by exactly the tolerance, written so that its dot
   // product with the first (an exact axis) is -cos(tolerance) to the last bit: the limit
   // itself, which the test is inclusive of.
-  ASSERT_NEAR((s[0].normal - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-12);  // the -x face
-  s[0].normal = Eigen::Vector3d(-1, 0, 0);
-  const Eigen::Vector3d axis = s[0].normal.unitOrthogonal();
-  ASSERT_EQ(s[0].normal.dot(axis), 0.0);
+  ASSERT_NEAR((s[0].plane().normal - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-12);  // the -x face
+  s[0].plane().normal = Eigen::Vector3d(-1, 0, 0);
+  const Eigen::Vector3d axis = s[0].plane().normal.unitOrthogonal();
+  ASSERT_EQ(s[0].plane().normal.dot(axis), 0.0);
   auto turned = [&](double angle) {
     Surface t = s[1];
-    t.normal = -std::cos(angle) * s[0].normal + std::sin(angle) * axis;
+    t.plane().normal = -std::cos(angle) * s[0].plane().normal + std::sin(angle) * axis;
     return t;
   };
   const Surface at_limit = turned(options.parallel_tolerance);
-  ASSERT_EQ(s[0].normal.dot(at_limit.normal), -std::cos(options.parallel_tolerance));
+  ASSERT_EQ(s[0].plane().normal.dot(at_limit.plane().normal),
+            -std::cos(options.parallel_tolerance));
   const auto listed = plane_plane_candidates(box, s[0], at_limit, options);
   EXPECT_EQ(listed.size(), static_cast<size_t>(kPlanePlanePostures));
   // Clearly inside and clearly outside.

@@ -262,7 +262,7 @@ TEST_P(RoundedBox, BroadFacesArePlanesAndEverySurfaceFits) {
       if (broad_face_share(mesh, s, sign) > 0.5 && (!broad || s.area > broad->area)) broad = &s;
     ASSERT_NE(broad, nullptr) << sign;
     EXPECT_EQ(broad->type, SurfaceType::kPlane) << sign;
-    EXPECT_NEAR(broad->normal.z(), sign, 0.02) << sign;
+    EXPECT_NEAR(broad->plane().normal.z(), sign, 0.02) << sign;
     // At least half the broad face's 114 x 84 mm flat part.
     EXPECT_GT(broad->area, 0.5 * 0.114 * 0.084) << sign;
   }

@@ -22,21 +22,23 @@ TEST(DemoObject, SegmentsIntoDomeTwoArcsTwoFlatsAndBaseAtTheDefaultTolerance) {
     if (surface.type == SurfaceType::kEllipticCylinder) {
       // The side: radius 35 mm, axis along z, its vertices on the circle: the refined fit is
       // exact at its optimum, within 1% after its 8 trials on arcs of +-51 degrees.
-      EXPECT_NEAR(surface.radii[0], 0.035, 0.01 * 0.035);
-      EXPECT_NEAR(surface.radii[1], 0.035, 0.01 * 0.035);
-      EXPECT_GT(std::abs(surface.axis.z()), 0.99);
+      EXPECT_NEAR(surface.radii()[0], 0.035, 0.01 * 0.035);
+      EXPECT_NEAR(surface.radii()[1], 0.035, 0.01 * 0.035);
+      EXPECT_GT(std::abs(surface.axis().z()), 0.99);
     } else if (surface.type == SurfaceType::kEllipsoid) {
       // The dome: a half spheroid 35/35/20 mm whose vertices lie on it (the flats cut its
       // sides): the refined fit is exact at its optimum (measured 35.01/34.98/20.01 mm).
-      EXPECT_NEAR(surface.radii[0], 0.035, 0.002 * 0.035);
-      EXPECT_NEAR(surface.radii[1], 0.035, 0.002 * 0.035);
-      EXPECT_NEAR(surface.radii[2], 0.020, 0.002 * 0.020);
+      EXPECT_NEAR(surface.radii()[0], 0.035, 0.002 * 0.035);
+      EXPECT_NEAR(surface.radii()[1], 0.035, 0.002 * 0.035);
+      EXPECT_NEAR(surface.radii()[2], 0.020, 0.002 * 0.020);
     } else {
       // The base (normal -z at z = 0) or a flat (normal +-y at |y| = 22 mm).
-      const bool base = surface.normal.z() < -0.999 && std::abs(surface.offset) < 1e-6;
-      const bool flat =
-          std::abs(surface.normal.y()) > 0.999 && std::abs(surface.offset - 0.022) < 1e-4;
-      EXPECT_TRUE(base || flat) << surface.normal.transpose() << " " << surface.offset;
+      const bool base =
+          surface.plane().normal.z() < -0.999 && std::abs(surface.plane().offset) < 1e-6;
+      const bool flat = std::abs(surface.plane().normal.y()) > 0.999 &&
+                        std::abs(surface.plane().offset - 0.022) < 1e-4;
+      EXPECT_TRUE(base || flat) << surface.plane().normal.transpose() << " "
+                                << surface.plane().offset;
     }
   }
 }

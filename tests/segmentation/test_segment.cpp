@@ -61,12 +61,12 @@ TEST_P(Analytic, EllipsoidIsOneEllipsoidWithItsSemiAxes) {
   ASSERT_EQ(s.surfaces.size(), 1u) << describe(s);
   const Surface& e = s.surfaces[0];
   EXPECT_EQ(e.type, SurfaceType::kEllipsoid);
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(e.radii[i], radii[i], 0.02 * radii[i]) << i;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(e.radii()[i], radii[i], 0.02 * radii[i]) << i;
   // Columns of the rotation are the principal axes, radii decreasing: x, y, z here.
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::abs(e.rotation(i, i)), 1.0, 1e-3) << i;
   EXPECT_NEAR(e.rotation.determinant(), 1.0, 1e-9);
   EXPECT_LT(e.center.norm(), 1e-3);
-  EXPECT_TRUE(e.convex);
+  EXPECT_TRUE(e.convex());
   EXPECT_LT(e.rms_error, 1e-3);
   EXPECT_TRUE(e.neighbors.empty());
   expect_partition(s, mesh.face_count());
@@ -82,20 +82,20 @@ TEST_P(Analytic, ClosedCylinderIsACylinderAndTwoPlanes) {
   EXPECT_EQ(counts.at(SurfaceType::kPlane), 2);
   const Surface& side = s.surfaces[0];  // largest
   ASSERT_EQ(side.type, SurfaceType::kEllipticCylinder);
-  EXPECT_NEAR(side.radii[0], 0.04, 0.02 * 0.04);
-  EXPECT_NEAR(side.radii[1], 0.025, 0.02 * 0.025);
-  EXPECT_NEAR(std::abs(side.axis.z()), 1.0, 1e-3);
-  EXPECT_NEAR(side.axis_min, -0.05, 1e-3);
-  EXPECT_NEAR(side.axis_max, 0.05, 1e-3);
-  EXPECT_TRUE(side.convex);
+  EXPECT_NEAR(side.radii()[0], 0.04, 0.02 * 0.04);
+  EXPECT_NEAR(side.radii()[1], 0.025, 0.02 * 0.025);
+  EXPECT_NEAR(std::abs(side.axis().z()), 1.0, 1e-3);
+  EXPECT_NEAR(side.quadric_part().axis_min, -0.05, 1e-3);
+  EXPECT_NEAR(side.quadric_part().axis_max, 0.05, 1e-3);
+  EXPECT_TRUE(side.convex());
   EXPECT_EQ(side.neighbors, (std::vector<int>{1, 2}));
   for (int i = 1; i <= 2; ++i) {
     const Surface& cap = s.surfaces[static_cast<size_t>(i)];
-    EXPECT_NEAR(std::abs(cap.normal.z()), 1.0, 1e-3);
-    EXPECT_NEAR(cap.offset, 0.05, 5e-4);  // outward normal: n . x = +h/2 on both caps
-    EXPECT_NEAR(cap.boundary_ellipse.major_radius, 0.04, 0.002);
-    EXPECT_NEAR(cap.boundary_ellipse.minor_radius, 0.025, 0.002);
-    EXPECT_NEAR(std::abs(cap.boundary_ellipse.major_axis.x()), 1.0, 1e-2);
+    EXPECT_NEAR(std::abs(cap.plane().normal.z()), 1.0, 1e-3);
+    EXPECT_NEAR(cap.plane().offset, 0.05, 5e-4);  // outward normal: n . x = +h/2 on both caps
+    EXPECT_NEAR(cap.plane().boundary_ellipse.major_radius, 0.04, 0.002);
+    EXPECT_NEAR(cap.plane().boundary_ellipse.minor_radius, 0.025, 0.002);
+    EXPECT_NEAR(std::abs(cap.plane().boundary_ellipse.major_axis.x()), 1.0, 1e-2);
   }
 }
 
@@ -108,10 +108,10 @@ TEST_P(Analytic, BoxIsSixPlanesWithNormalsAndOffsets) {
   for (const Surface& p : s.surfaces) {
     ASSERT_EQ(p.type, SurfaceType::kPlane);
     int axis = 0;
-    p.normal.cwiseAbs().maxCoeff(&axis);
-    const double sign = p.normal[axis] > 0 ? 1.0 : -1.0;
-    EXPECT_NEAR(p.normal[axis], sign, 1e-4);
-    EXPECT_NEAR(p.offset, size[axis] / 2, 5e-4);
+    p.plane().normal.cwiseAbs().maxCoeff(&axis);
+    const double sign = p.plane().normal[axis] > 0 ? 1.0 : -1.0;
+    EXPECT_NEAR(p.plane().normal[axis], sign, 1e-4);
+    EXPECT_NEAR(p.plane().offset, size[axis] / 2, 5e-4);
     EXPECT_EQ(p.neighbors.size(), 4u);
     ++axis_seen[static_cast<size_t>(2 * axis + (sign > 0 ? 1 : 0))];
     EXPECT_NEAR(p.area, size.prod() / size[axis], 0.02 * size.prod() / size[axis]);
@@ -131,10 +131,10 @@ TEST_P(Analytic, HalfEllipsoidOnAFlatBase) {
   ASSERT_EQ(counts.count(SurfaceType::kPlane), 1u) << describe(s);
   for (const Surface& f : s.surfaces) {
     if (f.type == SurfaceType::kEllipsoid) {
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(f.radii[i], radii[i], 0.02 * radii[i]) << i;
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(f.radii()[i], radii[i], 0.02 * radii[i]) << i;
     } else {
-      EXPECT_NEAR(f.normal.z(), -1.0, 1e-4);
-      EXPECT_NEAR(f.offset, 0.0, 5e-4);
+      EXPECT_NEAR(f.plane().normal.z(), -1.0, 1e-4);
+      EXPECT_NEAR(f.plane().offset, 0.0, 5e-4);
     }
   }
 }
@@ -148,9 +148,9 @@ TEST_P(Analytic, HalfCylinderWithAFlatSide) {
   EXPECT_EQ(counts.at(SurfaceType::kPlane), 3);  // the flat side and two half-disc caps
   for (const Surface& f : s.surfaces)
     if (f.type == SurfaceType::kEllipticCylinder) {
-      EXPECT_NEAR(f.radii[0], 0.03, 0.02 * 0.03);
-      EXPECT_NEAR(f.radii[1], 0.03, 0.02 * 0.03);
-      EXPECT_NEAR(std::abs(f.axis.z()), 1.0, 1e-3);
+      EXPECT_NEAR(f.radii()[0], 0.03, 0.02 * 0.03);
+      EXPECT_NEAR(f.radii()[1], 0.03, 0.02 * 0.03);
+      EXPECT_NEAR(std::abs(f.axis().z()), 1.0, 1e-3);
     }
 }
 
@@ -196,7 +196,7 @@ TEST(Segment, ZeroAreaFacesJoinANeighbour) {
   EXPECT_EQ(s.surfaces.size(), 6u) << describe(s);
   for (const Surface& f : s.surfaces) {
     EXPECT_TRUE(std::isfinite(f.rms_error));
-    EXPECT_TRUE(f.normal.allFinite());
+    EXPECT_TRUE(f.plane().normal.allFinite());
     EXPECT_GT(f.area, 0.0);
   }
 }
@@ -214,8 +214,8 @@ TEST(Segment, ThinPlateFacesStayTwoPlanes) {
     ASSERT_EQ(a.type, SurfaceType::kPlane);
     ASSERT_EQ(b.type, SurfaceType::kPlane);
     // Along z within a degree (the rim strips they took tilt them slightly).
-    EXPECT_GT(std::abs(a.normal.z()), std::cos(M_PI / 180.0)) << thickness;
-    EXPECT_LT(a.normal.dot(b.normal), -std::cos(2.0 * M_PI / 180.0)) << thickness;
+    EXPECT_GT(std::abs(a.plane().normal.z()), std::cos(M_PI / 180.0)) << thickness;
+    EXPECT_LT(a.plane().normal.dot(b.plane().normal), -std::cos(2.0 * M_PI / 180.0)) << thickness;
     // Together the whole plate: 2 x 80 x 50 mm plus the rim, 2 x 130 mm x thickness.
     EXPECT_NEAR(a.area + b.area, 0.008 + 0.26 * thickness, 1e-9) << thickness;
     EXPECT_GT(std::min(a.area, b.area), 0.004) << thickness;
@@ -260,22 +260,22 @@ TEST_P(DemoBottle, PartsAndTypesAtTheDefaults) {
   for (const Surface& f : s.surfaces) {
     if (f.type == SurfaceType::kEllipsoid) {
       // Vertices on the spheroid: the refined fit is exact at its optimum (35.01/34.98/20.01).
-      EXPECT_NEAR(f.radii[0], p.radius, 0.002 * p.radius);
-      EXPECT_NEAR(f.radii[1], p.radius, 0.002 * p.radius);
-      EXPECT_NEAR(f.radii[2], p.dome, 0.002 * p.dome);
+      EXPECT_NEAR(f.radii()[0], p.radius, 0.002 * p.radius);
+      EXPECT_NEAR(f.radii()[1], p.radius, 0.002 * p.radius);
+      EXPECT_NEAR(f.radii()[2], p.dome, 0.002 * p.dome);
     } else if (f.type == SurfaceType::kEllipticCylinder) {
       // The side's vertices lie on the circle of radius p.radius, so the orthogonal-distance
       // refinement's optimum is exact; its 8 trials stop short on arcs of 77-94 degrees, where
       // the cross-section is loosely determined (shipped: 35.15/35.06 mm): within 1%.
-      EXPECT_NEAR(f.radii[0], p.radius, 0.01 * p.radius);
-      EXPECT_NEAR(f.radii[1], p.radius, 0.01 * p.radius);
-      EXPECT_NEAR(std::abs(f.axis.z()), 1.0, 0.01);
-    } else if (std::abs(f.normal.y()) > 0.99) {
+      EXPECT_NEAR(f.radii()[0], p.radius, 0.01 * p.radius);
+      EXPECT_NEAR(f.radii()[1], p.radius, 0.01 * p.radius);
+      EXPECT_NEAR(std::abs(f.axis().z()), 1.0, 0.01);
+    } else if (std::abs(f.plane().normal.y()) > 0.99) {
       ++flats;
-      EXPECT_NEAR(f.offset, flat, 1e-3);
-    } else if (f.normal.z() < -0.999) {
+      EXPECT_NEAR(f.plane().offset, flat, 1e-3);
+    } else if (f.plane().normal.z() < -0.999) {
       ++bases;
-      EXPECT_NEAR(f.offset, 0.0, 1e-6);
+      EXPECT_NEAR(f.plane().offset, 0.0, 1e-6);
     }
   }
   EXPECT_EQ(flats, 2) << describe(s);
@@ -331,7 +331,9 @@ TEST(HalfEllipsoid, CoarseBaseIsAPlane) {
   const Segmentation s = run(make_half_ellipsoid(radii, 48, 12));
   int base = 0;
   for (const Surface& f : s.surfaces)
-    if (f.type == SurfaceType::kPlane && f.normal.z() < -0.99 && std::abs(f.offset) < 1e-3) ++base;
+    if (f.type == SurfaceType::kPlane && f.plane().normal.z() < -0.99 &&
+        std::abs(f.plane().offset) < 1e-3)
+      ++base;
   EXPECT_EQ(base, 1) << describe(s);
   const auto counts = type_counts(s);
   EXPECT_EQ(counts.count(SurfaceType::kHyperboloidTwoSheets), 0u) << describe(s);
@@ -347,7 +349,7 @@ TEST(NearlyFlat, BentSheetIsAPlaneButANarrowArcStaysACylinder) {
   ASSERT_EQ(sheet.surfaces.size(), 1u) << describe(sheet);
   const Surface& plane = sheet.surfaces[0];
   EXPECT_EQ(plane.type, SurfaceType::kPlane) << describe(sheet);
-  EXPECT_NEAR(plane.normal.z(), 1.0, 1e-6);
+  EXPECT_NEAR(plane.plane().normal.z(), 1.0, 1e-6);
   // The plane's own errors, honestly: above the tolerance, within the rule's bound.
   EXPECT_GT(plane.rms_error, options.tolerance);
   EXPECT_LE(plane.rms_error, options.flat_plane_error_ratio * options.tolerance);
@@ -357,6 +359,6 @@ TEST(NearlyFlat, BentSheetIsAPlaneButANarrowArcStaysACylinder) {
   ASSERT_EQ(arc.surfaces.size(), 1u) << describe(arc);
   const Surface& cylinder = arc.surfaces[0];
   EXPECT_EQ(cylinder.type, SurfaceType::kEllipticCylinder) << describe(arc);
-  EXPECT_NEAR(cylinder.radii[0], 0.03, 0.02 * 0.03);
-  EXPECT_NEAR(cylinder.radii[1], 0.03, 0.02 * 0.03);
+  EXPECT_NEAR(cylinder.radii()[0], 0.03, 0.02 * 0.03);
+  EXPECT_NEAR(cylinder.radii()[1], 0.03, 0.02 * 0.03);
 }

@@ -48,11 +48,11 @@ TEST(Ycb, SoupCanSideIsOneCylinderAlongTheLongAxis) {
   // gives 33.20 and 32.77 mm (mean 32.98): the scan is ~0.4 mm out of round. Bounds:
   // 33.2/32.9 mm +-0.2 mm
   // (the scan's lumps are +-0.4 mm around the axis).
-  EXPECT_GT(side.radii[0], 0.0330);
-  EXPECT_LT(side.radii[0], 0.0334);
-  EXPECT_GT(side.radii[1], 0.0327);
-  EXPECT_LT(side.radii[1], 0.0331);
-  const double mean_radius = 0.5 * (side.radii[0] + side.radii[1]);
+  EXPECT_GT(side.radii()[0], 0.0330);
+  EXPECT_LT(side.radii()[0], 0.0334);
+  EXPECT_GT(side.radii()[1], 0.0327);
+  EXPECT_LT(side.radii()[1], 0.0331);
+  const double mean_radius = 0.5 * (side.radii()[0] + side.radii()[1]);
   EXPECT_GT(mean_radius, 0.0329);
   EXPECT_LT(mean_radius, 0.0332);
   // The fit agrees with the scan itself: the median distance of the side's vertices from the
@@ -62,18 +62,20 @@ TEST(Ycb, SoupCanSideIsOneCylinderAlongTheLongAxis) {
   for (int f : side.faces)
     for (const Eigen::Vector3d& x : can.mesh.corners(f)) {
       const Eigen::Vector3d d = x - side.center;
-      distance.push_back((d - d.dot(side.axis) * side.axis).norm());
+      distance.push_back((d - d.dot(side.axis()) * side.axis()).norm());
     }
   std::nth_element(distance.begin(), distance.begin() + distance.size() / 2, distance.end());
   EXPECT_NEAR(distance[distance.size() / 2], mean_radius, 1e-4);
-  EXPECT_NEAR(std::abs(side.axis.z()), 1.0, 0.01);  // the can stands along z
-  EXPECT_GT(side.axis_max - side.axis_min, 0.09);   // 101 mm tall, minus the rims
-  EXPECT_TRUE(side.convex);
+  EXPECT_NEAR(std::abs(side.axis().z()), 1.0, 0.01);  // the can stands along z
+  EXPECT_GT(side.quadric_part().axis_max - side.quadric_part().axis_min,
+            0.09);  // 101 mm tall, minus the rims
+  EXPECT_TRUE(side.convex());
   EXPECT_GT(side.area, 0.018);
   // The two caps are planes with opposite normals along the axis.
   int caps = 0;
   for (const Surface& f : s.surfaces)
-    if (f.type == SurfaceType::kPlane && f.area > 0.003 && std::abs(f.normal.z()) > 0.99) ++caps;
+    if (f.type == SurfaceType::kPlane && f.area > 0.003 && std::abs(f.plane().normal.z()) > 0.99)
+      ++caps;
   EXPECT_EQ(caps, 2) << describe(s);
 }
 
@@ -84,8 +86,8 @@ TEST(Ycb, TennisBallIsOneSphere) {
   ASSERT_EQ(s.surfaces.size(), 1u) << describe(s);
   ASSERT_EQ(s.surfaces[0].type, SurfaceType::kEllipsoid);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_GT(s.surfaces[0].radii[i], 0.032);
-    EXPECT_LT(s.surfaces[0].radii[i], 0.034);
+    EXPECT_GT(s.surfaces[0].radii()[i], 0.032);
+    EXPECT_LT(s.surfaces[0].radii()[i], 0.034);
   }
 }
 
@@ -95,7 +97,8 @@ TEST(Ycb, CrackerBoxHasFourLargeOrthogonalPlanes) {
   const Segmentation s = segment_file(path);
   std::vector<Eigen::Vector3d> normals;
   for (const Surface& f : s.surfaces)
-    if (f.type == SurfaceType::kPlane && f.area > 0.008) normals.push_back(f.normal);  // > 80 cm^2
+    if (f.type == SurfaceType::kPlane && f.area > 0.008)
+      normals.push_back(f.plane().normal);  // > 80 cm^2
   ASSERT_GE(normals.size(), 4u) << describe(s);
   constexpr double kParallel = 0.99, kPerpendicular = 0.1;  // |cos|: within ~8 and ~6 degrees
   for (size_t i = 0; i < normals.size(); ++i)
@@ -117,13 +120,13 @@ TEST(Ycb, MugSidesAreCylinders) {
   const Surface& inside = s.surfaces[1];
   ASSERT_EQ(outside.type, SurfaceType::kEllipticCylinder) << describe(s);
   ASSERT_EQ(inside.type, SurfaceType::kEllipticCylinder) << describe(s);
-  EXPECT_TRUE(outside.convex);
-  EXPECT_FALSE(inside.convex);
-  EXPECT_NEAR(outside.radii[0], 0.04073, 0.0003);
-  EXPECT_NEAR(outside.radii[1], 0.04055, 0.0003);
-  EXPECT_NEAR(inside.radii[0], 0.03999, 0.0003);
-  EXPECT_NEAR(inside.radii[1], 0.03972, 0.0003);
-  EXPECT_GT(std::abs(outside.axis.dot(inside.axis)), std::cos(2.0 * M_PI / 180.0));
+  EXPECT_TRUE(outside.convex());
+  EXPECT_FALSE(inside.convex());
+  EXPECT_NEAR(outside.radii()[0], 0.04073, 0.0003);
+  EXPECT_NEAR(outside.radii()[1], 0.04055, 0.0003);
+  EXPECT_NEAR(inside.radii()[0], 0.03999, 0.0003);
+  EXPECT_NEAR(inside.radii()[1], 0.03972, 0.0003);
+  EXPECT_GT(std::abs(outside.axis().dot(inside.axis())), std::cos(2.0 * M_PI / 180.0));
   EXPECT_LE(outside.rms_error, kDefaultSegmentationTolerance);
 }
 
@@ -139,8 +142,9 @@ TEST(Ycb, SpatulaBladeFacesStayTwoPlanesAtTwoMillimetres) {
   for (const Surface& f : s.surfaces)
     if (f.type == SurfaceType::kPlane && f.area > 0.006) planes.push_back(&f);
   ASSERT_EQ(planes.size(), 2u) << describe(s);
-  EXPECT_LT(planes[0]->normal.dot(planes[1]->normal), -std::cos(3.0 * M_PI / 180.0));
-  const double gap = planes[0]->offset - planes[0]->normal.dot(planes[1]->center);
+  EXPECT_LT(planes[0]->plane().normal.dot(planes[1]->plane().normal),
+            -std::cos(3.0 * M_PI / 180.0));
+  const double gap = planes[0]->plane().offset - planes[0]->plane().normal.dot(planes[1]->center);
   EXPECT_GT(gap, 0.0015);
   EXPECT_LT(gap, 0.0045);
 }
@@ -161,11 +165,11 @@ TEST(Ycb, CrackerBoxBroadFacesAreParallelPlanesAboutSixtyMillimetresApart) {
   EXPECT_GT(a.area, 0.030);  // measured 335.8 and 323.1 cm^2
   EXPECT_GT(b.area, 0.030);
   // Opposite outward normals within 3 degrees (measured 1.64).
-  EXPECT_LT(a.normal.dot(b.normal), -std::cos(3.0 * M_PI / 180.0));
+  EXPECT_LT(a.plane().normal.dot(b.plane().normal), -std::cos(3.0 * M_PI / 180.0));
   // The box is 60 mm thick; the scanned cardboard bulges out (71.8 mm at its widest): the
   // planes are 64.4 mm apart at their centroids. Bounds: 60 mm, -2/+10 mm.
   for (const auto& [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
-    const double gap = from->offset - from->normal.dot(to->center);
+    const double gap = from->plane().offset - from->plane().normal.dot(to->center);
     EXPECT_GT(gap, 0.058);
     EXPECT_LT(gap, 0.070);
   }
@@ -184,7 +188,8 @@ TEST(Ycb, CrackerBoxBroadFacesAreParallelPlanesAboutSixtyMillimetresApart) {
   double opposite_area = 0.0;
   int opposite_planes = 0;
   for (const Surface& f : d.surfaces) {
-    if (f.area < 0.005 || f.normal.dot(flat.normal) > -std::cos(4.0 * M_PI / 180.0)) continue;
+    if (f.area < 0.005 || f.plane().normal.dot(flat.plane().normal) > -std::cos(4.0 * M_PI / 180.0))
+      continue;
     EXPECT_EQ(f.type, SurfaceType::kPlane) << describe(d);
     opposite_area += f.area;
     ++opposite_planes;
