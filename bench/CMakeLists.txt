@@ -5,6 +5,8 @@ target_compile_options(quadgrasp_bench PRIVATE ${QUADGRASP_WARNINGS})
 target_compile_definitions(quadgrasp_bench PRIVATE
   QUADGRASP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   QUADGRASP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+# The generated test objects (tests/support/revolved.hpp, header-only).
+target_include_directories(quadgrasp_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(quadgrasp_bench PRIVATE quadgrasp benchmark::benchmark benchmark::benchmark_main)
 
 # The decomposition measurements of docs/validation.md (a report, not a benchmark).

@@ -2,11 +2,15 @@
 // (one close-lift-shake test, 2.7 s simulated at 1 ms steps), one thread.
 #include <benchmark/benchmark.h>
 
+#include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/plan/plan.hpp"
+#include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/validate.hpp"
+#include "revolved.hpp"
 
 namespace {
 
@@ -67,6 +71,26 @@ void BM_GraspCollisionModelSoupCan16k(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_GraspCollisionModelSoupCan16k)->Unit(benchmark::kMillisecond);
+
+// The same around the open cup's top grasp (the plan's, across the 2.5 mm rim wall, Franka):
+// the pieces under both pads split until they follow the wall (local_parts.hpp).
+void BM_GraspCollisionModelCupRim(benchmark::State& state) {
+  const TriangleMesh cup = testing::make_open_cup(0.04, 0.09, 0.0025, 0.004);
+  const Topology topology = compute_topology(cup);
+  const MassProperties mass = compute_mass_properties(cup, topology);
+  const Gripper franka = load_gripper("franka");
+  const GraspPose grasp = grasp_poses(plan_grasps(cup, topology, mass, franka), 1).at(0);
+  const auto cache = std::make_shared<DecompositionCache>();
+  build_validation_scene(cup, mass, franka, {}, cache);
+  for (auto _ : state) {
+    state.PauseTiming();
+    const ValidationScene scene = build_validation_scene(cup, mass, franka, {}, cache);
+    state.ResumeTiming();
+    build_grasp_collision_model(scene, grasp);
+    benchmark::DoNotOptimize(scene.local_models());
+  }
+}
+BENCHMARK(BM_GraspCollisionModelCupRim)->Unit(benchmark::kMillisecond);
 
 // The base decomposition of the soup can alone (V-HACD at coarse_decomposition(), no cache):
 // the once-per-mesh part of the collision model.

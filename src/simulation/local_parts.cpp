@@ -1,6 +1,7 @@
 #include "quadgrasp/simulation/local_parts.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -9,7 +10,11 @@
 #include <optional>
 #include <set>
 
+#include <Eigen/Eigenvalues>
+
+#include "quadgrasp/geometry/closest_point_mesh.hpp"
 #include "quadgrasp/geometry/convex_hull.hpp"
+#include "quadgrasp/geometry/line_hits.hpp"
 #include "quadgrasp/geometry/ray_convex.hpp"
 #include "quadgrasp/geometry/ray_mesh.hpp"
 
@@ -31,6 +36,16 @@ constexpr double kStandOutRaySpacing = 0.001;
 // Hull vertices within this distance of a facet's plane belong to that facet (m).
 constexpr double kOnPlane = 1e-7;
 constexpr double kDegenerateArea = 1e-14;  // m^2 (twice the area): a face without a normal
+// At most this many pieces under one pad once split to follow the mesh (faithful_pieces). A
+// slab of chord c on a curve of radius R stands out by its sagitta c^2 / (8 R); 8 x 8 pieces
+// over the franka footprint (29 x 27 mm with the held displacement) have c ~ 3.6 mm, so at
+// half the part tolerance (0.75 mm) they follow radii down to ~2.2 mm in both directions,
+// far tighter than a wall a 20 mm pad grips. Past it the pieces stay as they are and the pad
+// check reports the distance.
+constexpr int kMaxPiecesPerPad = 64;
+// Spread of the pieces' face normals (squared sine) below which a piece is flat: it is then
+// split along the spread of its faces instead.
+constexpr double kFlatNormalSpread = 1e-12;
 
 struct PadFrame {
   Eigen::Vector3d origin_plane_normal;  // d, from the pad toward the object (unit)
@@ -167,6 +182,126 @@ std::optional<ConvexPart> swept_piece(const MeshBvh& bvh, const std::vector<int>
     points.push_back(mesh.vertices[static_cast<size_t>(v)] + depth * d);
   }
   return convex_part_of(points);
+}
+
+// How far the part stands out of the object: on lines along d over its shadow (a grid at
+// `spacing` m, cell centres), the largest distance to the mesh of a point of the part that
+// lies outside the object (where the line is out of the mesh's solid: between crossing
+// pairs, by parity). Lines crossing the mesh an odd number of times (a grazing line, an open
+// mesh) say nothing and are skipped.
+double part_stand_out(const MeshBvh& bvh, const ConvexPart& part, const Eigen::Vector3d& d,
+                      double spacing) {
+  const Eigen::Vector3d u = d.unitOrthogonal(), v = d.cross(u);
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(kInf), hi = -lo;
+  double t_lo = kInf, t_hi = -kInf;
+  for (const Eigen::Vector3d& p : part.vertices) {
+    const Eigen::Vector2d q(p.dot(u), p.dot(v));
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+    t_lo = std::min(t_lo, p.dot(d));
+    t_hi = std::max(t_hi, p.dot(d));
+  }
+  const double reach = t_hi - t_lo + 1.0;  // m, origins this far outside the part along d
+  const int nu = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / spacing)));
+  const int nv = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / spacing)));
+  double worst = 0.0;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double a = lo.x() + (hi.x() - lo.x()) * (i + 0.5) / nu;
+      const double b = lo.y() + (hi.y() - lo.y()) * (j + 0.5) / nv;
+      const Eigen::Vector3d on_line = a * u + b * v + t_lo * d;  // t = 0 at the part's front
+      const std::optional<double> entry = ray_convex_entry(part.planes, on_line - reach * d, d);
+      const std::optional<double> back = ray_convex_entry(part.planes, on_line + reach * d, -d);
+      if (!entry || !back) continue;
+      const double t_in = *entry - reach, t_out = reach - *back;
+      const std::vector<LineHit> hits = intersect_line(bvh, on_line, d);
+      if (hits.size() % 2 != 0) continue;
+      // Points of [t_in, t_out] outside the solid: its ends and the middles of the gaps
+      // between solid intervals within it; each measured by its distance to the surface.
+      std::vector<double> outside;
+      auto in_solid = [&](double t) {
+        for (size_t k = 0; k + 1 < hits.size(); k += 2)
+          if (t >= hits[k].t && t <= hits[k + 1].t) return true;
+        return false;
+      };
+      for (double t : {t_in, t_out})
+        if (!in_solid(t)) outside.push_back(t);
+      for (size_t k = 1; k + 1 < hits.size(); k += 2) {
+        const double mid = 0.5 * (hits[k].t + hits[k + 1].t);
+        if (mid > t_in && mid < t_out) outside.push_back(mid);
+      }
+      for (double t : outside)
+        worst = std::max(worst, closest_point_on_mesh(bvh, on_line + t * d).distance);
+    }
+  return worst;
+}
+
+// The two halves of a piece, split across the direction (normal to d) in which its faces'
+// normals turn most (where a curved patch's hull leaves the surface), or, for a flat piece,
+// in which its faces spread most: at the median of the faces' centroids along it (ties by
+// face index).
+std::array<std::vector<int>, 2> split_piece(const TriangleMesh& mesh, const std::vector<int>& piece,
+                                            const Eigen::Vector3d& d) {
+  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - d * d.transpose();
+  auto principal = [&](auto value_of) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    double total = 0.0;
+    for (int f : piece) {
+      const double w = face_area_vector(mesh, f).norm();
+      mean += w * value_of(f);
+      total += w;
+    }
+    mean /= total;
+    Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+    for (int f : piece) {
+      const Eigen::Vector3d r = value_of(f) - mean;
+      c += face_area_vector(mesh, f).norm() * r * r.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c / total);
+    return std::pair<double, Eigen::Vector3d>(eig.eigenvalues()(2), eig.eigenvectors().col(2));
+  };
+  auto centroid = [&](int f) {
+    const auto c = mesh.corners(f);
+    return Eigen::Vector3d(across * (c[0] + c[1] + c[2]) / 3.0);
+  };
+  auto [spread, axis] = principal(
+      [&](int f) { return Eigen::Vector3d(across * face_area_vector(mesh, f).normalized()); });
+  if (spread < kFlatNormalSpread) axis = principal(centroid).second;
+  std::vector<std::pair<double, int>> order;
+  for (int f : piece) order.emplace_back(centroid(f).dot(axis), f);
+  std::sort(order.begin(), order.end());
+  std::array<std::vector<int>, 2> halves;
+  for (size_t k = 0; k < order.size(); ++k)
+    halves[2 * k < order.size() ? 0 : 1].push_back(order[k].second);
+  return halves;
+}
+
+// The pieces swept (swept_piece), each split in two (split_piece) while its part stands out
+// of the object by more than `stand_out` (part_stand_out), breadth-first, until at most
+// kMaxPiecesPerPad: a concave patch, whose hull bridges it, becomes slabs that follow it, and
+// a convex one swept through a thin wall stops bridging the wall's concave far side.
+std::vector<ConvexPart> faithful_pieces(const MeshBvh& bvh,
+                                        const std::vector<std::vector<int>>& pieces,
+                                        const Eigen::Vector3d& d, double max_depth,
+                                        double stand_out) {
+  std::deque<std::vector<int>> pending(pieces.begin(), pieces.end());
+  int count = static_cast<int>(pieces.size());
+  std::vector<ConvexPart> out;
+  while (!pending.empty()) {
+    std::vector<int> piece = std::move(pending.front());
+    pending.pop_front();
+    std::optional<ConvexPart> part = swept_piece(bvh, piece, d, max_depth);
+    if (!part) continue;
+    if (piece.size() > 1 && count < kMaxPiecesPerPad &&
+        part_stand_out(bvh, *part, d, kStandOutRaySpacing) > stand_out) {
+      for (std::vector<int>& half : split_piece(bvh.mesh(), piece, d))
+        pending.push_back(std::move(half));
+      ++count;
+      continue;
+    }
+    out.push_back(std::move(*part));
+  }
+  return out;
 }
 
 struct StandOutRay {
@@ -312,9 +447,10 @@ LocalParts grasp_local_parts(const MeshBvh& mesh, const ConvexDecomposition& bas
     const double planned_depth = 0.5 * (opening - planned_width);
     const std::vector<int> faces = faces_under_pad(
         mesh.mesh(), tcp, g, pad, planned_depth + s.contact_depth, s.footprint_margin);
-    for (const std::vector<int>& piece : convex_pieces(mesh.mesh(), faces, 0.5 * s.tolerance))
-      if (std::optional<ConvexPart> part = swept_piece(mesh, piece, d, s.contact_depth))
-        pieces.push_back(std::move(*part));
+    for (ConvexPart& part :
+         faithful_pieces(mesh, convex_pieces(mesh.mesh(), faces, 0.5 * s.tolerance), d,
+                         s.contact_depth, 0.5 * s.tolerance))
+      pieces.push_back(std::move(part));
   }
   // The palm's front face, toward the object along the approach: a part standing out there
   // would meet the palm where the object is not (docs/validation.md: on the shared scans a

@@ -7,13 +7,17 @@
 #include <filesystem>
 
 #include "quadgrasp/geometry/mesh_bvh.hpp"
+#include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/hash.hpp"
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
+#include "quadgrasp/plan/plan.hpp"
 #include "quadgrasp/simulation/concavity.hpp"
+#include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/local_parts.hpp"
 #include "quadgrasp/simulation/validate.hpp"
+#include "revolved.hpp"
 #include "simulation_objects.hpp"
 
 using namespace quadgrasp;
@@ -213,4 +217,45 @@ TEST(LocalParts, BasePartsStandingOutTowardThePalmAreLeftOut) {
   EXPECT_EQ(proud.base_kept, 0);
   EXPECT_EQ(proud.base_removed, 1);
   EXPECT_EQ(proud.pad_pieces, inside.pad_pieces);
+}
+
+TEST(LocalParts, AnOpenCupsRimGraspsAreJudged) {
+  // The open cup of issue 13 (80 mm across, 2.5 mm wall) taken by its rim across the wall:
+  // one pad on the convex outside, one on the concave inside. The outer patch under its pad
+  // (the footprint widened by the 4.5 mm held displacement: +-15 mm across) is one convex
+  // piece; swept 2.5 mm through the wall, its hull's back is the chord between its swept
+  // ends, sqrt(40^2 - 15^2) - 2.5 = 34.6 mm from the axis: 2.9 mm into the cup past the
+  // 37.5 mm inner wall, where the inner pad met it (3.0 mm). Split until each piece stands out by
+  // at most half the part tolerance, the pieces follow the wall, so the plan's top 5 grasps
+  // (all across the rim) are simulated: a verdict, with the parts within the part tolerance
+  // of the mesh under both pads.
+  constexpr double kRadius = 0.04, kHeight = 0.09, kWall = 0.0025, kBase = 0.004;
+  constexpr double kMass = 0.2;  // kg, as the plan test's cup
+  constexpr int kTop = 5;        // as the truth study (scripts/validate_dataset.py --top 5)
+  const TriangleMesh cup = quadgrasp::testing::make_open_cup(kRadius, kHeight, kWall, kBase);
+  const Topology topology = compute_topology(cup);
+  const double volume = compute_mass_properties(cup, topology).volume;
+  const MassProperties mass = compute_mass_properties(cup, topology, kMass / volume);
+  const Gripper franka = load_gripper("franka");
+  PlanOptions options;
+  options.mass = kMass;
+  const Plan plan = plan_grasps(cup, topology, mass, franka, options);
+  const std::vector<GraspPose> top = grasp_poses(plan, kTop);
+  ASSERT_EQ(top.size(), static_cast<size_t>(kTop));
+  ValidationSettings settings;
+  settings.grip_force = 20.0;
+  const ValidationScene scene = build_validation_scene(cup, mass, franka, settings, suite_cache());
+  ASSERT_TRUE(scene.convexity().concave);
+  SimulationState state(scene);
+  for (const GraspPose& grasp : top) {
+    // Across the wall (the planned width is the wall plus the inner sagitta under the pad),
+    // not around the whole cup.
+    EXPECT_LT(grasp.width, 2 * kWall) << "rank " << grasp.rank;
+    const DirectionResult r = simulate_grasp(scene, state, grasp, grasp.tcp.linear().col(2));
+    EXPECT_TRUE(r.result == ValidationOutcome::kHeld || r.result == ValidationOutcome::kSlipped ||
+                r.result == ValidationOutcome::kDropped || r.result == ValidationOutcome::kOnPalm)
+        << "rank " << grasp.rank << ": " << to_string(r.result) << ": " << r.reason;
+    EXPECT_EQ(r.collision_model, "local") << "rank " << grasp.rank;
+    EXPECT_LE(r.pad_part_distance, settings.part_tolerance) << "rank " << grasp.rank;
+  }
 }

@@ -13,6 +13,12 @@
 //  - each piece is swept inward along the closing direction by the local wall thickness
 //    (a ray from each of its vertices to the mesh's far side), at most `contact_depth`, so the
 //    part lies inside the object and is deeper than any indentation the width check accepts;
+//  - a swept piece whose hull stands out of the object by more than `tolerance` / 2 (on lines
+//    along the closing direction over it, 1 mm apart: the distance to the mesh of the hull's
+//    points outside the object) is split in two across the direction its faces' normals turn
+//    most, again until each stands out no more, at most 64 pieces per pad: the hull of a
+//    concave patch bridges it in front, the hull of a convex one swept through a thin wall
+//    bridges the wall's concave far side (a cup's rim), and thin slabs follow both;
 //  - a base part that stands out of the mesh by more than `tolerance` on a ray from a pad or
 //    finger face (same footprint), or from the palm's front face along the approach, toward
 //    the object is left out (it would meet the pad, the finger or the palm where the object is
