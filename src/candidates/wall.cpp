@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <optional>
+
+#include <Eigen/Geometry>
 
 #include "posture.hpp"
 #include "quadgrasp/geometry/line_hits.hpp"
@@ -59,6 +62,21 @@ double mesh_rim(const TriangleMesh& mesh, const Eigen::Vector3d& a, const Eigen:
   return std::isfinite(rim) ? end * rim : fallback;
 }
 
+// Whether the wall's end at `end` (+1: the +a end) is open, a rim: the inner wall's axis
+// meets no mesh from the overlap's middle to a pad beyond that end. A cup's base closes its
+// bottom end; pads there would take the base, not a rim (tilted, a few of those postures pass
+// screening and are no grasp of the wall).
+bool open_end(const TriangleMesh& mesh, const Surface& inner, const Eigen::Vector3d& a, double lo,
+              double hi, int end, double pad) {
+  std::vector<int> faces(static_cast<size_t>(mesh.face_count()));
+  std::iota(faces.begin(), faces.end(), 0);
+  const Eigen::Vector3d middle = inner.center + (0.5 * (lo + hi) - inner.center.dot(a)) * a;
+  const double reach = 0.5 * (hi - lo) + pad;
+  for (const LineHit& h : intersect_line(mesh, faces, middle, a))
+    if (end * h.t > 0.0 && end * h.t <= reach) return false;
+  return true;
+}
+
 }  // namespace
 
 bool is_wall_pair(const Surface& outer, const Surface& inner, const CandidateOptions& options) {
@@ -91,7 +109,9 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
       2.0 * (mean_radius(outer) - mean_radius(inner)) + options.on_surface_distance;
   const std::vector<int> ids = {outer.id, inner.id};
   const int n = std::max(options.wall_azimuths, 0);
+  const double tilt_step = 0.25 * std::atan(options.friction);  // wall.hpp, kWallTiltQuarters
   for (int end : {1, -1}) {  // the rim at the top (+a end), then the bottom
+    if (!open_end(mesh, inner, a, lo, hi, end, options.pad_height)) continue;
     const double rim = end > 0 ? hi : lo;
     for (int k = 0; k < n; ++k) {
       const double phi = 2.0 * std::numbers::pi * k / n;
@@ -107,44 +127,51 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
           std::pair{Eigen::Vector3d(-end * a), 0.5 * options.pad_height},
           std::pair{tangent, 0.5 * options.pad_width},
           std::pair{Eigen::Vector3d(-tangent), 0.5 * options.pad_width}};
-      for (const auto& [approach, half] : approaches) {
+      for (const auto& [axial_approach, half] : approaches) {
         // The pad's extent across the closing plane: the other side of the pad.
         const double across =
             half == 0.5 * options.pad_height ? 0.5 * options.pad_width : 0.5 * options.pad_height;
         const double edge = mesh_rim(mesh, a, base, normal, tangent, across, reach, end, rim);
-        for (int quarters : kWallLevelQuarters) {
-          // The pad's centre quarters of its extent in from the mesh's rim (wall.hpp). The
-          // contacts are looked for on the patches at the nearest level they cover, and moved
-          // along the axis to the pad's (screening closes the pads onto the mesh).
-          const double level = edge - end * 0.5 * quarters * half;
-          // Half a pad inside the patch's ends: a line at the very end may miss its faces.
-          const double inset = std::min(half, 0.5 * (hi - lo));
-          const double on_patch = std::clamp(level, lo + inset, hi - inset);
-          const Eigen::Vector3d p = base + on_patch * a;
-          const Eigen::Vector3d shift = (level - on_patch) * a;
-          const std::vector<LineHit> outer_hits = intersect_line(mesh, outer.faces, p, normal);
-          const std::vector<LineHit> inner_hits = intersect_line(mesh, inner.faces, p, normal);
-          const std::optional<LineHit> ho = nearest_between(outer_hits, 0.0, -reach, reach);
-          std::optional<LineHit> hi_hit;
-          if (ho) hi_hit = nearest_between(inner_hits, ho->t, ho->t - reach, ho->t);
-          Rejection rejection = Rejection::kNone;
-          Eigen::Vector3d po = p, pi = p - (mean_radius(outer) - mean_radius(inner)) * normal;
-          std::vector<Contact> contacts;
-          if (ho && hi_hit) {
-            po = ho->point + shift;
-            pi = hi_hit->point + shift;
-            contacts = {detail::make_contact(inner, pi), detail::make_contact(outer, po)};
-          } else {
-            rejection = Rejection::kMissedSurface;
-          }
-          for (int sense : {1, -1}) {
-            // sense +1: x outward, the left (-x) pad inside on the inner wall.
-            std::vector<Contact> ordered = contacts;
-            if (sense < 0) std::reverse(ordered.begin(), ordered.end());
-            const Eigen::Vector3d& minus_x = sense > 0 ? pi : po;
-            const Eigen::Vector3d& plus_x = sense > 0 ? po : pi;
-            out.push_back(detail::make_posture(CandidateKind::kWall, ids, sense * normal, approach,
-                                               minus_x, plus_x, ordered, rejection));
+        // Tilted about the rim's tangent only approaching into the wall's end (wall.hpp).
+        const int tilts = axial_approach.dot(a) != 0.0 ? kWallTiltQuarters : 0;
+        for (int t = -tilts; t <= tilts; ++t) {
+          const Eigen::AngleAxisd tilt(t * tilt_step, tangent);
+          const Eigen::Vector3d closing = tilt * normal;
+          const Eigen::Vector3d approach = tilt * axial_approach;
+          for (int eighths : kWallLevelEighths) {
+            // The pad's centre quarters of its extent in from the mesh's rim (wall.hpp). The
+            // contacts are looked for on the patches at the nearest level they cover, and moved
+            // along the axis to the pad's (screening closes the pads onto the mesh).
+            const double level = edge - end * 0.25 * eighths * half;
+            // Half a pad inside the patch's ends: a line at the very end may miss its faces.
+            const double inset = std::min(half, 0.5 * (hi - lo));
+            const double on_patch = std::clamp(level, lo + inset, hi - inset);
+            const Eigen::Vector3d p = base + on_patch * a;
+            const Eigen::Vector3d shift = (level - on_patch) * a;
+            const std::vector<LineHit> outer_hits = intersect_line(mesh, outer.faces, p, closing);
+            const std::vector<LineHit> inner_hits = intersect_line(mesh, inner.faces, p, closing);
+            const std::optional<LineHit> ho = nearest_between(outer_hits, 0.0, -reach, reach);
+            std::optional<LineHit> hi_hit;
+            if (ho) hi_hit = nearest_between(inner_hits, ho->t, ho->t - reach, ho->t);
+            Rejection rejection = Rejection::kNone;
+            Eigen::Vector3d po = p, pi = p - (mean_radius(outer) - mean_radius(inner)) * closing;
+            std::vector<Contact> contacts;
+            if (ho && hi_hit) {
+              po = ho->point + shift;
+              pi = hi_hit->point + shift;
+              contacts = {detail::make_contact(inner, pi), detail::make_contact(outer, po)};
+            } else {
+              rejection = Rejection::kMissedSurface;
+            }
+            for (int sense : {1, -1}) {
+              // sense +1: x outward, the left (-x) pad inside on the inner wall.
+              std::vector<Contact> ordered = contacts;
+              if (sense < 0) std::reverse(ordered.begin(), ordered.end());
+              const Eigen::Vector3d& minus_x = sense > 0 ? pi : po;
+              const Eigen::Vector3d& plus_x = sense > 0 ? po : pi;
+              out.push_back(detail::make_posture(CandidateKind::kWall, ids, sense * closing,
+                                                 approach, minus_x, plus_x, ordered, rejection));
+            }
           }
         }
       }

@@ -92,13 +92,31 @@ TEST(MeshContactsPlan, OpenCupGetsARimGraspAcrossTheWall) {
   constexpr double kRadius = 0.04, kHeight = 0.09, kWall = 0.0025, kBase = 0.004;
   const TriangleMesh cup = quadgrasp::testing::make_open_cup(kRadius, kHeight, kWall, kBase);
   const Plan plan = plan_mesh(cup, 0.2, ContactModel::kMesh);
-  int walls = 0;
+  const double step = 0.25 * std::atan(0.5);  // wall.hpp's tilt step, the Franka's mu 0.5
+  int walls = 0, untilted = 0;
+  const PlannedGrasp* best = nullptr;  // the first-ranked wall grasp (grasps are in rank order)
   for (const PlannedGrasp& g : plan.grasps) {
     const Candidate& c = g.candidate;
     if (c.kind != CandidateKind::kWall || !c.feasible()) continue;
     ++walls;
-    // A flat pad on the concave inner wall touches it at its two edges: the opening is the
-    // wall plus the inner circle's sagitta over half the pad's side (at most 10 mm).
+    if (best == nullptr) best = &g;
+    // Closing along the wall's normal (radial), or tilted from it about the rim's tangent by
+    // k quarters of the friction cone's half-angle (wall.hpp), |k| <= 3.
+    const Eigen::Vector3d radial =
+        Eigen::Vector3d(c.tcp.translation().x(), c.tcp.translation().y(), 0.0).normalized();
+    const Eigen::Vector3d x = c.tcp.linear().col(0);
+    EXPECT_NEAR(x.dot(Eigen::Vector3d::UnitZ().cross(radial)), 0.0, 1e-9);
+    const double tilts = std::atan2(std::abs(x.z()), std::abs(x.dot(radial))) / step;
+    EXPECT_NEAR(tilts, std::round(tilts), 1e-6);
+    EXPECT_LE(std::round(tilts), 3.0);
+    // The pad (18 mm high on the Franka) at most one pad's extent below the rim's level (the
+    // rim, not the base: the cup's closed bottom end gets no wall postures); the TCP, midway
+    // along a tilted closing line across the wall, up to its width times the tilt's sine lower.
+    EXPECT_GE(c.tcp.translation().z(), kHeight - 1.5 * 0.018 - c.width * std::abs(x.z()) - 1e-9);
+    if (std::round(tilts) != 0.0) continue;
+    ++untilted;
+    // Along the normal: a flat pad on the concave inner wall touches it at its two edges: the
+    // opening is the wall plus the inner circle's sagitta over half the pad's side (10 mm).
     const double ri = kRadius - kWall;
     const double sagitta = ri - std::sqrt(ri * ri - 0.01 * 0.01);
     EXPECT_GE(c.width, kWall - kWidthTolerance);
@@ -111,13 +129,13 @@ TEST(MeshContactsPlan, OpenCupGetsARimGraspAcrossTheWall) {
     std::sort(radii.begin(), radii.end());
     EXPECT_NEAR(radii[0], ri, sagitta + kWidthTolerance);
     EXPECT_NEAR(radii[1], kRadius, kWidthTolerance);
-    // Closing along the wall's normal (radial), the contacts near the rim.
-    const Eigen::Vector3d radial(c.tcp.translation().x(), c.tcp.translation().y(), 0.0);
-    EXPECT_GT(std::abs(c.tcp.linear().col(0).dot(radial.normalized())), std::cos(0.05));
-    // The pad (18 mm high on the Franka) level with the rim or one pad further down.
-    EXPECT_GE(c.tcp.translation().z(), kHeight - 1.5 * 0.018 - 1e-9);
     ASSERT_TRUE(g.rating);
     EXPECT_TRUE(g.rating->force_closure);
   }
-  EXPECT_GT(walls, 0);
+  EXPECT_GT(untilted, 0);
+  // The wall is parallel: the best wall grasp closes along its normal, untilted.
+  ASSERT_NE(best, nullptr);
+  EXPECT_NEAR(best->candidate.tcp.linear().col(0).z(), 0.0, 1e-9);
+  ASSERT_TRUE(best->rating);
+  EXPECT_TRUE(best->rating->force_closure);
 }

@@ -68,6 +68,10 @@ struct CandidateOptions {
   /// m, the pad's extent along the TCP's y (width) and z (height): where a rim grasp's pad goes.
   double pad_width = 0.02;
   double pad_height = 0.02;
+  /// Coulomb friction of the pads on the object (the gripper's): a rim grasp's closing axis is
+  /// tilted in the wall's section in steps of a quarter of the friction cone's half-angle
+  /// atan(friction) (wall.hpp).
+  double friction = 0.5;
   /// Antipodal pairs sampled on the mesh (antipodal.hpp) when no surface posture survives
   /// screening (screening/screen.hpp, plan_candidates); friction and widths from the gripper.
   bool antipodal = true;
