@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "plan_object.hpp"
@@ -76,4 +77,47 @@ TEST(YcbHold, MustardBottleAndHammerAreTakenNearTheirCentresOfMass) {
     const double bound = 2.0 * 0.5 * 20.0 * 0.0135 / (mass * 9.80665);
     EXPECT_LT(plan.grasps.front().rating->com_offset, bound);
   }
+}
+
+// The mug (83 mm across: wider than the Franka's 80 mm) by its rim, across the wall: a 1.3 mm
+// wall under a lip that stands 5.4 mm out of it over the top 3.5 mm, which the outer finger
+// cannot reach under. Closing level, every depth leaves the inner contact 28-39 degrees off
+// the grasp line (mu = 0.5: 26.6); tilted about the rim's tangent (wall.hpp), the pads press
+// within their friction cones (docs/executable-grasps.md).
+TEST(YcbHold, MugIsTakenByItsRimAcrossTheWall) {
+  const std::string path = quadgrasp::testing::shared_mesh("ycb/025_mug/nontextured.stl");
+  QUADGRASP_REQUIRE_SHARED(path);
+  constexpr double kMass = 0.118;
+  const quadgrasp::testing::Object o = quadgrasp::testing::make_object(load_mesh(path).mesh);
+  const Plan plan = plan_scan(path, kMass);
+  expect_first_holds(plan, kMass);
+  const PlannedGrasp& first = plan.grasps.front();
+  const Candidate& c = first.candidate;
+  ASSERT_EQ(c.kind, CandidateKind::kWall);
+  ASSERT_TRUE(first.rating->force_closure);
+  // The width is the wall's extent under the pads, from the mesh's vertices in the pads'
+  // footprint (20 x 18 mm about the TCP, within 20 mm of it along the closing axis), within
+  // 0.5 mm (the pads close on a ray grid and press the rubber in).
+  const Eigen::Isometry3d to_tcp = c.tcp.inverse();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Eigen::Vector3d& v : o.mesh.vertices) {
+    const Eigen::Vector3d q = to_tcp * v;
+    if (std::abs(q.y()) > 0.010 || std::abs(q.z()) > 0.009 || std::abs(q.x()) > 0.02) continue;
+    lo = std::min(lo, q.x());
+    hi = std::max(hi, q.x());
+  }
+  EXPECT_NEAR(c.hand_opening(), hi - lo, 5e-4);
+  EXPECT_LT(hi - lo, 0.010);  // the wall and its lip, not the mug
+  // Both contacts on the wall: one on each of the wall pair's surfaces (outer, inner), their
+  // centres of pressure the wall's extent apart along the closing axis (less the rubber's
+  // indentation, at most its 3 mm each).
+  ASSERT_EQ(first.rating->contacts.size(), 2u);
+  const int s0 = first.rating->contacts[0].surface_id, s1 = first.rating->contacts[1].surface_id;
+  EXPECT_TRUE((s0 == c.surfaces[0] && s1 == c.surfaces[1]) ||
+              (s0 == c.surfaces[1] && s1 == c.surfaces[0]));
+  const double across = (first.rating->contacts[1].center_of_pressure -
+                         first.rating->contacts[0].center_of_pressure)
+                            .dot(c.tcp.linear().col(0));
+  EXPECT_LE(std::abs(across), hi - lo);
+  EXPECT_GE(std::abs(across), hi - lo - 2.0 * 0.003);
 }
