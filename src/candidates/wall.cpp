@@ -15,19 +15,67 @@
 namespace quadgrasp {
 namespace {
 
-bool positive_section(const Surface& s) {
-  return s.type == SurfaceType::kEllipticCylinder && s.canonical_coefficients.x() > 0.0 &&
-         s.canonical_coefficients.y() > 0.0;
+// A wall's surfaces: an elliptic cylinder with a real section, or a surface of revolution
+// about its canonical z axis that tapers (a cup's conical wall fits as a cone or, numerically,
+// a hyperboloid of one or two sheets).
+bool wall_surface(const Surface& s) {
+  switch (s.type) {
+    case SurfaceType::kEllipticCylinder:
+      return s.canonical_coefficients.x() > 0.0 && s.canonical_coefficients.y() > 0.0;
+    case SurfaceType::kCone:
+    case SurfaceType::kHyperboloidOneSheet:
+    case SurfaceType::kHyperboloidTwoSheets:
+      return true;
+    default:
+      return false;
+  }
 }
 
-double mean_radius(const Surface& s) { return std::sqrt(s.radii.x() * s.radii.y()); }
+// The patch's mean distance from the line through `origin` along the unit axis a, and its
+// extent along a (distances from the frame's origin), over its faces' vertices.
+struct Section {
+  double radius = 0.0;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+};
 
-// The patch's extent along the unit axis `a`, as distances along a from the origin.
-std::pair<double, double> axial_extent(const Surface& s, const Eigen::Vector3d& a) {
-  const double c = s.center.dot(a);
-  const double sign = s.axis.dot(a) >= 0.0 ? 1.0 : -1.0;
-  const double lo = c + sign * s.axis_min, hi = c + sign * s.axis_max;
-  return {std::min(lo, hi), std::max(lo, hi)};
+Section section(const TriangleMesh& mesh, const Surface& s, const Eigen::Vector3d& origin,
+                const Eigen::Vector3d& a) {
+  Section out;
+  double sum = 0.0;
+  int count = 0;
+  for (int f : s.faces)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& v =
+          mesh.vertices[static_cast<size_t>(mesh.faces[static_cast<size_t>(f)][k])];
+      const Eigen::Vector3d d = v - origin;
+      sum += (d - d.dot(a) * a).norm();
+      ++count;
+      out.lo = std::min(out.lo, v.dot(a));
+      out.hi = std::max(out.hi, v.dot(a));
+    }
+  out.radius = count > 0 ? sum / count : 0.0;
+  return out;
+}
+
+// Whether the fitted surface's outward normal (the quadric's gradient: f < 0 inside the object)
+// points away from the axis over most of the patch (an outer wall) rather than toward it (an
+// inner wall), at its faces' centroids. From the fit itself: a tapered wall fitted as a
+// hyperboloid of two sheets has the object on either side of its sheet, which `convex` does
+// not tell apart.
+bool faces_away_from_axis(const TriangleMesh& mesh, const Surface& s, const Eigen::Vector3d& origin,
+                          const Eigen::Vector3d& a) {
+  int away = 0;
+  for (int f : s.faces) {
+    const Eigen::Vector3i& face = mesh.faces[static_cast<size_t>(f)];
+    const Eigen::Vector3d c =
+        (mesh.vertices[static_cast<size_t>(face[0])] + mesh.vertices[static_cast<size_t>(face[1])] +
+         mesh.vertices[static_cast<size_t>(face[2])]) /
+        3.0;
+    const Eigen::Vector3d d = c - origin;
+    away += s.quadric.gradient(c).dot(d - d.dot(a) * a) > 0.0 ? 1 : -1;
+  }
+  return away > 0;
 }
 
 // The hit nearest to parameter t_ref among those with t in [t_lo, t_hi].
@@ -79,48 +127,73 @@ bool open_end(const TriangleMesh& mesh, const Surface& inner, const Eigen::Vecto
 
 }  // namespace
 
-bool is_wall_pair(const Surface& outer, const Surface& inner, const CandidateOptions& options) {
-  if (!positive_section(outer) || !positive_section(inner)) return false;
-  if (!outer.convex || inner.convex) return false;
-  if (std::abs(outer.axis.dot(inner.axis)) < std::cos(options.parallel_tolerance)) return false;
-  const double big = mean_radius(outer), small = mean_radius(inner);
-  if (!(small < big)) return false;
+bool is_wall_pair(const TriangleMesh& mesh, const Surface& outer, const Surface& inner,
+                  const CandidateOptions& options) {
+  if (!wall_surface(outer) || !wall_surface(inner)) return false;
+  const Eigen::Vector3d a = outer.axis.normalized();
+  if (std::abs(a.dot(inner.axis.normalized())) < std::cos(options.parallel_tolerance)) return false;
+  const Section so = section(mesh, outer, outer.center, a);
+  const Section si = section(mesh, inner, outer.center, a);
+  if (!(si.radius < so.radius)) return false;
+  if (!faces_away_from_axis(mesh, outer, outer.center, a) ||
+      faces_away_from_axis(mesh, inner, outer.center, a))
+    return false;
   // The inner section lies inside the outer one when its axis is within R - r of the outer's.
   const Eigen::Vector3d d = inner.center - outer.center;
-  const double offset = (d - d.dot(outer.axis) * outer.axis).norm();
-  if (offset > big - small) return false;
-  const auto [lo_o, hi_o] = axial_extent(outer, outer.axis);
-  const auto [lo_i, hi_i] = axial_extent(inner, outer.axis);
-  return std::min(hi_o, hi_i) > std::max(lo_o, lo_i);
+  const Eigen::Vector3d b = inner.axis.normalized();
+  // The inner axis's point level with the outer's centre (the axes are near parallel).
+  const Eigen::Vector3d level = d - (d.dot(a) / a.dot(b)) * b;
+  if ((level - level.dot(a) * a).norm() > so.radius - si.radius) return false;
+  return std::min(so.hi, si.hi) > std::max(so.lo, si.lo);
 }
 
 std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& outer,
                                        const Surface& inner, const CandidateOptions& options) {
   std::vector<Candidate> out;
-  if (!is_wall_pair(outer, inner, options)) return out;
+  if (!is_wall_pair(mesh, outer, inner, options)) return out;
   const Eigen::Vector3d a = outer.axis.normalized();
-  const auto [lo_o, hi_o] = axial_extent(outer, a);
-  const auto [lo_i, hi_i] = axial_extent(inner, a);
-  const double lo = std::max(lo_o, lo_i), hi = std::min(hi_o, hi_i);
-  const double r0 = outer.radii.x(), r1 = outer.radii.y();
+  const Section so = section(mesh, outer, outer.center, a);
+  const Section si = section(mesh, inner, outer.center, a);
+  const double lo = std::max(so.lo, si.lo), hi = std::min(so.hi, si.hi);
   const Eigen::Vector3d e0 = outer.rotation.col(0), e1 = outer.rotation.col(1);
   // The closing line runs from outside the outer wall to inside the inner one.
-  const double reach =
-      2.0 * (mean_radius(outer) - mean_radius(inner)) + options.on_surface_distance;
+  const double thickness = so.radius - si.radius;
+  const double reach = 2.0 * thickness + options.on_surface_distance;
   const std::vector<int> ids = {outer.id, inner.id};
   const int n = std::max(options.wall_azimuths, 0);
   const double tilt_step = 0.25 * std::atan(options.friction);  // wall.hpp, kWallTiltQuarters
+  // Half a pad inside the patch's ends: a line at the very end may miss its faces.
+  const auto on_patch = [&](double level, double half) {
+    const double inset = std::min(half, 0.5 * (hi - lo));
+    return std::clamp(level, lo + inset, hi - inset);
+  };
   for (int end : {1, -1}) {  // the rim at the top (+a end), then the bottom
     if (!open_end(mesh, inner, a, lo, hi, end, options.pad_height)) continue;
     const double rim = end > 0 ? hi : lo;
     for (int k = 0; k < n; ++k) {
       const double phi = 2.0 * std::numbers::pi * k / n;
-      // Outer ellipse point and its normal (the gradient of x^2/r0^2 + y^2/r1^2).
-      const Eigen::Vector2d q(r0 * std::cos(phi), r1 * std::sin(phi));
-      const Eigen::Vector2d g(std::cos(phi) / r0, std::sin(phi) / r1);
-      const Eigen::Vector3d normal = (g.x() * e0 + g.y() * e1).normalized();
-      const Eigen::Vector3d tangent = a.cross(normal);
-      const Eigen::Vector3d base = outer.center - outer.center.dot(a) * a + q.x() * e0 + q.y() * e1;
+      const Eigen::Vector3d radial = std::cos(phi) * e0 + std::sin(phi) * e1;
+      const Eigen::Vector3d tangent = a.cross(radial).normalized();
+      // The outer wall at a level: where the line from the axis out along `radial` leaves its
+      // patch, and the fitted surface's outward normal there (along the radial for a
+      // cylinder, tilted by the taper for a cone), in the plane of the axis and the radial.
+      struct OuterPoint {
+        Eigen::Vector3d point, normal;
+      };
+      const auto outer_point = [&](double level) -> std::optional<OuterPoint> {
+        const Eigen::Vector3d axis_point = outer.center + (level - outer.center.dot(a)) * a;
+        std::optional<LineHit> far;
+        for (const LineHit& h : intersect_line(mesh, outer.faces, axis_point, radial))
+          if (h.t > 0.0 && (!far || h.t > far->t)) far = h;
+        if (!far) return std::nullopt;
+        Eigen::Vector3d normal = outer.quadric.gradient(far->point);
+        normal -= normal.dot(tangent) * tangent;
+        if (!(normal.norm() > 0.0) || normal.dot(radial) <= 0.0) return std::nullopt;
+        return OuterPoint{far->point, normal.normalized()};
+      };
+      const std::optional<OuterPoint> at_rim = outer_point(on_patch(rim, 0.0));
+      const Eigen::Vector3d base =
+          at_rim ? at_rim->point : Eigen::Vector3d(outer.center + so.radius * radial);
       // Approach into the wall's end along the axis (pad height along it), or along the
       // rim's tangent (pad width along the axis): the pad's edge level with the rim.
       const std::array<std::pair<Eigen::Vector3d, double>, kWallApproaches> approaches = {
@@ -131,30 +204,37 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
         // The pad's extent across the closing plane: the other side of the pad.
         const double across =
             half == 0.5 * options.pad_height ? 0.5 * options.pad_width : 0.5 * options.pad_height;
-        const double edge = mesh_rim(mesh, a, base, normal, tangent, across, reach, end, rim);
+        const double edge = mesh_rim(mesh, a, base, radial, tangent, across, reach, end, rim);
+        std::array<std::optional<OuterPoint>, kWallLevels> outer_at;
+        for (size_t l = 0; l < kWallLevels; ++l)
+          outer_at[l] =
+              outer_point(on_patch(edge - end * 0.25 * kWallLevelEighths[l] * half, half));
         // Tilted about the rim's tangent only approaching into the wall's end (wall.hpp).
         const int tilts = axial_approach.dot(a) != 0.0 ? kWallTiltQuarters : 0;
         for (int t = -tilts; t <= tilts; ++t) {
           const Eigen::AngleAxisd tilt(t * tilt_step, tangent);
-          const Eigen::Vector3d closing = tilt * normal;
           const Eigen::Vector3d approach = tilt * axial_approach;
-          for (int eighths : kWallLevelEighths) {
-            // The pad's centre quarters of its extent in from the mesh's rim (wall.hpp). The
-            // contacts are looked for on the patches at the nearest level they cover, and moved
-            // along the axis to the pad's (screening closes the pads onto the mesh).
-            const double level = edge - end * 0.25 * eighths * half;
-            // Half a pad inside the patch's ends: a line at the very end may miss its faces.
-            const double inset = std::min(half, 0.5 * (hi - lo));
-            const double on_patch = std::clamp(level, lo + inset, hi - inset);
-            const Eigen::Vector3d p = base + on_patch * a;
-            const Eigen::Vector3d shift = (level - on_patch) * a;
-            const std::vector<LineHit> outer_hits = intersect_line(mesh, outer.faces, p, closing);
-            const std::vector<LineHit> inner_hits = intersect_line(mesh, inner.faces, p, closing);
-            const std::optional<LineHit> ho = nearest_between(outer_hits, 0.0, -reach, reach);
-            std::optional<LineHit> hi_hit;
-            if (ho) hi_hit = nearest_between(inner_hits, ho->t, ho->t - reach, ho->t);
+          for (size_t l = 0; l < kWallLevels; ++l) {
+            // The pad's centre eighths of its extent in from the mesh's rim (wall.hpp). The
+            // contacts are looked for on the patches at the nearest level they cover, and
+            // moved along the axis to the pad's (screening closes the pads onto the mesh).
+            const double level = edge - end * 0.25 * kWallLevelEighths[l] * half;
+            const double patch_level = on_patch(level, half);
+            const Eigen::Vector3d shift = (level - patch_level) * a;
+            const Eigen::Vector3d p =
+                outer_at[l] ? outer_at[l]->point : Eigen::Vector3d(base + (patch_level - rim) * a);
+            const Eigen::Vector3d closing =
+                tilt * (outer_at[l] ? outer_at[l]->normal : Eigen::Vector3d(radial));
+            std::optional<LineHit> ho, hi_hit;
+            if (outer_at[l]) {
+              ho = nearest_between(intersect_line(mesh, outer.faces, p, closing), 0.0, -reach,
+                                   reach);
+              if (ho)
+                hi_hit = nearest_between(intersect_line(mesh, inner.faces, p, closing), ho->t,
+                                         ho->t - reach, ho->t);
+            }
             Rejection rejection = Rejection::kNone;
-            Eigen::Vector3d po = p, pi = p - (mean_radius(outer) - mean_radius(inner)) * closing;
+            Eigen::Vector3d po = p, pi = p - thickness * closing;
             std::vector<Contact> contacts;
             if (ho && hi_hit) {
               po = ho->point + shift;

@@ -50,7 +50,8 @@ inline constexpr int kWallTiltQuarters = 3;
 inline constexpr int kWallTilts = 2 * kWallTiltQuarters + 1;
 
 /// Whether the two surfaces bound one wall (see the top); outer convex, inner concave.
-bool is_wall_pair(const Surface& outer, const Surface& inner, const CandidateOptions& options);
+bool is_wall_pair(const TriangleMesh& mesh, const Surface& outer, const Surface& inner,
+                  const CandidateOptions& options);
 
 /// The wall postures of one pair (empty when it is not a wall pair): 2 rims x wall_azimuths x
 /// (kWallTilts axial approaches + 2 tangential) x kWallLevels x 2 senses.
