@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/mass.hpp"
@@ -138,4 +139,52 @@ TEST(MeshContactsPlan, OpenCupGetsARimGraspAcrossTheWall) {
   EXPECT_NEAR(best->candidate.tcp.linear().col(0).z(), 0.0, 1e-9);
   ASSERT_TRUE(best->rating);
   EXPECT_TRUE(best->rating->force_closure);
+}
+
+// A flared cup: a conical wall 2.5 mm thick, 32 mm in radius at the base and 42 mm at the rim
+// over 90 mm (the wall's normal 6.3 degrees below the horizontal), open at the top. Its fit is
+// cone-like (a hyperboloid of two sheets), its wall pair tapered. The known answer: the
+// first-ranked grasp closes across the wall along the wall's normal (tilted, wall.hpp's
+// k = 0), as wide as the wall plus the inner circle's sagitta under the flat pad, one contact
+// on each cone; closing horizontally, or tilted off the normal by the generator's steps, the
+// pads meet the wall at their edges and the contacts leave the friction cones.
+TEST(MeshContactsPlan, FlaredCupIsTakenAcrossTheWallAlongItsNormal) {
+  constexpr double kBottom = 0.032, kTop = 0.042, kHeight = 0.09, kWall = 0.0025, kBase = 0.004;
+  constexpr double kMass = 0.05;  // kg, a plastic cup
+  const TriangleMesh cup =
+      quadgrasp::testing::make_flared_cup(kBottom, kTop, kHeight, kWall, kBase);
+  const Plan plan = plan_mesh(cup, kMass, ContactModel::kMesh);
+  ASSERT_FALSE(plan.grasps.empty());
+  const PlannedGrasp& first = plan.grasps.front();
+  const Candidate& c = first.candidate;
+  ASSERT_TRUE(c.feasible());
+  ASSERT_EQ(c.kind, CandidateKind::kWall);
+  ASSERT_TRUE(first.rating);
+  EXPECT_TRUE(first.rating->force_closure);
+  EXPECT_NE(first.rating->hold_class, HoldClass::kNone);
+  // Along the wall's normal at the TCP's azimuth, within 0.5 degrees (the fit's normal).
+  const double slope = (kTop - kBottom) / kHeight;
+  const double taper = std::atan(slope);
+  const Eigen::Vector3d radial =
+      Eigen::Vector3d(c.tcp.translation().x(), c.tcp.translation().y(), 0.0).normalized();
+  const Eigen::Vector3d normal =
+      std::cos(taper) * radial - std::sin(taper) * Eigen::Vector3d::UnitZ();
+  EXPECT_GT(std::abs(c.tcp.linear().col(0).dot(normal)), std::cos(0.5 * std::numbers::pi / 180.0));
+  // One contact on each cone (perpendicular distance r - r(z) times cos(taper)), the inner
+  // one within the sagitta of the inner circle over half the pad (10 mm); the width the wall
+  // plus at most that sagitta.
+  const double radial_wall = kWall * std::sqrt(1.0 + slope * slope);
+  const auto outer_distance = [&](const Eigen::Vector3d& p) {
+    return (p.head<2>().norm() - (kBottom + slope * p.z())) * std::cos(taper);
+  };
+  ASSERT_EQ(c.contacts.size(), 2u);
+  std::array<double, 2> off{outer_distance(c.contacts[0].position),
+                            outer_distance(c.contacts[1].position)};
+  std::sort(off.begin(), off.end());  // inner (about -kWall) first
+  const double ri = kTop - radial_wall;
+  const double sagitta = ri - std::sqrt(ri * ri - 0.01 * 0.01);
+  EXPECT_NEAR(off[1], 0.0, kWidthTolerance);
+  EXPECT_NEAR(off[0], -kWall, sagitta + kWidthTolerance);
+  EXPECT_GE(c.width, kWall - kWidthTolerance);
+  EXPECT_LE(c.width, kWall + sagitta + kWidthTolerance);
 }

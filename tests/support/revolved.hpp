@@ -72,4 +72,20 @@ inline TriangleMesh make_open_cup(double radius, double height, double wall, dou
       {{0.0, 0.0}, {radius, 0.0}, {radius, height}, {ri, height}, {ri, base}, {0.0, base}}, slices);
 }
 
+/// A flared (conical) cup: the outer wall a cone from radius `bottom` at z = 0 to `top` at
+/// `height`, the wall `wall` thick perpendicular to it, base `base` thick, open at the top.
+/// Its wall's normal is tilted atan((top - bottom) / height) below the horizontal.
+inline TriangleMesh make_flared_cup(double bottom, double top, double height, double wall,
+                                    double base, int slices = 128) {
+  const double slope = (top - bottom) / height;
+  const double radial = wall * std::sqrt(1.0 + slope * slope);  // the wall, measured radially
+  return make_revolved({{0.0, 0.0},
+                        {bottom, 0.0},
+                        {top, height},
+                        {top - radial, height},
+                        {bottom - radial + slope * base, base},
+                        {0.0, base}},
+                       slices);
+}
+
 }  // namespace quadgrasp::testing
