@@ -22,6 +22,7 @@ bool wall_surface(const Surface& s) {
   switch (s.type) {
     case SurfaceType::kEllipticCylinder:
       return s.canonical_coefficients.x() > 0.0 && s.canonical_coefficients.y() > 0.0;
+    case SurfaceType::kEllipsoid:  // a bowl's spherical cap
     case SurfaceType::kCone:
     case SurfaceType::kHyperboloidOneSheet:
     case SurfaceType::kHyperboloidTwoSheets:
@@ -29,6 +30,22 @@ bool wall_surface(const Surface& s) {
     default:
       return false;
   }
+}
+
+// The wall's axis: the fitted axis of a cylinder, cone or hyperboloid; for an ellipsoid (a
+// bowl's cap, whose fit may be a sphere with no axis of its own) the line from the patch's
+// vertex centroid through the ellipsoid's centre, about which a cap is symmetric.
+Eigen::Vector3d wall_axis(const TriangleMesh& mesh, const Surface& s) {
+  if (s.type != SurfaceType::kEllipsoid) return s.axis.normalized();
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (int f : s.faces)
+    for (int k = 0; k < 3; ++k) {
+      centroid += mesh.vertices[static_cast<size_t>(mesh.faces[static_cast<size_t>(f)][k])];
+      ++count;
+    }
+  const Eigen::Vector3d d = s.center - centroid / std::max(count, 1);
+  return d.norm() > 0.0 ? Eigen::Vector3d(d.normalized()) : s.axis.normalized();
 }
 
 // The patch's mean distance from the line through `origin` along the unit axis a, and its
@@ -130,8 +147,9 @@ bool open_end(const TriangleMesh& mesh, const Surface& inner, const Eigen::Vecto
 bool is_wall_pair(const TriangleMesh& mesh, const Surface& outer, const Surface& inner,
                   const CandidateOptions& options) {
   if (!wall_surface(outer) || !wall_surface(inner)) return false;
-  const Eigen::Vector3d a = outer.axis.normalized();
-  if (std::abs(a.dot(inner.axis.normalized())) < std::cos(options.parallel_tolerance)) return false;
+  const Eigen::Vector3d a = wall_axis(mesh, outer);
+  const Eigen::Vector3d b = wall_axis(mesh, inner);
+  if (std::abs(a.dot(b)) < std::cos(options.parallel_tolerance)) return false;
   const Section so = section(mesh, outer, outer.center, a);
   const Section si = section(mesh, inner, outer.center, a);
   if (!(si.radius < so.radius)) return false;
@@ -140,7 +158,6 @@ bool is_wall_pair(const TriangleMesh& mesh, const Surface& outer, const Surface&
     return false;
   // The inner section lies inside the outer one when its axis is within R - r of the outer's.
   const Eigen::Vector3d d = inner.center - outer.center;
-  const Eigen::Vector3d b = inner.axis.normalized();
   // The inner axis's point level with the outer's centre (the axes are near parallel).
   const Eigen::Vector3d level = d - (d.dot(a) / a.dot(b)) * b;
   if ((level - level.dot(a) * a).norm() > so.radius - si.radius) return false;
@@ -151,11 +168,15 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
                                        const Surface& inner, const CandidateOptions& options) {
   std::vector<Candidate> out;
   if (!is_wall_pair(mesh, outer, inner, options)) return out;
-  const Eigen::Vector3d a = outer.axis.normalized();
+  const Eigen::Vector3d a = wall_axis(mesh, outer);
   const Section so = section(mesh, outer, outer.center, a);
   const Section si = section(mesh, inner, outer.center, a);
   const double lo = std::max(so.lo, si.lo), hi = std::min(so.hi, si.hi);
-  const Eigen::Vector3d e0 = outer.rotation.col(0), e1 = outer.rotation.col(1);
+  // Azimuths from the fit's first principal axis, made normal to the wall's axis (a
+  // cylinder's is already; an ellipsoid's wall axis is the cap's).
+  Eigen::Vector3d e0 = outer.rotation.col(0) - outer.rotation.col(0).dot(a) * a;
+  e0 = e0.norm() > 1e-6 ? Eigen::Vector3d(e0.normalized()) : a.unitOrthogonal();
+  const Eigen::Vector3d e1 = a.cross(e0);
   // The closing line runs from outside the outer wall to inside the inner one.
   const double thickness = so.radius - si.radius;
   const double reach = 2.0 * thickness + options.on_surface_distance;
