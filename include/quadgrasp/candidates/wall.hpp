@@ -1,16 +1,20 @@
 // Thin-wall (rim) grasps: one pad inside, one outside, across the wall of a cup, mug, bowl or
 // pitcher. A pair the paper does not have.
 //
-// Input: the mesh and two surfaces, one convex and one concave, that bound one wall: coaxial
-// elliptic cylinders (axes parallel within parallel_tolerance, and the inner one's axis within
-// R - r of the outer's, so the inner section lies inside the outer one; R, r the mean radii)
-// that overlap along the axis. Output: postures at `wall_azimuths` points around each end of
-// the overlap (the rims; a closed end is left to screening), closing along the outer wall's
-// normal there (both senses; approaching along the axis, also tilted about the rim's tangent:
-// kWallTiltQuarters), approaching along the axis into the wall's end or along the rim's
-// tangent (both senses), the pad's edge level with the rim or one pad's extent further in. Contacts
-// are where the closing line meets each patch's faces nearest the outer fitted point (inner: the
-// nearest hit inward of the outer one); missed_surface when it meets either not at all.
+// Input: the mesh and two surfaces that bound one wall, coaxial surfaces of revolution: elliptic
+// cylinders, or a tapered wall's cone-like fits (cone, hyperboloid of one or two sheets), or
+// ellipsoids (a bowl's cap, its axis through the patch's centroid and the centre), axes
+// parallel within parallel_tolerance, the inner one's axis within R - r of the outer's (R, r
+// the patches' mean distances from the outer axis), overlapping along it; the outer one's
+// fitted normal points away from the axis, the inner one's toward it. Output: postures at
+// `wall_azimuths` points around each open end of the overlap (a rim: the inner axis meets no
+// mesh beyond it; a cup's base closes its bottom), closing along the outer wall's fitted
+// normal where the line out from the axis leaves its patch at the pad's level (both senses;
+// approaching along the axis, also tilted about the rim's tangent: kWallTiltQuarters),
+// approaching along the axis into the wall's end or along the rim's tangent (both senses), at
+// the depths of kWallLevelEighths. Contacts are where the closing line meets each patch's faces
+// nearest the outer point (inner: the nearest hit inward of the outer one); missed_surface when
+// it meets either not at all.
 #pragma once
 
 #include <array>
@@ -25,14 +29,13 @@ namespace quadgrasp {
 
 /// Approach directions per rim point: along the axis, and along the rim's tangent both ways.
 inline constexpr int kWallApproaches = 3;
-/// Depths per approach: the pad's centre this many quarters of its extent along the axis in
-/// from the mesh's rim. A quarter above the rim (only the top quarter of the pad on the
-/// walls) and centred on it: on a flared lip the outer pad presses only the lip's band at the
-/// top, and the inner pad must press the inner wall's top band too, else the two centres of
-/// pressure lie one above the other, the grasp line leaves both friction cones and the grasp
-/// has no force closure (the shared mug: 4 mm apart in height, 6.5 mm across the wall, 30-39
-/// degrees off the normals with the pad centred on the rim, outside mu = 0.5's 26.6). Then the
-/// pad's edge level with the rim, and one pad's extent further in (below a rounded rim).
+/// Depths per approach: the pad's centre this many eighths of its extent along the axis in
+/// from the mesh's rim: from a quarter above it (only the pad's lower three quarters on the
+/// wall) to its top edge level with the rim in eighths, then one pad's extent further in
+/// (below a rounded rim, where the walls are parallel). Near a lip the section under the pads
+/// changes within a few mm: on the shared mug the only depth that holds its weight (the pad's
+/// centre 2 eighths, 4.5 mm, below the rim, tilted 3/4 of the cone) was not among the former
+/// levels (-2, 0, 4, 12 eighths).
 inline constexpr std::array<int, 10> kWallLevelEighths = {-2, -1, 0, 1, 2, 3, 4, 6, 8, 12};
 inline constexpr int kWallLevels = static_cast<int>(kWallLevelEighths.size());
 /// Tilts of the closing axis about the rim's tangent (in the wall's section), approaching
