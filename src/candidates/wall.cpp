@@ -177,9 +177,6 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
   Eigen::Vector3d e0 = outer.rotation.col(0) - outer.rotation.col(0).dot(a) * a;
   e0 = e0.norm() > 1e-6 ? Eigen::Vector3d(e0.normalized()) : a.unitOrthogonal();
   const Eigen::Vector3d e1 = a.cross(e0);
-  // The closing line runs from outside the outer wall to inside the inner one.
-  const double thickness = so.radius - si.radius;
-  const double reach = 2.0 * thickness + options.on_surface_distance;
   const std::vector<int> ids = {outer.id, inner.id};
   const int n = std::max(options.wall_azimuths, 0);
   const double tilt_step = 0.25 * std::atan(options.friction);  // wall.hpp, kWallTiltQuarters
@@ -212,9 +209,23 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
         if (!(normal.norm() > 0.0) || normal.dot(radial) <= 0.0) return std::nullopt;
         return OuterPoint{far->point, normal.normalized()};
       };
-      const std::optional<OuterPoint> at_rim = outer_point(on_patch(rim, 0.0));
-      const Eigen::Vector3d base =
-          at_rim ? at_rim->point : Eigen::Vector3d(outer.center + so.radius * radial);
+      // The wall at the rim (a quarter of the smaller pad side inside the patches' end): the
+      // outer point, and the wall's thickness there along the radial (a cap's or cone's mean
+      // radius is not the rim's); no outer or inner wall there, no postures.
+      const double rim_level =
+          on_patch(rim, 0.25 * std::min(options.pad_width, options.pad_height));
+      const std::optional<OuterPoint> at_rim = outer_point(rim_level);
+      if (!at_rim) continue;
+      const Eigen::Vector3d base = at_rim->point;
+      std::optional<LineHit> inner_rim;
+      for (const LineHit& h : intersect_line(
+               mesh, inner.faces, outer.center + (rim_level - outer.center.dot(a)) * a, radial))
+        if (h.t > 0.0 && (!inner_rim || h.t > inner_rim->t)) inner_rim = h;
+      if (!inner_rim) continue;
+      const double thickness = (base - inner_rim->point).dot(radial);
+      if (!(thickness > 0.0)) continue;
+      // The closing line runs from outside the outer wall to inside the inner one.
+      const double reach = 2.0 * thickness + options.on_surface_distance;
       // Approach into the wall's end along the axis (pad height along it), or along the
       // rim's tangent (pad width along the axis): the pad's edge level with the rim.
       const std::array<std::pair<Eigen::Vector3d, double>, kWallApproaches> approaches = {
