@@ -115,9 +115,9 @@ TEST(YcbHold, MugIsTakenByItsRimAcrossTheWall) {
   const int s0 = first.rating->contacts[0].surface_id, s1 = first.rating->contacts[1].surface_id;
   EXPECT_TRUE((s0 == c.surfaces[0] && s1 == c.surfaces[1]) ||
               (s0 == c.surfaces[1] && s1 == c.surfaces[0]));
-  const double across = (first.rating->contacts[1].center_of_pressure -
-                         first.rating->contacts[0].center_of_pressure)
-                            .dot(c.tcp.linear().col(0));
+  const double across =
+      (first.rating->contacts[1].center_of_pressure - first.rating->contacts[0].center_of_pressure)
+          .dot(c.tcp.linear().col(0));
   EXPECT_LE(std::abs(across), hi - lo);
   EXPECT_GE(std::abs(across), hi - lo - 2.0 * 0.003);
 }
