@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/mass.hpp"
@@ -92,13 +93,31 @@ TEST(MeshContactsPlan, OpenCupGetsARimGraspAcrossTheWall) {
   constexpr double kRadius = 0.04, kHeight = 0.09, kWall = 0.0025, kBase = 0.004;
   const TriangleMesh cup = quadgrasp::testing::make_open_cup(kRadius, kHeight, kWall, kBase);
   const Plan plan = plan_mesh(cup, 0.2, ContactModel::kMesh);
-  int walls = 0;
+  const double step = 0.25 * std::atan(0.5);  // wall.hpp's tilt step, the Franka's mu 0.5
+  int walls = 0, untilted = 0;
+  const PlannedGrasp* best = nullptr;  // the first-ranked wall grasp (grasps are in rank order)
   for (const PlannedGrasp& g : plan.grasps) {
     const Candidate& c = g.candidate;
     if (c.kind != CandidateKind::kWall || !c.feasible()) continue;
     ++walls;
-    // A flat pad on the concave inner wall touches it at its two edges: the opening is the
-    // wall plus the inner circle's sagitta over half the pad's side (at most 10 mm).
+    if (best == nullptr) best = &g;
+    // Closing along the wall's normal (radial), or tilted from it about the rim's tangent by
+    // k quarters of the friction cone's half-angle (wall.hpp), |k| <= 3.
+    const Eigen::Vector3d radial =
+        Eigen::Vector3d(c.tcp.translation().x(), c.tcp.translation().y(), 0.0).normalized();
+    const Eigen::Vector3d x = c.tcp.linear().col(0);
+    EXPECT_NEAR(x.dot(Eigen::Vector3d::UnitZ().cross(radial)), 0.0, 1e-9);
+    const double tilts = std::atan2(std::abs(x.z()), std::abs(x.dot(radial))) / step;
+    EXPECT_NEAR(tilts, std::round(tilts), 1e-6);
+    EXPECT_LE(std::round(tilts), 3.0);
+    // The pad (18 mm high on the Franka) at most one pad's extent below the rim's level (the
+    // rim, not the base: the cup's closed bottom end gets no wall postures); the TCP, midway
+    // along a tilted closing line across the wall, up to its width times the tilt's sine lower.
+    EXPECT_GE(c.tcp.translation().z(), kHeight - 1.5 * 0.018 - c.width * std::abs(x.z()) - 1e-9);
+    if (std::round(tilts) != 0.0) continue;
+    ++untilted;
+    // Along the normal: a flat pad on the concave inner wall touches it at its two edges: the
+    // opening is the wall plus the inner circle's sagitta over half the pad's side (10 mm).
     const double ri = kRadius - kWall;
     const double sagitta = ri - std::sqrt(ri * ri - 0.01 * 0.01);
     EXPECT_GE(c.width, kWall - kWidthTolerance);
@@ -111,13 +130,61 @@ TEST(MeshContactsPlan, OpenCupGetsARimGraspAcrossTheWall) {
     std::sort(radii.begin(), radii.end());
     EXPECT_NEAR(radii[0], ri, sagitta + kWidthTolerance);
     EXPECT_NEAR(radii[1], kRadius, kWidthTolerance);
-    // Closing along the wall's normal (radial), the contacts near the rim.
-    const Eigen::Vector3d radial(c.tcp.translation().x(), c.tcp.translation().y(), 0.0);
-    EXPECT_GT(std::abs(c.tcp.linear().col(0).dot(radial.normalized())), std::cos(0.05));
-    // The pad (18 mm high on the Franka) level with the rim or one pad further down.
-    EXPECT_GE(c.tcp.translation().z(), kHeight - 1.5 * 0.018 - 1e-9);
     ASSERT_TRUE(g.rating);
     EXPECT_TRUE(g.rating->force_closure);
   }
-  EXPECT_GT(walls, 0);
+  EXPECT_GT(untilted, 0);
+  // The wall is parallel: the best wall grasp closes along its normal, untilted.
+  ASSERT_NE(best, nullptr);
+  EXPECT_NEAR(best->candidate.tcp.linear().col(0).z(), 0.0, 1e-9);
+  ASSERT_TRUE(best->rating);
+  EXPECT_TRUE(best->rating->force_closure);
+}
+
+// A flared cup: a conical wall 2.5 mm thick, 32 mm in radius at the base and 42 mm at the rim
+// over 90 mm (the wall's normal 6.3 degrees below the horizontal), open at the top. Its fit is
+// cone-like (a hyperboloid of two sheets), its wall pair tapered. The known answer: the
+// first-ranked grasp closes across the wall along the wall's normal (tilted, wall.hpp's
+// k = 0), as wide as the wall plus the inner circle's sagitta under the flat pad, one contact
+// on each cone; closing horizontally, or tilted off the normal by the generator's steps, the
+// pads meet the wall at their edges and the contacts leave the friction cones.
+TEST(MeshContactsPlan, FlaredCupIsTakenAcrossTheWallAlongItsNormal) {
+  constexpr double kBottom = 0.032, kTop = 0.042, kHeight = 0.09, kWall = 0.0025, kBase = 0.004;
+  constexpr double kMass = 0.05;  // kg, a plastic cup
+  const TriangleMesh cup =
+      quadgrasp::testing::make_flared_cup(kBottom, kTop, kHeight, kWall, kBase);
+  const Plan plan = plan_mesh(cup, kMass, ContactModel::kMesh);
+  ASSERT_FALSE(plan.grasps.empty());
+  const PlannedGrasp& first = plan.grasps.front();
+  const Candidate& c = first.candidate;
+  ASSERT_TRUE(c.feasible());
+  ASSERT_EQ(c.kind, CandidateKind::kWall);
+  ASSERT_TRUE(first.rating);
+  EXPECT_TRUE(first.rating->force_closure);
+  EXPECT_NE(first.rating->hold_class, HoldClass::kNone);
+  // Along the wall's normal at the TCP's azimuth, within 0.5 degrees (the fit's normal).
+  const double slope = (kTop - kBottom) / kHeight;
+  const double taper = std::atan(slope);
+  const Eigen::Vector3d radial =
+      Eigen::Vector3d(c.tcp.translation().x(), c.tcp.translation().y(), 0.0).normalized();
+  const Eigen::Vector3d normal =
+      std::cos(taper) * radial - std::sin(taper) * Eigen::Vector3d::UnitZ();
+  EXPECT_GT(std::abs(c.tcp.linear().col(0).dot(normal)), std::cos(0.5 * std::numbers::pi / 180.0));
+  // One contact on each cone (perpendicular distance r - r(z) times cos(taper)), the inner
+  // one within the sagitta of the inner circle over half the pad (10 mm); the width the wall
+  // plus at most that sagitta.
+  const double radial_wall = kWall * std::sqrt(1.0 + slope * slope);
+  const auto outer_distance = [&](const Eigen::Vector3d& p) {
+    return (p.head<2>().norm() - (kBottom + slope * p.z())) * std::cos(taper);
+  };
+  ASSERT_EQ(c.contacts.size(), 2u);
+  std::array<double, 2> off{outer_distance(c.contacts[0].position),
+                            outer_distance(c.contacts[1].position)};
+  std::sort(off.begin(), off.end());  // inner (about -kWall) first
+  const double ri = kTop - radial_wall;
+  const double sagitta = ri - std::sqrt(ri * ri - 0.01 * 0.01);
+  EXPECT_NEAR(off[1], 0.0, kWidthTolerance);
+  EXPECT_NEAR(off[0], -kWall, sagitta + kWidthTolerance);
+  EXPECT_GE(c.width, kWall - kWidthTolerance);
+  EXPECT_LE(c.width, kWall + sagitta + kWidthTolerance);
 }
