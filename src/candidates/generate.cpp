@@ -308,9 +308,9 @@ std::vector<Candidate> single_surface_candidates(const TriangleMesh& mesh, const
   return out;
 }
 
-std::vector<Candidate> generate_candidates(const TriangleMesh& mesh,
-                                           const std::vector<Surface>& surfaces,
+std::vector<Candidate> generate_candidates(const MeshBvh& bvh, const std::vector<Surface>& surfaces,
                                            const CandidateOptions& options) {
+  const TriangleMesh& mesh = bvh.mesh();
   if (options.max_surfaces > 0 && surfaces.size() > options.max_surfaces)
     throw WorkLimitError(std::to_string(surfaces.size()) + " surfaces, more than the bound of " +
                          std::to_string(options.max_surfaces) +
@@ -342,9 +342,15 @@ std::vector<Candidate> generate_candidates(const TriangleMesh& mesh,
   }
   if (options.walls) {
     for (const Surface& outer : surfaces)
-      for (const Surface& inner : surfaces) append(wall_candidates(mesh, outer, inner, options));
+      for (const Surface& inner : surfaces) append(wall_candidates(bvh, outer, inner, options));
   }
   return out;
+}
+
+std::vector<Candidate> generate_candidates(const TriangleMesh& mesh,
+                                           const std::vector<Surface>& surfaces,
+                                           const CandidateOptions& options) {
+  return generate_candidates(build_mesh_bvh(mesh), surfaces, options);
 }
 
 }  // namespace quadgrasp

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <numeric>
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -131,13 +130,11 @@ double mesh_rim(const TriangleMesh& mesh, const Eigen::Vector3d& a, const Eigen:
 // meets no mesh from the overlap's middle to a pad beyond that end. A cup's base closes its
 // bottom end; pads there would take the base, not a rim (tilted, a few of those postures pass
 // screening and are no grasp of the wall).
-bool open_end(const TriangleMesh& mesh, const Surface& inner, const Eigen::Vector3d& a, double lo,
+bool open_end(const MeshBvh& bvh, const Surface& inner, const Eigen::Vector3d& a, double lo,
               double hi, int end, double pad) {
-  std::vector<int> faces(static_cast<size_t>(mesh.face_count()));
-  std::iota(faces.begin(), faces.end(), 0);
   const Eigen::Vector3d middle = inner.center + (0.5 * (lo + hi) - inner.center.dot(a)) * a;
   const double reach = 0.5 * (hi - lo) + pad;
-  for (const LineHit& h : intersect_line(mesh, faces, middle, a))
+  for (const LineHit& h : intersect_line(bvh, middle, a))
     if (end * h.t > 0.0 && end * h.t <= reach) return false;
   return true;
 }
@@ -164,10 +161,15 @@ bool is_wall_pair(const TriangleMesh& mesh, const Surface& outer, const Surface&
   return std::min(so.hi, si.hi) > std::max(so.lo, si.lo);
 }
 
-std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& outer,
+std::vector<Candidate> wall_candidates(const MeshBvh& bvh, const Surface& outer,
                                        const Surface& inner, const CandidateOptions& options) {
   std::vector<Candidate> out;
+  const TriangleMesh& mesh = bvh.mesh();
   if (!is_wall_pair(mesh, outer, inner, options)) return out;
+  // Each line is cast over the object's BVH and keeps the hits on the patch's faces: the same
+  // hits as testing each of the patch's faces, without visiting the faces far from the line.
+  const std::vector<bool> outer_faces = face_selection(mesh.face_count(), outer.faces);
+  const std::vector<bool> inner_faces = face_selection(mesh.face_count(), inner.faces);
   const Eigen::Vector3d a = wall_axis(mesh, outer);
   const Section so = section(mesh, outer, outer.center, a);
   const Section si = section(mesh, inner, outer.center, a);
@@ -186,7 +188,7 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
     return std::clamp(level, lo + inset, hi - inset);
   };
   for (int end : {1, -1}) {  // the rim at the top (+a end), then the bottom
-    if (!open_end(mesh, inner, a, lo, hi, end, options.pad_height)) continue;
+    if (!open_end(bvh, inner, a, lo, hi, end, options.pad_height)) continue;
     const double rim = end > 0 ? hi : lo;
     for (int k = 0; k < n; ++k) {
       const double phi = 2.0 * std::numbers::pi * k / n;
@@ -201,7 +203,7 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
       const auto outer_point = [&](double level) -> std::optional<OuterPoint> {
         const Eigen::Vector3d axis_point = outer.center + (level - outer.center.dot(a)) * a;
         std::optional<LineHit> far;
-        for (const LineHit& h : intersect_line(mesh, outer.faces, axis_point, radial))
+        for (const LineHit& h : intersect_line(bvh, outer_faces, axis_point, radial))
           if (h.t > 0.0 && (!far || h.t > far->t)) far = h;
         if (!far) return std::nullopt;
         Eigen::Vector3d normal = outer.quadric.gradient(far->point);
@@ -219,7 +221,7 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
       const Eigen::Vector3d base = at_rim->point;
       std::optional<LineHit> inner_rim;
       for (const LineHit& h : intersect_line(
-               mesh, inner.faces, outer.center + (rim_level - outer.center.dot(a)) * a, radial))
+               bvh, inner_faces, outer.center + (rim_level - outer.center.dot(a)) * a, radial))
         if (h.t > 0.0 && (!inner_rim || h.t > inner_rim->t)) inner_rim = h;
       if (!inner_rim) continue;
       const double thickness = (base - inner_rim->point).dot(radial);
@@ -259,10 +261,10 @@ std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& 
                 tilt * (outer_at[l] ? outer_at[l]->normal : Eigen::Vector3d(radial));
             std::optional<LineHit> ho, hi_hit;
             if (outer_at[l]) {
-              ho = nearest_between(intersect_line(mesh, outer.faces, p, closing), 0.0, -reach,
-                                   reach);
+              ho =
+                  nearest_between(intersect_line(bvh, outer_faces, p, closing), 0.0, -reach, reach);
               if (ho)
-                hi_hit = nearest_between(intersect_line(mesh, inner.faces, p, closing), ho->t,
+                hi_hit = nearest_between(intersect_line(bvh, inner_faces, p, closing), ho->t,
                                          ho->t - reach, ho->t);
             }
             Rejection rejection = Rejection::kNone;

@@ -47,4 +47,23 @@ std::vector<LineHit> intersect_line(const MeshBvh& bvh, const Eigen::Vector3d& o
   return sorted_unique(std::move(hits));
 }
 
+std::vector<LineHit> intersect_line(const MeshBvh& bvh, const std::vector<bool>& selected,
+                                    const Eigen::Vector3d& origin,
+                                    const Eigen::Vector3d& direction) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<LineHit> hits;
+  bvh.visit_ray(origin, direction, -kInf, kInf, [&](int face, double t_max) {
+    if (selected[static_cast<size_t>(face)]) add_hit(bvh.mesh(), face, origin, direction, hits);
+    return t_max;
+  });
+  return sorted_unique(std::move(hits));
+}
+
+std::vector<bool> face_selection(int face_count, const std::vector<int>& faces) {
+  std::vector<bool> selected(static_cast<size_t>(std::max(face_count, 0)), false);
+  for (int f : faces)
+    if (f >= 0 && f < face_count) selected[static_cast<size_t>(f)] = true;
+  return selected;
+}
+
 }  // namespace quadgrasp

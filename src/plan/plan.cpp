@@ -144,7 +144,8 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
   candidate_options.pad_width = gripper.pad_width;
   candidate_options.pad_height = gripper.pad_height;
   candidate_options.friction = gripper.friction;
-  const std::vector<Candidate> seeds = generate_candidates(mesh, surfaces, candidate_options);
+  const std::vector<Candidate> seeds =
+      generate_candidates(object.surface, surfaces, candidate_options);
   const ContactModel contact_model = options.screening.contacts;
   const MeshUnderPads under = mesh_under_pads(object.surface);
   const MeshUnderPads* pads_close_on = contact_model == ContactModel::kMesh ? &under : nullptr;

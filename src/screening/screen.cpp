@@ -236,10 +236,9 @@ std::vector<Candidate> generate_and_screen(const MeshBvh& surface, const Collisi
                                            const Gripper& gripper,
                                            const CandidateOptions& candidate_options,
                                            const ScreeningOptions& screening_options) {
-  const TriangleMesh& mesh = surface.mesh();
   const MeshUnderPads under = mesh_under_pads(surface);
   std::vector<Candidate> out =
-      screen_candidates(generate_candidates(mesh, surfaces, candidate_options), object, gripper,
+      screen_candidates(generate_candidates(surface, surfaces, candidate_options), object, gripper,
                         screening_options, surfaces, &under);
   const bool any =
       std::any_of(out.begin(), out.end(), [](const Candidate& c) { return c.feasible(); });

@@ -36,6 +36,7 @@
 
 #include "quadgrasp/candidates/antipodal.hpp"
 #include "quadgrasp/candidates/candidate.hpp"
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/segmentation/surface.hpp"
 
@@ -101,7 +102,12 @@ std::vector<Candidate> single_surface_candidates(const TriangleMesh& mesh, const
 
 /// All of the above over every pair (in surface order: plane-plane, then quadric-plane,
 /// each by ascending ids), every single surface, then every wall pair (wall.hpp; outer by
-/// ascending id, then inner).
+/// ascending id, then inner). The wall pairs' lines are cast over bvh, the mesh's (the
+/// object model's).
+std::vector<Candidate> generate_candidates(const MeshBvh& bvh, const std::vector<Surface>& surfaces,
+                                           const CandidateOptions& options = {});
+/// The same over the mesh's own BVH, built for the call (callers holding an object model pass
+/// its BVH instead).
 std::vector<Candidate> generate_candidates(const TriangleMesh& mesh,
                                            const std::vector<Surface>& surfaces,
                                            const CandidateOptions& options = {});

@@ -1,12 +1,12 @@
 // Thin-wall (rim) grasps: one pad inside, one outside, across the wall of a cup, mug, bowl or
 // pitcher. A pair the paper does not have.
 //
-// Input: the mesh and two surfaces that bound one wall, coaxial surfaces of revolution: elliptic
-// cylinders, or a tapered wall's cone-like fits (cone, hyperboloid of one or two sheets), or
-// ellipsoids (a bowl's cap, its axis through the patch's centroid and the centre), axes
-// parallel within parallel_tolerance, the inner one's axis within R - r of the outer's (R, r
-// the patches' mean distances from the outer axis), overlapping along it; the outer one's
-// fitted normal points away from the axis, the inner one's toward it. Output: postures at
+// Input: the mesh's BVH (geometry/mesh_bvh.hpp) and two surfaces that bound one wall, coaxial
+// surfaces of revolution: elliptic cylinders, or a tapered wall's cone-like fits (cone, hyperboloid
+// of one or two sheets), or ellipsoids (a bowl's cap, its axis through the patch's centroid and the
+// centre), axes parallel within parallel_tolerance, the inner one's axis within R - r of the
+// outer's (R, r the patches' mean distances from the outer axis), overlapping along it; the outer
+// one's fitted normal points away from the axis, the inner one's toward it. Output: postures at
 // `wall_azimuths` points around each open end of the overlap (a rim: the inner axis meets no
 // mesh beyond it; a cup's base closes its bottom), closing along the outer wall's fitted
 // normal where the line out from the axis leaves its patch at the pad's level (both senses;
@@ -22,6 +22,7 @@
 
 #include "quadgrasp/candidates/candidate.hpp"
 #include "quadgrasp/candidates/generate.hpp"
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/segmentation/surface.hpp"
 
@@ -57,8 +58,9 @@ bool is_wall_pair(const TriangleMesh& mesh, const Surface& outer, const Surface&
                   const CandidateOptions& options);
 
 /// The wall postures of one pair (empty when it is not a wall pair): 2 rims x wall_azimuths x
-/// (kWallTilts axial approaches + 2 tangential) x kWallLevels x 2 senses.
-std::vector<Candidate> wall_candidates(const TriangleMesh& mesh, const Surface& outer,
+/// (kWallTilts axial approaches + 2 tangential) x kWallLevels x 2 senses. The lines are cast
+/// over the mesh's BVH (the object model's).
+std::vector<Candidate> wall_candidates(const MeshBvh& bvh, const Surface& outer,
                                        const Surface& inner, const CandidateOptions& options);
 
 }  // namespace quadgrasp

@@ -33,4 +33,15 @@ std::vector<LineHit> intersect_line(const TriangleMesh& mesh, const std::vector<
 std::vector<LineHit> intersect_line(const MeshBvh& bvh, const Eigen::Vector3d& origin,
                                     const Eigen::Vector3d& direction);
 
+/// The hits with the faces f for which selected[f] (one entry per face of the mesh; e.g. one
+/// surface's faces, face_selection), over the BVH: the same result as listing those faces,
+/// without testing every one of them along each line.
+std::vector<LineHit> intersect_line(const MeshBvh& bvh, const std::vector<bool>& selected,
+                                    const Eigen::Vector3d& origin,
+                                    const Eigen::Vector3d& direction);
+
+/// The selection of the listed faces for intersect_line: true at each of them, one entry per
+/// face of the mesh. Indices outside [0, face_count) are ignored.
+std::vector<bool> face_selection(int face_count, const std::vector<int>& faces);
+
 }  // namespace quadgrasp
