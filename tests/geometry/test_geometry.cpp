@@ -89,6 +89,43 @@ TEST(LineHits, BvhEqualsTheLoopOverEveryFace) {
   EXPECT_GT(lines, 10);
 }
 
+TEST(LineHits, SelectedFacesOverBvhEqualTheLoopOverTheirList) {
+  // The upper half of a sphere (faces whose centroid has z > 0) as the selection: each line
+  // through the inside meets it as the list's loop does, and those are the whole mesh's hits
+  // on the upper faces (one or two of them: a line leaves the upper half at most twice).
+  const TriangleMesh sphere = make_ellipsoid(Eigen::Vector3d::Constant(0.05), 24, 12);
+  const MeshBvh bvh = build_mesh_bvh(sphere);
+  std::vector<int> upper;
+  for (int f = 0; f < sphere.face_count(); ++f) {
+    const auto [a, b, c] = sphere.corners(f);
+    if ((a + b + c).z() > 0.0) upper.push_back(f);
+  }
+  const std::vector<bool> selected = face_selection(sphere.face_count(), upper);
+  int lines = 0, hits = 0;
+  for (int i = 0; i < sphere.vertex_count(); i += 7) {
+    const Eigen::Vector3d o = 0.3 * sphere.vertices[static_cast<size_t>(i)];
+    const Eigen::Vector3d d = Eigen::Vector3d(0.3 + i, 1.0, -0.7 * i).normalized();
+    const std::vector<LineHit> loop = intersect_line(sphere, upper, o, d);
+    const std::vector<LineHit> tree = intersect_line(bvh, selected, o, d);
+    ASSERT_EQ(loop.size(), tree.size());
+    for (size_t k = 0; k < loop.size(); ++k) {
+      EXPECT_EQ(loop[k].t, tree[k].t);
+      EXPECT_EQ(loop[k].face, tree[k].face);
+      EXPECT_TRUE(selected[static_cast<size_t>(tree[k].face)]);
+    }
+    std::vector<LineHit> on_upper;
+    for (const LineHit& h : intersect_line(bvh, o, d))
+      if (selected[static_cast<size_t>(h.face)]) on_upper.push_back(h);
+    ASSERT_EQ(on_upper.size(), tree.size());
+    for (size_t k = 0; k < tree.size(); ++k) EXPECT_EQ(on_upper[k].t, tree[k].t);
+    EXPECT_LE(tree.size(), 2u);
+    hits += static_cast<int>(tree.size());
+    ++lines;
+  }
+  EXPECT_GT(lines, 10);
+  EXPECT_GT(hits, lines / 2);  // about half the crossings are on the upper half
+}
+
 TEST(RayMesh, FirstHitIsTheNearestInFront) {
   const MeshBvh bvh = build_mesh_bvh(make_box({1.0, 2.0, 4.0}, 2));
   // From inside, +z: the top face at z = 2.
