@@ -46,7 +46,14 @@ GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, const Eigen::Vec
   g.gap.assign(static_cast<size_t>(nu) * static_cast<size_t>(nv), kInfinity);
   g.face.assign(g.gap.size(), -1);
   const TriangleMesh& mesh = bvh.mesh();
-  // The prism the rays sweep, as an axis-aligned box for the BVH.
+  // The prism the rays sweep, as an axis-aligned box and the ball about its centre through its
+  // corners. Every face that writes a ray has a point in the prism (the ray's cell centre at its
+  // gap), so in both; for a turned pad the ball is much smaller than the box's own ball, and the
+  // same faces write, in the same (ascending) order.
+  const Eigen::Vector2d mid = 0.5 * (window_lo + window_hi);
+  const Eigen::Vector3d prism_center = pad.center + mid.x() * pad.axis_u + mid.y() * pad.axis_v +
+                                       0.5 * (ahead - behind) * pad.closing;
+  double prism_radius = 0.0;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
   for (double u : {window_lo.x(), window_hi.x()})
     for (double v : {window_lo.y(), window_hi.y()})
@@ -54,8 +61,9 @@ GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, const Eigen::Vec
         const Eigen::Vector3d p = pad.center + u * pad.axis_u + v * pad.axis_v + t * pad.closing;
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
+        prism_radius = std::max(prism_radius, (p - prism_center).norm());
       }
-  for (int f : faces_in_box(bvh, lo, hi)) {
+  for (int f : faces_in_box_near(bvh, lo, hi, prism_center, prism_radius)) {
     if (face_area_vector(mesh, f).dot(pad.closing) >= 0.0) continue;  // turned away
     const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
     std::array<Eigen::Vector3d, 3> q;  // (u, v, t) in the pad's frame

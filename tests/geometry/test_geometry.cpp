@@ -237,6 +237,32 @@ TEST(RayConvex, EntersACubeWhereItsFaceIs) {
   EXPECT_FALSE(ray_convex_entry(cube, Eigen::Vector3d(-2.0, 0.0, 0.0), -Eigen::Vector3d::UnitX()));
 }
 
+TEST(FacesInBox, NearKeepsEveryFaceMeetingBothTheBoxAndTheBall) {
+  // Pad-sized boxes about points spread over the 50 mm sphere, each with a ball half its own
+  // circumscribed one: the result lies within the box's faces, holds every face of it that
+  // comes within the ball (closest point, a second method), and the ball prunes some.
+  const TriangleMesh sphere = make_ellipsoid(Eigen::Vector3d::Constant(0.05), 24, 12);
+  const MeshBvh bvh = build_mesh_bvh(sphere);
+  const Eigen::Vector3d half(0.010, 0.009, 0.003);
+  const double radius = 0.5 * half.norm();
+  int pruned = 0;
+  for (int i = 0; i < sphere.vertex_count(); i += 5) {
+    const Eigen::Vector3d p = sphere.vertices[static_cast<size_t>(i)];
+    const std::vector<int> box = faces_in_box(bvh, p - half, p + half);
+    const std::vector<int> near = faces_in_box_near(bvh, p - half, p + half, p, radius);
+    EXPECT_TRUE(std::includes(box.begin(), box.end(), near.begin(), near.end())) << i;
+    EXPECT_TRUE(std::is_sorted(near.begin(), near.end())) << i;
+    for (int f : box) {
+      const auto [a, b, c] = sphere.corners(f);
+      if ((closest_point_on_triangle(p, a, b, c) - p).norm() <= radius) {
+        EXPECT_TRUE(std::binary_search(near.begin(), near.end(), f)) << i << " face " << f;
+      }
+    }
+    pruned += near.size() < box.size() ? 1 : 0;
+  }
+  EXPECT_GT(pruned, 10);
+}
+
 TEST(FacesInBox, BvhEqualsTheLoopOverEveryFace) {
   // A sphere of radius 50 mm (24 x 12 UV): boxes of pad size (20 x 18 x 6 mm) and long
   // prisms (20 x 18 x 60 mm) about points spread over and beyond it, boxes touching a face's

@@ -17,4 +17,12 @@ namespace quadgrasp {
 std::vector<int> faces_in_box(const MeshBvh& bvh, const Eigen::Vector3d& lo,
                               const Eigen::Vector3d& hi);
 
+/// As faces_in_box, searching only the BVH's boxes within `radius` (m) of `center`: for a
+/// region much smaller than its axis-aligned box (a turned prism inside the ball), fewer faces
+/// are visited. Output: ascending, each once; every face with a point both in the box and in
+/// the ball is in it, and only faces whose bounding boxes meet the box are.
+std::vector<int> faces_in_box_near(const MeshBvh& bvh, const Eigen::Vector3d& lo,
+                                   const Eigen::Vector3d& hi, const Eigen::Vector3d& center,
+                                   double radius);
+
 }  // namespace quadgrasp
