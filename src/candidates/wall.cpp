@@ -39,8 +39,8 @@ Eigen::Vector3d wall_axis(const TriangleMesh& mesh, const Surface& s) {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   int count = 0;
   for (int f : s.faces)
-    for (int k = 0; k < 3; ++k) {
-      centroid += mesh.vertices[static_cast<size_t>(mesh.faces[static_cast<size_t>(f)][k])];
+    for (const Eigen::Vector3d& v : mesh.corners(f)) {
+      centroid += v;
       ++count;
     }
   const Eigen::Vector3d d = s.center - centroid / std::max(count, 1);
@@ -61,9 +61,7 @@ Section section(const TriangleMesh& mesh, const Surface& s, const Eigen::Vector3
   double sum = 0.0;
   int count = 0;
   for (int f : s.faces)
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d& v =
-          mesh.vertices[static_cast<size_t>(mesh.faces[static_cast<size_t>(f)][k])];
+    for (const Eigen::Vector3d& v : mesh.corners(f)) {
       const Eigen::Vector3d d = v - origin;
       sum += (d - d.dot(a) * a).norm();
       ++count;
@@ -83,11 +81,7 @@ bool faces_away_from_axis(const TriangleMesh& mesh, const Surface& s, const Eige
                           const Eigen::Vector3d& a) {
   int away = 0;
   for (int f : s.faces) {
-    const Eigen::Vector3i& face = mesh.faces[static_cast<size_t>(f)];
-    const Eigen::Vector3d c =
-        (mesh.vertices[static_cast<size_t>(face[0])] + mesh.vertices[static_cast<size_t>(face[1])] +
-         mesh.vertices[static_cast<size_t>(face[2])]) /
-        3.0;
+    const Eigen::Vector3d c = face_centroid(mesh, f);
     const Eigen::Vector3d d = c - origin;
     away += s.quadric.gradient(c).dot(d - d.dot(a) * a) > 0.0 ? 1 : -1;
   }
