@@ -110,8 +110,8 @@ void BM_RatePlanePlanePairSixteenPostures(benchmark::State& state) {
 BENCHMARK(BM_RatePlanePlanePairSixteenPostures)->Unit(benchmark::kMicrosecond);
 
 void BM_GraspWrenchSpaceTwoSoftContacts(benchmark::State& state) {
-  const std::vector<SoftContact> c{{{-0.03, 0.004, 0.002}, {-1, 0, 0}, {0, 1, 0}, 0.5, 0.004},
-                                   {{0.03, 0.004, 0.002}, {1, 0, 0}, {0, 1, 0}, 0.5, 0.0035}};
+  const std::vector<SoftContact> c{{{-0.03, 0.004, 0.002}, {-1, 0, 0}, {0, 1, 0}, 0.5, 0.004, {}},
+                                   {{0.03, 0.004, 0.002}, {1, 0, 0}, {0, 1, 0}, 0.5, 0.0035, {}}};
   for (auto _ : state) {
     const WrenchSpace ws = grasp_wrench_space(c, Eigen::Vector3d::Zero(), 0.05);
     benchmark::DoNotOptimize(ws.epsilon);

@@ -145,6 +145,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     std::string html;
     std::string contacts = "mesh";
     std::string postures = "search";
+    std::string weight_model = "patch";
     std::string support = "none";
     double support_clearance = ScreeningOptions{}.support_clearance;
     double duplicate_distance = PlanOptions{}.duplicate_distance;
@@ -184,6 +185,12 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
                    "antipodal generators (default); paper: the paper's postures, generators and "
                    "fitted contacts only")
       ->check(CLI::IsMember({"paper", "search"}));
+  command
+      ->add_option("--weight-model", options->weight_model,
+                   "How a pad resists the weight's moment in the weight check: patch (its "
+                   "centre of pressure moves within its contact region, default) or point (the "
+                   "soft-finger point contact of the score); --postures paper implies point")
+      ->check(CLI::IsMember({"patch", "point"}));
   command
       ->add_option("--support", options->support,
                    "Support plane the object rests on: none (default), lowest (z = the mesh's "
@@ -243,6 +250,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     plan_options.candidates = options->limits.candidate_options();
     plan_options.screening.contacts =
         options->contacts == "fitted" ? ContactModel::kFitted : ContactModel::kMesh;
+    plan_options.rating.patch_moments = options->weight_model == "patch";
     if (options->postures == "paper") plan_options = paper_method(plan_options);
     plan_options.exact_weight_top = options->all_postures ? -1 : options->top;
     plan_options.exact_weight_figures = options->exact_weight;

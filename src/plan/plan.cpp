@@ -32,6 +32,7 @@ PlanOptions paper_method(PlanOptions options) {
   options.candidates.walls = false;
   options.candidates.antipodal = false;
   options.screening.contacts = ContactModel::kFitted;
+  options.rating.patch_moments = false;
   return options;
 }
 
@@ -215,7 +216,9 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
       const bool open = g.rating && g.rating->hold_class != g.rating->hold_class_bound;
       if (g.rating && !g.rating->weight_exact && (open || options.exact_weight_figures)) {
         g.rating = rate_posture(rater, surfaces, gripper, g.candidate, contact_model, true);
-        changed = true;
+        // A rating that stays inexact (no wrench set to build the exact one from) cannot
+        // change the order again: the loop ends.
+        changed = changed || (g.rating && g.rating->weight_exact);
       }
     }
     if (!changed) break;

@@ -202,17 +202,23 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
   m.first_touch = point(m.first_touch_uv, m.touch_gap);
   Eigen::Vector3d cop = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
   double weight = 0.0;
+  RegionSupportAccumulator support;
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
       const size_t k = cell(g, i, j);
       const double w = s.weights[k];
       if (!(w > 0.0)) continue;
       weight += w;
+      support.add(g.cell_center(i, j), static_cast<int>(k));
       cop += w * point(g.cell_center(i, j), g.gap[k]);
       normal += w * face_normal(mesh, g.face[k]);
       m.faces.push_back(g.face[k]);
     }
   m.center_of_pressure = cop / weight;
+  for (size_t d = 0; d < m.region_support.size(); ++d) {
+    const size_t k = static_cast<size_t>(support.index[d]);
+    m.region_support[d] = point(support.points[d], g.gap[k]);
+  }
   m.normal =
       normal.norm() > 0.0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d(-pad.closing);
   m.pressure.center -= m.first_touch_uv;
@@ -237,6 +243,12 @@ PadRectangle pad_rectangle(const PadFrame& pad, const Eigen::Vector3d& origin,
   return PadRectangle{ou - pad.half_u, ou + pad.half_u, ov - pad.half_v, ov + pad.half_v};
 }
 
+// A point's coordinates in the contact's tangent plane, about the contact point.
+Eigen::Vector2d tangent_coordinates(const RatedContact& r, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d offset = x - r.position;
+  return {offset.dot(r.tangent_u), offset.dot(r.tangent_v)};
+}
+
 RatedContact from_mesh(const MeshPressure& m, const GraspContact& contact, const PadFrame& pad) {
   RatedContact r;
   if (contact.surface) {
@@ -249,8 +261,9 @@ RatedContact from_mesh(const MeshPressure& m, const GraspContact& contact, const
   r.pad = pad_rectangle(pad, r.position, r.tangent_u, r.tangent_v);
   r.pressure = m.pressure;
   r.center_of_pressure = m.center_of_pressure;
-  const Eigen::Vector3d offset = r.center_of_pressure - r.position;
-  r.pressure.center = Eigen::Vector2d(offset.dot(r.tangent_u), offset.dot(r.tangent_v));
+  r.pressure.center = tangent_coordinates(r, r.center_of_pressure);
+  for (size_t d = 0; d < m.region_support.size(); ++d)
+    r.pressure.support[d] = tangent_coordinates(r, m.region_support[d]);
   return r;
 }
 
@@ -326,11 +339,19 @@ void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPl
                                  std::numeric_limits<double>::infinity(), region, weights);
   p.model = PressureModel::kUniform;
   p.clipped = true;
-  const Eigen::Vector3d cop_on_pad =
-      plane.center + p.center.x() * plane.axis_u + p.center.y() * plane.axis_v;
-  r.center_of_pressure = cop_on_pad - (cop_on_pad - r.position).dot(r.normal) * r.normal;
-  const Eigen::Vector3d offset = r.center_of_pressure - r.position;
-  p.center = Eigen::Vector2d(offset.dot(r.tangent_u), offset.dot(r.tangent_v));
+  // Points of the pad's face, onto the plane's tangent plane at the contact.
+  auto on_plane = [&](const Eigen::Vector2d& uv) -> Eigen::Vector3d {
+    const Eigen::Vector3d x = plane.center + uv.x() * plane.axis_u + uv.y() * plane.axis_v;
+    return x - (x - r.position).dot(r.normal) * r.normal;
+  };
+  RegionSupportAccumulator support;
+  for (int i = 0; i < g.nu; ++i)
+    for (int j = 0; j < g.nv; ++j)
+      if (weights[cell(g, i, j)] > 0.0) support.add(g.cell_center(i, j), 0);
+  r.center_of_pressure = on_plane(p.center);
+  p.center = tangent_coordinates(r, r.center_of_pressure);
+  for (size_t d = 0; d < p.support.size(); ++d)
+    p.support[d] = tangent_coordinates(r, on_plane(support.points[d]));
   r.pressure = p;
 }
 

@@ -2,6 +2,9 @@
 // integration when a closed form does not apply (see pressure.hpp).
 #include "quadgrasp/quality/pressure.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -15,6 +18,8 @@ namespace {
 constexpr double kAlignedCosine = 1e-9;
 // kappa_2 / kappa_1 below this counts as a straight cylinder.
 constexpr double kStraightRatio = 1e-9;
+// Relative slack on "inside the region" (its gap at most delta) for the region's support.
+constexpr double kRegionSlack = 1e-9;
 
 // Half-extent of the ellipse with semi-axes a1, a2 along unit directions d1, d2 (in (u, v))
 // projected onto coordinate axis `axis`.
@@ -137,34 +142,8 @@ ContactPressure parabolic_cylinder(const Eigen::Vector2d& kappa_in, const Eigen:
   return n;
 }
 
-}  // namespace
-
-std::string to_string(PressureModel model) {
-  switch (model) {
-    case PressureModel::kParaboloid:
-      return "paraboloid";
-    case PressureModel::kParabolicCylinder:
-      return "parabolic_cylinder";
-    case PressureModel::kUniform:
-      return "uniform";
-    case PressureModel::kHyperbolicParaboloid:
-      return "hyperbolic_paraboloid";
-    case PressureModel::kMesh:
-      return "mesh";
-  }
-  return "uniform";
-}
-
-PressureModel pressure_model_from_curvatures(const Eigen::Vector2d& k) {
-  const bool flat1 = std::abs(k(0)) <= kFlatCurvature, flat2 = std::abs(k(1)) <= kFlatCurvature;
-  if (flat1 && flat2) return PressureModel::kUniform;
-  if (flat1 || flat2) return PressureModel::kParabolicCylinder;
-  if (k(0) > 0.0 && k(1) < 0.0) return PressureModel::kHyperbolicParaboloid;
-  return PressureModel::kParaboloid;
-}
-
-ContactPressure winkler_pressure(PressureModel model, const Eigen::Matrix2d& hessian,
-                                 const PadRectangle& pad, double stiffness, double force) {
+ContactPressure winkler_pressure_only(PressureModel model, const Eigen::Matrix2d& hessian,
+                                      const PadRectangle& pad, double stiffness, double force) {
   if (!(stiffness > 0.0) || !std::isfinite(stiffness) || !(force > 0.0) || !std::isfinite(force))
     throw std::invalid_argument("pad stiffness and grip force must be positive and finite");
   if (!(pad.u_max > pad.u_min) || !(pad.v_max > pad.v_min))
@@ -199,6 +178,96 @@ ContactPressure winkler_pressure(PressureModel model, const Eigen::Matrix2d& hes
       throw std::invalid_argument("the mesh pressure model needs the mesh (mesh_contact.hpp)");
   }
   return uniform(pad, stiffness, force);
+}
+
+// The quadratic form of the gap the model presses (z = 1/2 x^T form x): none for the uniform
+// model, kappa_1 across the axis only for a straight parabolic cylinder, else the surface's.
+Eigen::Matrix2d model_gap_form(PressureModel model, const Eigen::Matrix2d& hessian) {
+  if (model == PressureModel::kUniform) return Eigen::Matrix2d::Zero();
+  if (model == PressureModel::kParabolicCylinder) {
+    Eigen::Vector2d kappa;
+    Eigen::Matrix2d dirs;
+    principal_decomposition(hessian, kappa, dirs);
+    if (!(std::abs(kappa(1)) > kStraightRatio * std::abs(kappa(0))))
+      return kappa(0) * dirs.col(0) * dirs.col(0).transpose();
+  }
+  return hessian;
+}
+
+}  // namespace
+
+std::string to_string(PressureModel model) {
+  switch (model) {
+    case PressureModel::kParaboloid:
+      return "paraboloid";
+    case PressureModel::kParabolicCylinder:
+      return "parabolic_cylinder";
+    case PressureModel::kUniform:
+      return "uniform";
+    case PressureModel::kHyperbolicParaboloid:
+      return "hyperbolic_paraboloid";
+    case PressureModel::kMesh:
+      return "mesh";
+  }
+  return "uniform";
+}
+
+PressureModel pressure_model_from_curvatures(const Eigen::Vector2d& k) {
+  const bool flat1 = std::abs(k(0)) <= kFlatCurvature, flat2 = std::abs(k(1)) <= kFlatCurvature;
+  if (flat1 && flat2) return PressureModel::kUniform;
+  if (flat1 || flat2) return PressureModel::kParabolicCylinder;
+  if (k(0) > 0.0 && k(1) < 0.0) return PressureModel::kHyperbolicParaboloid;
+  return PressureModel::kParaboloid;
+}
+
+void RegionSupportAccumulator::add(const Eigen::Vector2d& x, int id) {
+  // +u, +v, -u, -v. Of the points that reach equally far (a side of a grid), the one nearest
+  // the direction's axis: a rectangle's support is its sides' midpoints.
+  constexpr std::array<std::array<double, 2>, kRegionSupportDirections> kDirections{
+      {{1.0, 0.0}, {0.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}}};
+  for (size_t i = 0; i < kDirections.size(); ++i) {
+    const double r = kDirections[i][0] * x(0) + kDirections[i][1] * x(1);
+    const double off = std::abs(kDirections[i][0] * x(1) - kDirections[i][1] * x(0));
+    if (empty || r > reach[i] || (r == reach[i] && off < off_axis[i])) {
+      reach[i] = r;
+      off_axis[i] = off;
+      points[i] = x;
+      index[i] = static_cast<int>(id);
+    }
+  }
+  empty = false;
+}
+
+RegionSupport region_support(const Eigen::Matrix2d& gap, double delta, const PadRectangle& pad) {
+  // The bounding box of the region: the pad, cut to the ellipse's where the gap is convex
+  // (extent sqrt(2 delta (gap^-1)_ii) along each axis).
+  PadRectangle box = pad;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(gap);
+  if (eig.eigenvalues().minCoeff() > 0.0) {
+    const Eigen::Matrix2d inverse = gap.inverse();
+    const double eu = std::sqrt(2.0 * delta * inverse(0, 0));
+    const double ev = std::sqrt(2.0 * delta * inverse(1, 1));
+    box = PadRectangle{std::max(pad.u_min, -eu), std::min(pad.u_max, eu), std::max(pad.v_min, -ev),
+                       std::min(pad.v_max, ev)};
+  }
+  RegionSupportAccumulator acc;
+  const double limit = delta * (1.0 + kRegionSlack);
+  for (int i = 0; i <= kRegionSupportGrid; ++i)
+    for (int j = 0; j <= kRegionSupportGrid; ++j) {
+      const double s = static_cast<double>(i) / kRegionSupportGrid;
+      const double t = static_cast<double>(j) / kRegionSupportGrid;
+      const Eigen::Vector2d x(box.u_min + s * (box.u_max - box.u_min),
+                              box.v_min + t * (box.v_max - box.v_min));
+      if (0.5 * x.dot(gap * x) <= limit) acc.add(x, i * (kRegionSupportGrid + 1) + j);
+    }
+  return acc.points;
+}
+
+ContactPressure winkler_pressure(PressureModel model, const Eigen::Matrix2d& hessian,
+                                 const PadRectangle& pad, double stiffness, double force) {
+  ContactPressure p = winkler_pressure_only(model, hessian, pad, stiffness, force);
+  p.support = region_support(model_gap_form(model, hessian), p.delta, pad);
+  return p;
 }
 
 double torsion_radius_uniform_disc(double a) { return 2.0 * a / 3.0; }

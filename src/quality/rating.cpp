@@ -149,6 +149,8 @@ GraspRating rate_rated_contacts(const std::array<RatedContact, 2>& contacts, con
     s.tangent_u = c.tangent_u;
     s.friction = gripper.friction;
     s.torsion_radius = c.pressure.torsion_radius;
+    for (const Eigen::Vector2d& x : c.pressure.support)
+      s.region_support.push_back(c.position + x(0) * c.tangent_u + x(1) * c.tangent_v);
     soft.push_back(s);
   }
   const WrenchSpace ws = grasp_wrench_space(soft, center_of_mass, torque_scale, options.sampling);
@@ -166,27 +168,43 @@ GraspRating rate_rated_contacts(const std::array<RatedContact, 2>& contacts, con
         approach.squaredNorm() > 0.0 ? Eigen::Vector3d(approach.normalized()) : approach;
     // Lower bounds from N P (see the top); 2N P bounds from above.
     const double n = gripper.grip_force;
-    const WeightCheck low = check_weight(ws.hull, n, g.weight, center_of_mass, a, b, torque_scale,
+    // Each contact's wrench set for the weight (see the top).
+    std::array<Eigen::Matrix<double, 6, Eigen::Dynamic>, 2> sets;
+    for (size_t i = 0; i < 2; ++i) {
+      sets[i] = contact_wrenches(soft[i], center_of_mass, torque_scale, options.sampling);
+      if (options.patch_moments) {
+        const auto extra = support_wrenches(soft[i], center_of_mass, torque_scale);
+        sets[i].conservativeResize(Eigen::NoChange, sets[i].cols() + extra.cols());
+        sets[i].rightCols(extra.cols()) = extra;
+      }
+    }
+    auto figures = [&](const HalfspaceHull& hull, bool exact) {
+      const WeightCheck w = check_weight(hull, n, g.weight, center_of_mass, a, b, torque_scale,
                                          options.offset_directions);
-    const bool exact = g.force_closure && options.exact_weight;
-    const HalfspaceHull fingers =
-        exact ? per_finger_hull(
-                    contact_wrenches(soft[0], center_of_mass, torque_scale, options.sampling),
-                    contact_wrenches(soft[1], center_of_mass, torque_scale, options.sampling))
-              : HalfspaceHull{};
-    const HalfspaceHull& hull = exact ? fingers : ws.hull;
-    const WeightCheck w = exact ? check_weight(hull, n, g.weight, center_of_mass, a, b,
-                                               torque_scale, options.offset_directions)
-                                : low;
-    g.weight_exact = exact;
-    g.holds_weight = w.holds_weight;
-    g.max_mass = w.max_weight / options.gravity;
-    g.com_offset = w.com_offset;
-    g.max_com_offset = w.max_com_offset;
-    if (z.squaredNorm() > 0.0) {
-      g.approach = z;
-      g.max_mass_approach_down = max_weight_along(hull, n, z) / options.gravity;
-      g.max_mass_approach_up = max_weight_along(hull, n, -z) / options.gravity;
+      g.weight_exact = exact;
+      g.holds_weight = w.holds_weight;
+      g.max_mass = w.max_weight / options.gravity;
+      g.com_offset = w.com_offset;
+      g.max_com_offset = w.max_com_offset;
+      if (z.squaredNorm() > 0.0) {
+        g.approach = z;
+        g.max_mass_approach_down = max_weight_along(hull, n, z) / options.gravity;
+        g.max_mass_approach_up = max_weight_along(hull, n, -z) / options.gravity;
+      }
+    };
+    // Without force closure the soft contacts' sets hold nothing; the pads' may.
+    if (options.exact_weight && (g.force_closure || options.patch_moments)) {
+      figures(per_finger_hull(sets[0], sets[1]), true);
+    } else {
+      // N P of the soft contacts bounds either model's figures from below; where it does not
+      // already hold the weight in every orientation, the pads' P (its 6-D hull costs some 3x
+      // more) bounds them closer.
+      figures(ws.hull, false);
+      if (options.patch_moments && hold_class_of(g, mass, 1.0) != HoldClass::kEveryOrientation) {
+        Eigen::Matrix<double, 6, Eigen::Dynamic> both(6, sets[0].cols() + sets[1].cols());
+        both << sets[0], sets[1];
+        figures(convex_hull(both), false);
+      }
     }
   }
   set_hold_classes(g, mass);

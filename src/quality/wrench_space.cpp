@@ -1,5 +1,6 @@
 #include "quadgrasp/quality/wrench_space.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -53,6 +54,23 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> contact_wrenches(const SoftContact& c,
     const Eigen::Index col = static_cast<Eigen::Index>(i);
     w.block<3, 1>(0, col) = f;
     w.block<3, 1>(3, col) = (arm.cross(f) + tau * n_in) / torque_scale;
+  }
+  return w;
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> support_wrenches(const SoftContact& c,
+                                                          const Eigen::Vector3d& center_of_mass,
+                                                          double torque_scale) {
+  if (!(torque_scale > 0.0)) throw std::invalid_argument("torque scale must be positive");
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3d& p : c.region_support)
+    if (std::find(points.begin(), points.end(), p) == points.end()) points.push_back(p);
+  const Eigen::Vector3d n_in = -c.normal.normalized();
+  Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, static_cast<Eigen::Index>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Index col = static_cast<Eigen::Index>(i);
+    w.block<3, 1>(0, col) = n_in;
+    w.block<3, 1>(3, col) = (points[i] - center_of_mass).cross(n_in) / torque_scale;
   }
   return w;
 }

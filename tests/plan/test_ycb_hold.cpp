@@ -25,13 +25,15 @@ Plan plan_scan(const std::string& path, double mass) {
   return plan_grasps(o.mesh, o.topology, o.mass, load_gripper("franka"), options);
 }
 
-// The first-ranked grasp's rating: feasible, exact per-finger figures, holding the mass.
+// The first-ranked grasp's rating: feasible, holding the mass by the per-finger figures or by
+// their lower bounds (rating.hpp: a class the bounds decide is the exact one).
 void expect_first_holds(const Plan& plan, double mass) {
   ASSERT_FALSE(plan.grasps.empty());
   const PlannedGrasp& first = plan.grasps.front();
   ASSERT_TRUE(first.candidate.feasible());
   ASSERT_TRUE(first.rating);
-  EXPECT_TRUE(first.rating->weight_exact);
+  EXPECT_TRUE(first.rating->weight_exact ||
+              first.rating->hold_class == first.rating->hold_class_bound);
   EXPECT_NE(first.rating->hold_class, HoldClass::kNone);
   const double held = first.rating->hold_class == HoldClass::kEveryOrientation
                           ? first.rating->max_mass
@@ -120,4 +122,28 @@ TEST(YcbHold, MugIsTakenByItsRimAcrossTheWall) {
           .dot(c.tcp.linear().col(0));
   EXPECT_LE(std::abs(across), hi - lo);
   EXPECT_GE(std::abs(across), hi - lo - 2.0 * 0.003);
+}
+
+// The bowl's centre of mass lies some 50 mm off any grasp on its rim, and the wall is 7 mm
+// thick: across so thin a wall the fingers' tangential forces make a short couple, and the
+// weight's moment about the pads' face axes is carried by each pad's centre of pressure moving
+// within its contact region (rating.hpp, patch_moments). Point contacts hold a fraction of it.
+TEST(YcbHold, BowlIsTakenByItsRimWithThePadsCarryingTheMoment) {
+  const std::string path = quadgrasp::testing::shared_mesh("ycb/024_bowl/nontextured.stl");
+  QUADGRASP_REQUIRE_SHARED(path);
+  constexpr double kMass = 0.147;
+  const Plan plan = plan_scan(path, kMass);
+  expect_first_holds(plan, kMass);
+  const PlannedGrasp& first = plan.grasps.front();
+  ASSERT_EQ(first.candidate.kind, CandidateKind::kWall);
+  EXPECT_LT(first.candidate.hand_opening(), 0.012);
+  EXPECT_GT(first.rating->com_offset, 0.04);
+  // The same contacts with point contacts' weight sets hold less than the bowl.
+  RatingOptions point;
+  point.patch_moments = false;
+  point.exact_weight = true;
+  const GraspRating p =
+      rate_rated_contacts(first.rating->contacts, load_gripper("franka"), plan.center_of_mass,
+                          plan.torque_scale, kMass, point, first.rating->approach);
+  EXPECT_LT(std::max(p.max_mass, p.max_mass_approach_down), kMass);
 }

@@ -211,3 +211,47 @@ TEST(WinklerPressure, RejectsBadInput) {
       winkler_pressure(PressureModel::kUniform, Eigen::Matrix2d::Zero(), {0, 0, 0, 1}, 1, 1),
       std::invalid_argument);
 }
+
+// The region's support: points of the region, each within one grid step of the region's
+// farthest point along its direction.
+TEST(RegionSupport, SphereContactReachesItsDiscAlongEveryDirection) {
+  const double k = 1e6 / 0.003, force = 20.0, r = 0.03;
+  const ContactPressure p = winkler_pressure(PressureModel::kParaboloid, rotated(1 / r, 1 / r, 0),
+                                             square(0.01), k, force);
+  const double a = std::sqrt(2 * r * p.delta);  // the contact disc's radius, about 1.9 mm
+  const double step = std::sqrt(2.0) * 2 * a / kRegionSupportGrid;  // a grid cell's diagonal
+  for (int d = 0; d < kRegionSupportDirections; ++d) {
+    const double angle = 2 * std::numbers::pi * d / kRegionSupportDirections;
+    const Eigen::Vector2d dir(std::cos(angle), std::sin(angle));
+    const Eigen::Vector2d x = p.support[static_cast<size_t>(d)];
+    EXPECT_LE(x.norm(), a * (1 + 1e-9)) << d;  // inside the disc
+    EXPECT_GE(x.dot(dir), a - step) << d;      // and reaching its edge
+  }
+}
+
+TEST(RegionSupport, FlatPadReachesThePadsSidesAndAStripItsWidth) {
+  const double k = 1e6 / 0.003, force = 20.0;
+  const PadRectangle pad{-0.01, 0.012, -0.008, 0.009};
+  const ContactPressure flat =
+      winkler_pressure(PressureModel::kUniform, Eigen::Matrix2d::Zero(), pad, k, force);
+  // +u reaches the side u = u_max at the grid point nearest v = 0 (within half a grid step),
+  // +v the side v = v_max nearest u = 0.
+  const double step_v = (pad.v_max - pad.v_min) / kRegionSupportGrid;
+  const double step_u = (pad.u_max - pad.u_min) / kRegionSupportGrid;
+  EXPECT_NEAR(flat.support[0](0), pad.u_max, 1e-15);
+  EXPECT_LE(std::abs(flat.support[0](1)), 0.5 * step_v);
+  EXPECT_NEAR(flat.support[1](1), pad.v_max, 1e-15);
+  EXPECT_LE(std::abs(flat.support[1](0)), 0.5 * step_u);
+  EXPECT_NEAR(flat.support[2](0), pad.u_min, 1e-15);
+  EXPECT_NEAR(flat.support[3](1), pad.v_min, 1e-15);
+  // A cylinder of R = 30 mm across u: the strip |u| <= a = sqrt(2 R delta), the pad's length
+  // along v.
+  const double r = 0.03;
+  const ContactPressure strip =
+      winkler_pressure(PressureModel::kParabolicCylinder, rotated(1 / r, 0, 0), pad, k, force);
+  const double a = std::sqrt(2 * r * strip.delta);
+  EXPECT_LE(strip.support[0](0), a * (1 + 1e-9));
+  EXPECT_GE(strip.support[0](0), a * (1 - 2.0 / kRegionSupportGrid));
+  EXPECT_NEAR(strip.support[1](1), 0.009, 1e-15);   // +v: the pad's top edge
+  EXPECT_NEAR(strip.support[3](1), -0.008, 1e-15);  // -v: its bottom edge
+}

@@ -187,12 +187,22 @@ TEST(RateGrasp, MaxComOffsetIsTheBoundaryOfHoldingTheWeight) {
   EXPECT_TRUE(r.weight_exact);
   ASSERT_GT(r.max_com_offset, 0.0);
   std::vector<SoftContact> soft;
-  for (const RatedContact& c : r.contacts)
-    soft.push_back({c.center_of_pressure, c.normal, c.tangent_u, 0.5, c.pressure.torsion_radius});
+  for (const RatedContact& c : r.contacts) {
+    SoftContact s{c.center_of_pressure, c.normal, c.tangent_u, 0.5, c.pressure.torsion_radius, {}};
+    for (const Eigen::Vector2d& x : c.pressure.support)
+      s.region_support.push_back(c.position + x(0) * c.tangent_u + x(1) * c.tangent_v);
+    soft.push_back(s);
+  }
   const double w = heavy * kStandardGravity;
+  auto set_of = [&](const SoftContact& c, const Eigen::Vector3d& q) {
+    const auto soft_part = contact_wrenches(c, q, kRho, {});
+    const auto patch_part = support_wrenches(c, q, kRho);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> all(6, soft_part.cols() + patch_part.cols());
+    all << soft_part, patch_part;
+    return all;
+  };
   auto holds_at = [&](const Eigen::Vector3d& q) {
-    const HalfspaceHull fingers = per_finger_hull(contact_wrenches(soft[0], q, kRho, {}),
-                                                  contact_wrenches(soft[1], q, kRho, {}));
+    const HalfspaceHull fingers = per_finger_hull(set_of(soft[0], q), set_of(soft[1], q));
     return check_weight(fingers, 20.0, w, q, soft[0].position, soft[1].position, kRho).holds_weight;
   };
   bool fails_outside = false;
@@ -219,6 +229,7 @@ TEST(RateGrasp, PerFingerWeightOfAFlatPadGraspIsTheAnalyticBound) {
   const auto pads = pad_frames(g, tcp_across_x(Eigen::Vector3d::Zero()), 0.06);
   RatingOptions exact;
   exact.exact_weight = true;
+  exact.patch_moments = false;  // the derivation above is for point contacts
   auto rate = [&](double mass, const RatingOptions& options) {
     return rate_grasp(box.contacts(Eigen::Vector3d::Zero()), pads, g, Eigen::Vector3d::Zero(), kRho,
                       mass, options);
@@ -240,15 +251,65 @@ TEST(RateGrasp, PerFingerWeightOfAFlatPadGraspIsTheAnalyticBound) {
 
   // Without exact_weight: the pooled unit space's N P bounds from below, 2N P from above.
   // Approaching down the pooled space carries c mu N in all: exactly half the per-finger set.
-  const GraspRating bound = rate(kMass, {});
+  RatingOptions pooled;
+  pooled.patch_moments = false;
+  const GraspRating bound = rate(kMass, pooled);
   EXPECT_FALSE(bound.weight_exact);
   EXPECT_LE(bound.max_mass, r.max_mass);
   EXPECT_GE(2 * bound.max_mass, r.max_mass);
   EXPECT_NEAR(bound.max_mass_approach_down, 0.5 * down, 1e-6 * down);
   EXPECT_EQ(bound.hold_class, HoldClass::kEveryOrientation);  // 0.1 kg: decided
-  const GraspRating open = rate(1.5, {});
+  const GraspRating open = rate(1.5, pooled);
   EXPECT_EQ(open.hold_class, HoldClass::kNone);                    // below every lower bound...
   EXPECT_EQ(open.hold_class_bound, HoldClass::kEveryOrientation);  // ...within 2x the bound
+}
+
+// A 10 mm wall taken across its thickness w by flat pads (pressure over the whole 20 x 20 mm
+// pad, half-height b along the approach z), the CoM on the closing line d = 50 mm beyond the
+// grasp's centre (a bowl or a pan held at its rim). Approach down, gravity along z: the
+// fingers' tangential forces t_1 + t_2 = m g, and about the CoM the moment
+// d m g - (w/2)(t_1 - t_2) about y must come from the pads. Point contacts (C = c mu N the
+// friction along z, c = cos 30 deg): t_1 - t_2 alone, t_1 = m g (1/2 + d/w) <= C. Pads: a
+// share lambda_i of finger i's force N at its region's edge z = +-b gives lambda_i N b and
+// leaves (1 - lambda_i) C of friction, so at best lambda_i = 1 - |t_i| / C; where w C < 2 N b
+// (the pad's moment is the cheaper) the optimum is t_1 = m g, t_2 = 0:
+//   (2 - m g / C) N b >= (d - w/2) m g,  m g <= 2 N b / (d - w/2 + N b / C)   (and <= C).
+TEST(RateGrasp, PadsResistTheMomentOfAWeightOffTheirWallByTheirPressureRegion) {
+  const Gripper g = test_gripper();
+  const double half_wall = 0.005, d = 0.05;
+  const Surface left = plane(0, -Eigen::Vector3d::UnitX(), half_wall);
+  const Surface right = plane(1, Eigen::Vector3d::UnitX(), half_wall);
+  const std::array<GraspContact, 2> contacts{
+      GraspContact{&left, Eigen::Vector3d(-half_wall, 0, 0), -Eigen::Vector3d::UnitX()},
+      GraspContact{&right, Eigen::Vector3d(half_wall, 0, 0), Eigen::Vector3d::UnitX()}};
+  const auto pads = pad_frames(g, tcp_across_x(Eigen::Vector3d::Zero()), 2 * half_wall);
+  const Eigen::Vector3d com(d, 0, 0);
+  RatingOptions exact;
+  exact.exact_weight = true;
+  RatingOptions point = exact;
+  point.patch_moments = false;
+  const GraspRating r = rate_grasp(contacts, pads, g, com, kRho, kMass, exact);
+  const GraspRating p = rate_grasp(contacts, pads, g, com, kRho, kMass, point);
+  for (const RatedContact& c : r.contacts) {
+    ASSERT_EQ(c.pressure.model, PressureModel::kUniform);
+    double top = -1, bottom = 1;  // the region's support spans the pad: v = +-b
+    for (const Eigen::Vector2d& x : c.pressure.support) {
+      top = std::max(top, x(1));
+      bottom = std::min(bottom, x(1));
+    }
+    EXPECT_NEAR(top, 0.5 * g.pad_height, 1e-15);
+    EXPECT_NEAR(bottom, -0.5 * g.pad_height, 1e-15);
+  }
+  const double w = 2 * half_wall, b = 0.5 * g.pad_height, n = g.grip_force;
+  const double c = std::cos(std::numbers::pi / 6) * g.friction * n;
+  ASSERT_LT(w * c, 2 * n * b);  // the regime of the derivation
+  const double with_pads = std::min(c, 2 * n * b / (d - 0.5 * w + n * b / c)) / kStandardGravity;
+  const double without = c / (0.5 + d / w) / kStandardGravity;
+  EXPECT_NEAR(r.max_mass_approach_down, with_pads, 1e-6 * with_pads);
+  EXPECT_NEAR(p.max_mass_approach_down, without, 1e-6 * without);
+  EXPECT_GT(with_pads, 3 * without);  // 0.60 kg against 0.16 kg
+  // Every orientation too: the pads' set contains the points', so it holds at least as much.
+  EXPECT_GE(r.max_mass, p.max_mass);
 }
 
 TEST(RateGrasp, SphereContactsUseTheParaboloid) {

@@ -10,7 +10,8 @@
 // finger pressing through the crushed rubber. From the pressures: the
 // contact area (where p > 0), the centre of pressure (pressure-weighted mean of the touched
 // mesh points), the normal (pressure-weighted mean of the touched faces' outward normals)
-// and the torsion radius e = sum p_i |x_i - c| dA / N (Ciocarlie et al. 2007; pressure.hpp).
+// and the torsion radius e = sum p_i |x_i - c| dA / N (Ciocarlie et al. 2007; pressure.hpp),
+// and the region's support (the touched points farthest along +-u and +-v; pressure.hpp).
 // A contact region much smaller than the pad is sampled again on a window around it, so a
 // small contact keeps a fine grid.
 //
@@ -24,6 +25,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -65,6 +67,9 @@ struct MeshPressure {
   Eigen::Vector3d first_touch = Eigen::Vector3d::Zero();         ///< m, object frame
   Eigen::Vector3d center_of_pressure = Eigen::Vector3d::Zero();  ///< m, on the mesh
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();             ///< unit, outward
+  /// m, object frame: the touched mesh points farthest along each of the pad's
+  /// kRegionSupportDirections (pressure.hpp RegionSupport, in the pad's (u, v)).
+  std::array<Eigen::Vector3d, kRegionSupportDirections> region_support{};
   std::vector<int> faces;  ///< faces under the pressure region, ascending, each once
 };
 

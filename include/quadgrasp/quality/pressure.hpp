@@ -25,6 +25,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 
@@ -60,6 +61,28 @@ struct PadRectangle {
   }
 };
 
+/// The directions in the (u, v) plane along which a contact region's farthest points are
+/// kept (RegionSupport): +u, +v, -u, -v. Four, not more: the weight check's 6-D hulls grow
+/// with the cube of their points.
+inline constexpr int kRegionSupportDirections = 4;
+
+/// A contact region's farthest point along each direction (m, (u, v)): points of the region,
+/// so their convex hull lies inside the region's. Where the centre of pressure can move when
+/// a moment tilts the pad (the weight check, rating.hpp).
+using RegionSupport = std::array<Eigen::Vector2d, kRegionSupportDirections>;
+
+/// Collects RegionSupport from sampled points of a region: per direction, the point added
+/// that reaches farthest along it (of equals, the nearest the direction's axis, then the
+/// first), with the caller's index of that point.
+struct RegionSupportAccumulator {
+  RegionSupport points{};
+  std::array<int, kRegionSupportDirections> index{};
+  std::array<double, kRegionSupportDirections> reach{};
+  std::array<double, kRegionSupportDirections> off_axis{};
+  bool empty = true;
+  void add(const Eigen::Vector2d& x, int id);
+};
+
 /// The pressure distribution of one contact.
 struct ContactPressure {
   PressureModel model = PressureModel::kUniform;
@@ -80,6 +103,9 @@ struct ContactPressure {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< m, centre of pressure in (u, v)
   double area = 0.0;                                 ///< m^2, where p > 0
   double torsion_radius = 0.0;  ///< e, m: mean distance from `center`, weighted by p
+  /// m, (u, v): the region's farthest points (RegionSupport). Closed forms and numerical
+  /// integration: sampled on a grid over the region; the mesh model: its touched cells.
+  RegionSupport support{};
 };
 
 /// Solves the Winkler contact: the model's closed form when it applies (region inside the pad,
@@ -89,6 +115,12 @@ struct ContactPressure {
 /// stiffness k = K/h (Pa/m) > 0, force N > 0. Throws std::invalid_argument on bad input.
 ContactPressure winkler_pressure(PressureModel model, const Eigen::Matrix2d& hessian,
                                  const PadRectangle& pad, double stiffness, double force);
+
+/// The support of the region {x in pad : 1/2 x^T gap x <= delta}: its points on a
+/// (kRegionSupportGrid + 1)^2 grid (edges included) over the region's bounding box, so each is
+/// within one grid step of the region's true extreme and never outside the region.
+inline constexpr int kRegionSupportGrid = 32;
+RegionSupport region_support(const Eigen::Matrix2d& gap, double delta, const PadRectangle& pad);
 
 /// The model the paper's table assigns by curvature when the surface type does not say:
 /// both curvatures positive, paraboloid; one flat, parabolic cylinder; opposite signs,

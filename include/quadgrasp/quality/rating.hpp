@@ -10,8 +10,13 @@
 // Weight: each finger presses with a normal force of at most N, so the grasp resists every
 // wrench in N times the per-finger wrench set (weight.hpp: the Minkowski sum of the two
 // contacts' wrench sets with the origin; not the pooled L1 space, which lets one finger carry
-// 2N). Gravity on a mass m with its centre at q is the wrench m g [u ; (q - c) x u / rho]
-// (about c, the frame of the hull) for the direction u of gravity in the object frame; the
+// 2N). A contact's wrench set here is its soft-finger wrenches and, with patch_moments, its
+// unit normal force at the farthest points of its pressure region (support_wrenches): a pad
+// pressed on a patch resists a moment about its face's axes by moving its centre of pressure,
+// which point contacts cannot (a thin wall taken at its rim, the object's weight hanging off
+// the grasp line along the closing axis, is held by that moment). P and S below are built
+// from these sets. Gravity on a mass m with its centre at q is the wrench m g [u ; (q - c) x u /
+// rho] (about c, the frame of the hull) for the direction u of gravity in the object frame; the
 // grasp holds it in every orientation iff that wrench lies in the scaled set for every unit
 // u. Per facet (n_f, n_tau; d) of the per-finger hull this is
 //   m g |n_f + n_tau x (q - c) / rho| <= N d.
@@ -24,7 +29,10 @@
 // upper bounds of every figure. S is built only when RatingOptions::exact_weight asks for it
 // (plan does for the grasps it reports, see plan.hpp); weight_exact says which: true, the
 // figures and hold_class are S's; false, they are N P's (conservative, at most 2x low), and
-// hold_class_bound is the class the upper bounds allow.
+// hold_class_bound is the class the upper bounds allow. With patch_moments, P is first that
+// of the soft contacts alone (the wrench space's, already built: it lies in the pads' P, so
+// it bounds from below too) and only where that does not hold the weight in every
+// orientation the pads' P.
 // holds_weight and max_mass evaluate it at q = c; max_com_offset is the largest s such that it
 // holds for every q at distance <= s from the grasp line (the line through the two centres of
 // pressure), in every orientation. (The paper reads its rating 0.0098 for 100 g as 1 cm: a
@@ -99,6 +107,10 @@ struct RatingOptions {
   /// Always build the per-finger hull (exact weight figures), not only where the bounds
   /// cannot decide the hold class (see the top).
   bool exact_weight = false;
+  /// The weight figures let each pad's centre of pressure move within its contact region
+  /// (wrench_space.hpp support_wrenches), so a pad resists moments about its face's axes;
+  /// false: the soft-finger point contacts of the wrench space alone. Epsilon is not affected.
+  bool patch_moments = true;
 };
 
 /// Which orientations of the hand a grasp holds the object's weight in (see the top).

@@ -53,6 +53,9 @@ struct SoftContact {
   Eigen::Vector3d tangent_u = Eigen::Vector3d::UnitX();  ///< unit, tangent; t_v = n_in x t_u
   double friction = 0.5;                                 ///< mu
   double torsion_radius = 0.0;  ///< e, m; 0: a point contact with friction (no torsion)
+  /// m, object frame: points of the contact region where the pressure may concentrate when a
+  /// moment tilts the pad (support_wrenches); not part of the paper's wrench space.
+  std::vector<Eigen::Vector3d> region_support;
 };
 
 /// The contact's wrenches at unit normal force, one column per sampled direction (with
@@ -61,6 +64,18 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> contact_wrenches(const SoftContact& con
                                                           const Eigen::Vector3d& center_of_mass,
                                                           double torque_scale,
                                                           const LimitSurfaceSampling& sampling);
+
+/// The wrenches of the contact's unit normal force acting alone at each distinct point of its
+/// region_support: [n_in ; (s - c) x n_in / rho]. A pad pressed on a region resists a moment
+/// about its face's axes by moving its centre of pressure within the region, up to the
+/// region's edge (the contact wrench cone of a surface contact: Caron, Pham, Nakamura,
+/// "Stability of surface contacts for humanoid robots", ICRA 2015); with the pressure wholly
+/// at an edge point no friction torsion is left, and tangential friction is not counted
+/// there (conservative). Every convex combination with the soft contact's own wrenches is a
+/// pressure distribution on the region. 6 x (distinct points).
+Eigen::Matrix<double, 6, Eigen::Dynamic> support_wrenches(const SoftContact& contact,
+                                                          const Eigen::Vector3d& center_of_mass,
+                                                          double torque_scale);
 
 struct WrenchSpace {
   Eigen::Matrix<double, 6, Eigen::Dynamic> wrenches;  ///< the hull's input, one per column
