@@ -26,40 +26,49 @@ constexpr std::array<std::array<int, 3>, 10> kQuadricExponents{{{0, 0, 0},
 constexpr double kRidge = 1e-12;
 
 // Where each entry of the fitting system comes from, worked out at compile time (the system
-// is assembled ~10^5 times per segmentation): M(p, q) is the moment of monomial p times q;
+// is assembled ~10^4 times per segmentation): M(p, q) is the moment of monomial p times q;
 // G(p, q) = sum over axes of e_p[axis] e_q[axis] times a moment (at most three terms); g_p =
-// sum over axes of e_p[axis] times a normal moment (moments.hpp).
+// sum over axes of e_p[axis] times a normal moment (moments.hpp). Only the terms that are
+// there are listed, in axis order: the sums are those over all three axes with the zero terms
+// left out (adding +0 or -0 to a sum that started at +0 leaves it unchanged).
 struct SystemLayout {
   struct Term {
     double factor = 0.0;
     int index = 0;
   };
+  struct Terms {
+    std::array<Term, 3> term{};
+    int count = 0;
+  };
   std::array<std::array<int, 10>, 10> m_index{};
-  std::array<std::array<std::array<Term, 3>, 10>, 10> g_terms{};
-  std::array<std::array<Term, 3>, 10> rhs_terms{};
+  std::array<std::array<Terms, 10>, 10> g_terms{};
+  std::array<Terms, 10> rhs_terms{};
   constexpr SystemLayout() {
     for (int p = 0; p < 10; ++p) {
       const auto& ep = kQuadricExponents[p];
       for (int q = 0; q < 10; ++q) {
         const auto& eq = kQuadricExponents[q];
         m_index[p][q] = monomial_index(ep[0] + eq[0], ep[1] + eq[1], ep[2] + eq[2]);
+        Terms& terms = g_terms[p][q];
         for (int axis = 0; axis < 3; ++axis) {
           if (ep[axis] == 0 || eq[axis] == 0) continue;
           std::array<int, 3> e{ep[0] + eq[0], ep[1] + eq[1], ep[2] + eq[2]};
           e[axis] -= 2;
-          g_terms[p][q][axis] = {static_cast<double>(ep[axis] * eq[axis]),
-                                 monomial_index(e[0], e[1], e[2])};
+          terms.term[terms.count++] = {static_cast<double>(ep[axis] * eq[axis]),
+                                       monomial_index(e[0], e[1], e[2])};
         }
       }
       // d/dx_axis of monomial p is e_p[axis] x^(e_p - 1_axis), a monomial of degree 0 or 1,
       // integrated against n_axis: int n_axis dA at [axis], int n_axis x_j dA at [3 + 3 axis + j].
+      Terms& terms = rhs_terms[p];
       for (int axis = 0; axis < 3; ++axis) {
         if (ep[axis] == 0) continue;
         std::array<int, 3> e = ep;
         e[axis] -= 1;
         const int degree = e[0] + e[1] + e[2];
         const int j = e[0] == 1 ? 0 : (e[1] == 1 ? 1 : 2);
-        rhs_terms[p][axis] = {static_cast<double>(ep[axis]), degree == 0 ? axis : 3 + 3 * axis + j};
+        terms.term[terms.count++] = {static_cast<double>(ep[axis]),
+                                     degree == 0 ? axis : 3 + 3 * axis + j};
       }
     }
   }
@@ -74,13 +83,14 @@ QuadricSystem assemble_system(const QuadricMoments& m) {
   for (int p = 0; p < 10; ++p) {
     for (int q = p; q < 10; ++q) {
       s.M(p, q) = s.M(q, p) = m.monomial[kLayout.m_index[p][q]];
+      const SystemLayout::Terms& g = kLayout.g_terms[p][q];
       double gpq = 0.0;
-      for (const SystemLayout::Term& t : kLayout.g_terms[p][q])
-        gpq += t.factor * m.monomial[t.index];
+      for (int t = 0; t < g.count; ++t) gpq += g.term[t].factor * m.monomial[g.term[t].index];
       s.G(p, q) = s.G(q, p) = gpq;
     }
+    const SystemLayout::Terms& r = kLayout.rhs_terms[p];
     double gp = 0.0;
-    for (const SystemLayout::Term& t : kLayout.rhs_terms[p]) gp += t.factor * m.normal[t.index];
+    for (int t = 0; t < r.count; ++t) gp += r.term[t].factor * m.normal[r.term[t].index];
     s.g[p] = gp;
   }
   return s;

@@ -1,6 +1,7 @@
 #include "quadgrasp/segmentation/moments.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace quadgrasp::segmentation {
 namespace {
@@ -31,6 +32,21 @@ struct MonomialRecurrence {
 };
 constexpr MonomialRecurrence kRecurrence;
 static_assert(monomial_index(0, 0, 4) == kMonomialCount - 1);
+
+// sum[k] += w x^(i,j,k) for every monomial, through the recurrence unrolled at compile time
+// (K = k - 1 for k = 1 .. 34): the same products and sums, in the same order, as a loop over
+// k, without its table look-ups (face moments are a sixth of the segmentation).
+template <int... K>
+void accumulate_monomials(const Eigen::Vector3d& x, double w,
+                          std::array<double, kMonomialCount>& sum,
+                          std::integer_sequence<int, K...> /*unused*/) {
+  std::array<double, kMonomialCount> value;
+  value[0] = 1.0;
+  sum[0] += w;
+  ((value[K + 1] = value[kRecurrence.parent[K + 1]] * x[kRecurrence.axis[K + 1]],
+    sum[K + 1] += w * value[K + 1]),
+   ...);
+}
 
 }  // namespace
 
@@ -95,14 +111,8 @@ QuadricMoments triangle_moments(const Eigen::Vector3d& a, const Eigen::Vector3d&
   for (int p = 0; p < TriangleRule::kPoints; ++p) {
     const Eigen::Vector3d x =
         rule.barycentric[p][0] * a + rule.barycentric[p][1] * b + rule.barycentric[p][2] * c;
-    const double w = rule.weight[p] * area;
-    std::array<double, kMonomialCount> value;
-    value[0] = 1.0;
-    m.monomial[0] += w;
-    for (int k = 1; k < kMonomialCount; ++k) {
-      value[k] = value[kRecurrence.parent[k]] * x[kRecurrence.axis[k]];
-      m.monomial[k] += w * value[k];
-    }
+    accumulate_monomials(x, rule.weight[p] * area, m.monomial,
+                         std::make_integer_sequence<int, kMonomialCount - 1>{});
   }
   const Eigen::Vector3d centroid_integral(m.monomial[1], m.monomial[2], m.monomial[3]);
   for (int i = 0; i < 3; ++i) {
