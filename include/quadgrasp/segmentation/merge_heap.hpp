@@ -1,6 +1,7 @@
 // The priority queue of candidate merges, with lazy invalidation: entries are never updated
 // in place; each carries the versions of its two clusters at the time it was computed, and a
-// popped entry whose clusters have changed since is discarded. O(log n) per push and pop.
+// popped entry whose clusters have changed since is discarded. O(log n) per push and pop (a
+// 4-ary heap).
 //
 // Order: smallest cost first, with costs equal up to cost_quantum counted as ties; ties go to
 // the smaller merged cluster (so equally flat faces grow many clusters evenly instead of one
