@@ -121,54 +121,75 @@ PlaneFit fit_plane(const QuadricMoments& m) {
 namespace {
 
 // Smallest eigenvalue of the area covariance from the degree <= 2 moments (index order of
-// moments.hpp: 1, x, y, z, x^2, xy, xz, y^2, yz, z^2).
-double smallest_covariance_eigenvalue(const std::array<double, kPlaneMomentCount>& m) {
+// moments.hpp: 1, x, y, z, x^2, xy, xz, y^2, yz, z^2), for N clusters at once: lane l does
+// exactly the scalar steps on m[l] (the same operations in the same order, so the same
+// bits), and the lanes' Newton iterations, each a chain of dependent divisions, interleave.
+template <std::size_t N>
+std::array<double, N> smallest_covariance_eigenvalues(const std::array<PlaneMoments, N>& m) {
   constexpr int kMaxNewtonSteps = 32;
   constexpr double kRelativeStep = 1e-12;
-  const double area = m[0];
-  if (!(area > 0.0)) return 0.0;
-  const double inv = 1.0 / area;
-  const double mx = m[1] * inv, my = m[2] * inv, mz = m[3] * inv;
-  Eigen::Matrix3d C;
-  C(0, 0) = m[4] * inv - mx * mx;
-  C(0, 1) = C(1, 0) = m[5] * inv - mx * my;
-  C(0, 2) = C(2, 0) = m[6] * inv - mx * mz;
-  C(1, 1) = m[7] * inv - my * my;
-  C(1, 2) = C(2, 1) = m[8] * inv - my * mz;
-  C(2, 2) = m[9] * inv - mz * mz;
-  // det(C - x I) = -x^3 + c2 x^2 - c1 x + c0.
-  const double c2 = C.trace();
-  const double c1 = C(0, 0) * C(1, 1) + C(0, 0) * C(2, 2) + C(1, 1) * C(2, 2) - C(0, 1) * C(0, 1) -
-                    C(0, 2) * C(0, 2) - C(1, 2) * C(1, 2);
-  const double c0 = C.determinant();
-  if (!(c0 > 0.0)) return 0.0;  // singular (exactly planar) up to rounding
-  double x = 0.0;
+  std::array<double, N> x{}, c2{}, c1{}, c0{};
+  std::array<bool, N> active{};
+  for (std::size_t l = 0; l < N; ++l) {
+    const double area = m[l][0];
+    if (!(area > 0.0)) continue;
+    const double inv = 1.0 / area;
+    const double mx = m[l][1] * inv, my = m[l][2] * inv, mz = m[l][3] * inv;
+    Eigen::Matrix3d C;
+    C(0, 0) = m[l][4] * inv - mx * mx;
+    C(0, 1) = C(1, 0) = m[l][5] * inv - mx * my;
+    C(0, 2) = C(2, 0) = m[l][6] * inv - mx * mz;
+    C(1, 1) = m[l][7] * inv - my * my;
+    C(1, 2) = C(2, 1) = m[l][8] * inv - my * mz;
+    C(2, 2) = m[l][9] * inv - mz * mz;
+    // det(C - x I) = -x^3 + c2 x^2 - c1 x + c0.
+    c2[l] = C.trace();
+    c1[l] = C(0, 0) * C(1, 1) + C(0, 0) * C(2, 2) + C(1, 1) * C(2, 2) - C(0, 1) * C(0, 1) -
+            C(0, 2) * C(0, 2) - C(1, 2) * C(1, 2);
+    c0[l] = C.determinant();
+    active[l] = c0[l] > 0.0;  // else singular (exactly planar) up to rounding: 0
+  }
   for (int step = 0; step < kMaxNewtonSteps; ++step) {
-    const double p = ((-x + c2) * x - c1) * x + c0;
-    const double dp = (-3.0 * x + 2.0 * c2) * x - c1;
-    if (!(dp < 0.0)) break;
-    const double next = x - p / dp;
-    if (!(next > x)) break;
-    const bool converged = next - x <= kRelativeStep * next;
-    x = next;
-    if (converged) break;
+    bool any = false;
+    for (std::size_t l = 0; l < N; ++l) {
+      if (!active[l]) continue;
+      const double p = ((-x[l] + c2[l]) * x[l] - c1[l]) * x[l] + c0[l];
+      const double dp = (-3.0 * x[l] + 2.0 * c2[l]) * x[l] - c1[l];
+      const double next = x[l] - p / dp;
+      if (!(dp < 0.0) || !(next > x[l])) {
+        active[l] = false;
+        continue;
+      }
+      const bool converged = next - x[l] <= kRelativeStep * next;
+      x[l] = next;
+      active[l] = !converged;
+      any = any || active[l];
+    }
+    if (!any) break;
   }
   return x;
+}
+
+PlaneMoments summed(const PlaneMoments& a, const PlaneMoments& b) {
+  PlaneMoments sum;
+  for (int k = 0; k < kPlaneMomentCount; ++k) sum[k] = a[k] + b[k];
+  return sum;
 }
 
 }  // namespace
 
 double plane_mean_squared_distance(const QuadricMoments& m) {
-  return smallest_covariance_eigenvalue(plane_part(m));
+  return smallest_covariance_eigenvalues<1>({plane_part(m)})[0];
 }
 
 double plane_mean_squared_distance(const PlaneMoments& a, const PlaneMoments& b) {
-  PlaneMoments sum;
-  for (int k = 0; k < kPlaneMomentCount; ++k) sum[k] = a[k] + b[k];
-  return smallest_covariance_eigenvalue(sum);
+  return smallest_covariance_eigenvalues<1>({summed(a, b)})[0];
 }
 
-namespace {}  // namespace
+std::array<double, 2> plane_mean_squared_distances(const PlaneMoments& a, const PlaneMoments& b0,
+                                                   const PlaneMoments& b1) {
+  return smallest_covariance_eigenvalues<2>({summed(a, b0), summed(a, b1)});
+}
 
 QuadricFit evaluate_quadric(const QuadricSystem& s, const Vector10d& a) {
   QuadricFit fit;

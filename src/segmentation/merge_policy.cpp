@@ -16,7 +16,12 @@ MergePolicy::MergePolicy(const SegmentationOptions& options, const FitFrame& fra
       lambda_(std::pow(options.normal_weight_length / frame.scale, 2)) {}
 
 MergeCost MergePolicy::evaluate(const ClusterView& a, const ClusterView& b) const {
-  const double plane_rms = std::sqrt(plane_mean_squared_distance(a.plane, b.plane));
+  return evaluate(a, b, plane_mean_squared_distance(a.plane, b.plane));
+}
+
+MergeCost MergePolicy::evaluate(const ClusterView& a, const ClusterView& b,
+                                double plane_mean_squared_distance) const {
+  const double plane_rms = std::sqrt(plane_mean_squared_distance);
   // Two parts facing away from each other on average (the faces of a thin plate) are never
   // one plane, however close their points: they may still be one quadric (an ellipsoid's
   // halves). A refused plane costs more than the tolerance.

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <utility>
 
@@ -52,8 +53,9 @@ float place(const PlaneMoments& a, const PlaneMoments& b) {
 }
 
 // A candidate merge of slots a and b: the policy's cost and model, the heap's bookkeeping.
+// plane_msd: plane_mean_squared_distance of the two.
 MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, double scale, int a,
-                         int b) {
+                         int b, double plane_msd) {
   MergeCandidate c;
   c.a = std::min(a, b);
   c.b = std::max(a, b);
@@ -61,12 +63,35 @@ MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, d
   c.version_b = state.slots[static_cast<size_t>(c.b)].version;
   const auto ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
   c.place = place(state.moments.plane[ia], state.moments.plane[ib]);
-  const MergeCost cost =
-      policy.evaluate({state.moments.plane[ia], state.moments.higher[ia], state.slots[ia].error},
-                      {state.moments.plane[ib], state.moments.higher[ib], state.slots[ib].error});
+  const MergeCost cost = policy.evaluate(
+      {state.moments.plane[ia], state.moments.higher[ia], state.slots[ia].error},
+      {state.moments.plane[ib], state.moments.higher[ib], state.slots[ib].error}, plane_msd);
   c.set_fit(static_cast<float>(cost.cost * scale),
             cost.quadric ? ClusterModel::kQuadric : ClusterModel::kPlane);
   return c;
+}
+
+// Pushes the candidate merges of slot a with each slot of others (the heap's tie-break size
+// from merged_size(other)), their plane tests two at a time (fit.hpp).
+template <typename MergedSize>
+void push_candidates(const ClusterState& state, const MergePolicy& policy, double scale, int a,
+                     std::span<const int> others, MergedSize merged_size, MergeHeap& heap) {
+  const PlaneMoments& pa = state.moments.plane[static_cast<size_t>(a)];
+  auto plane = [&state](int slot) -> const PlaneMoments& {
+    return state.moments.plane[static_cast<size_t>(slot)];
+  };
+  size_t i = 0;
+  for (; i + 1 < others.size(); i += 2) {
+    const int b0 = others[i], b1 = others[i + 1];
+    const std::array<double, 2> msd = plane_mean_squared_distances(pa, plane(b0), plane(b1));
+    heap.push(candidate(state, policy, scale, a, b0, msd[0]), merged_size(b0));
+    heap.push(candidate(state, policy, scale, a, b1, msd[1]), merged_size(b1));
+  }
+  if (i < others.size()) {
+    const int b = others[i];
+    heap.push(candidate(state, policy, scale, a, b, plane_mean_squared_distance(pa, plane(b))),
+              merged_size(b));
+  }
 }
 
 }  // namespace
@@ -109,12 +134,16 @@ MergeTree cluster_faces(const SplitMoments& face_moments, const Topology& topolo
 
   ClusterGraph graph(topology);
   const MergePolicy policy(options, frame);
-  auto evaluate = [&](int a, int b) { return candidate(state, policy, frame.scale, a, b); };
   MergeHeap heap(options.tolerance * kTieQuantumFraction);
   heap.reserve(static_cast<size_t>(face_count) * 4);
-  for (int f = 0; f < face_count; ++f)
-    for (int g : graph.neighbors(f))
-      if (g > f) heap.push(evaluate(f, g), 2);
+  for (int f = 0; f < face_count; ++f) {
+    const ClusterGraph::NeighborList& n = graph.neighbors(f);
+    const auto later = std::upper_bound(n.begin(), n.end(), f);  // each edge once
+    push_candidates(
+        state, policy, frame.scale, f,
+        std::span<const int>(n.data() + (later - n.begin()), static_cast<size_t>(n.end() - later)),
+        [](int) { return 2; }, heap);
+  }
 
   MergeTree tree;
   tree.leaf_count = face_count;
@@ -136,8 +165,10 @@ MergeTree cluster_faces(const SplitMoments& face_moments, const Topology& topolo
         kHeapCompactionFactor * graph.edge_count() + kHeapCompactionFloor) {
       heap.compact([&state](const MergeCandidate& e) { return !state.current(e); });
     }
-    for (int n : graph.neighbors(c.a))
-      heap.push(evaluate(c.a, n), a.size + state.slots[static_cast<size_t>(n)].size);
+    const ClusterGraph::NeighborList& n = graph.neighbors(c.a);
+    push_candidates(
+        state, policy, frame.scale, c.a, std::span<const int>(n.data(), n.size()),
+        [&](int other) { return a.size + state.slots[static_cast<size_t>(other)].size; }, heap);
   }
   return tree;
 }

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 
 #include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/segmentation/moments.hpp"
@@ -61,6 +62,10 @@ PlaneFit fit_plane(const QuadricMoments& moments);
 double plane_mean_squared_distance(const QuadricMoments& moments);
 /// The same for the union of two clusters, from their degree <= 2 moments.
 double plane_mean_squared_distance(const PlaneMoments& a, const PlaneMoments& b);
+/// The same for a with each of b0 and b1 (the same bits as two calls), the two Newton
+/// iterations interleaved: a merged cluster's neighbours are costed in pairs.
+std::array<double, 2> plane_mean_squared_distances(const PlaneMoments& a, const PlaneMoments& b0,
+                                                   const PlaneMoments& b1);
 
 struct QuadricFit {
   Vector10d coefficients = Vector10d::Zero();

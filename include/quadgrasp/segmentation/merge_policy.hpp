@@ -37,6 +37,9 @@ class MergePolicy {
   MergePolicy(const SegmentationOptions& options, const FitFrame& frame);
   /// Cost and model of merging a and b.
   MergeCost evaluate(const ClusterView& a, const ClusterView& b) const;
+  /// The same, given plane_mean_squared_distance(a.plane, b.plane).
+  MergeCost evaluate(const ClusterView& a, const ClusterView& b,
+                     double plane_mean_squared_distance) const;
 
  private:
   bool facing_away(const ClusterView& a, const ClusterView& b) const;
