@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 namespace quadgrasp::segmentation {
 namespace {
@@ -77,22 +78,43 @@ constexpr SystemLayout kLayout;
 
 }  // namespace
 
+namespace {
+
+// sum over the terms of factor * moment[index], from +0 in term order (SystemLayout::Terms).
+template <const SystemLayout::Terms& kTerms, std::size_t kSize>
+double term_sum(const std::array<double, kSize>& moment) {
+  double sum = 0.0;
+  if constexpr (kTerms.count > 0) sum += kTerms.term[0].factor * moment[kTerms.term[0].index];
+  if constexpr (kTerms.count > 1) sum += kTerms.term[1].factor * moment[kTerms.term[1].index];
+  if constexpr (kTerms.count > 2) sum += kTerms.term[2].factor * moment[kTerms.term[2].index];
+  return sum;
+}
+
+// Entry I = 10 p + q of the system (with g_p at q = 0), straight-line code from the layout.
+template <int I>
+void assemble_entry(const QuadricMoments& m, QuadricSystem& s) {
+  constexpr int p = I / 10, q = I % 10;
+  if constexpr (q >= p) {
+    s.M(p, q) = s.M(q, p) = m.monomial[kLayout.m_index[p][q]];
+    s.G(p, q) = s.G(q, p) = term_sum<kLayout.g_terms[p][q]>(m.monomial);
+  }
+  if constexpr (q == 0) s.g[p] = term_sum<kLayout.rhs_terms[p]>(m.normal);
+}
+
+template <int... I>
+void assemble_entries(const QuadricMoments& m, QuadricSystem& s,
+                      std::integer_sequence<int, I...> /*unused*/) {
+  (assemble_entry<I>(m, s), ...);
+}
+
+}  // namespace
+
 QuadricSystem assemble_system(const QuadricMoments& m) {
   QuadricSystem s;
   s.area = m.area();
-  for (int p = 0; p < 10; ++p) {
-    for (int q = p; q < 10; ++q) {
-      s.M(p, q) = s.M(q, p) = m.monomial[kLayout.m_index[p][q]];
-      const SystemLayout::Terms& g = kLayout.g_terms[p][q];
-      double gpq = 0.0;
-      for (int t = 0; t < g.count; ++t) gpq += g.term[t].factor * m.monomial[g.term[t].index];
-      s.G(p, q) = s.G(q, p) = gpq;
-    }
-    const SystemLayout::Terms& r = kLayout.rhs_terms[p];
-    double gp = 0.0;
-    for (int t = 0; t < r.count; ++t) gp += r.term[t].factor * m.normal[r.term[t].index];
-    s.g[p] = gp;
-  }
+  // Unrolled at compile time (the system is assembled for every quadric test): the same
+  // products and sums as loops over the layout, without its look-ups.
+  assemble_entries(m, s, std::make_integer_sequence<int, 100>{});
   return s;
 }
 
