@@ -13,3 +13,10 @@ target_link_libraries(quadgrasp_bench PRIVATE quadgrasp benchmark::benchmark ben
 add_executable(quadgrasp_decomposition_report ${CMAKE_CURRENT_SOURCE_DIR}/decomposition_report.cpp)
 target_compile_options(quadgrasp_decomposition_report PRIVATE ${QUADGRASP_WARNINGS})
 target_link_libraries(quadgrasp_decomposition_report PRIVATE quadgrasp)
+
+# The per-stage times of segment() in docs/profile.md (a report, not a benchmark): it calls
+# the segmentation's internal stage functions (src/segmentation/cluster.hpp).
+add_executable(quadgrasp_segmentation_stages ${CMAKE_CURRENT_SOURCE_DIR}/segmentation_stages.cpp)
+target_compile_options(quadgrasp_segmentation_stages PRIVATE ${QUADGRASP_WARNINGS})
+target_include_directories(quadgrasp_segmentation_stages PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(quadgrasp_segmentation_stages PRIVATE quadgrasp)
