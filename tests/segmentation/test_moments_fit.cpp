@@ -1,8 +1,10 @@
 // Unit tests of the moment accumulator, the fits and the quadric geometry.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/segmentation/canonical.hpp"
@@ -186,4 +188,27 @@ TEST(Curvature, SphereCylinderAndSaddle) {
   bowl.A = -bowl.A;
   bowl.c = -bowl.c;
   EXPECT_NEAR(principal_curvatures(bowl, {0, 0, r}).curvature1, -1 / r, 1e-9);
+}
+
+// The paired plane test is the scalar one, lane by lane, to the bit (the clustering's merge
+// order rests on it): single faces of a noisy ellipsoid (planar up to rounding),
+// each joined with the next face and with half of the ellipsoid (curved), and a zero-area
+// cluster joined with a zero-area face (no plane error). Tolerance 0.
+TEST(Fit, PairedPlaneTestsAreTheScalarOnesBitForBit) {
+  const TriangleMesh mesh = with_vertex_noise(make_ellipsoid({0.6, 0.45, 0.3}, 24, 12), 0.01);
+  std::vector<PlaneMoments> faces;
+  PlaneMoments half{};
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    const auto [a, b, c] = mesh.corners(f);
+    faces.push_back(plane_part(triangle_moments(a, b, c, face_normal(mesh, f))));
+    if (f < mesh.face_count() / 2)
+      for (int k = 0; k < kPlaneMomentCount; ++k) half[k] += faces.back()[k];
+  }
+  faces.push_back(PlaneMoments{});  // zero area
+  for (const PlaneMoments& a : {PlaneMoments{}, faces.front(), half})
+    for (size_t f = 0; f + 1 < faces.size(); ++f) {
+      const std::array<double, 2> paired = plane_mean_squared_distances(a, faces[f], faces[f + 1]);
+      EXPECT_EQ(paired[0], plane_mean_squared_distance(a, faces[f]));
+      EXPECT_EQ(paired[1], plane_mean_squared_distance(a, faces[f + 1]));
+    }
 }
