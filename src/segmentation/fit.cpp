@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 namespace quadgrasp::segmentation {
 namespace {
@@ -26,40 +27,49 @@ constexpr std::array<std::array<int, 3>, 10> kQuadricExponents{{{0, 0, 0},
 constexpr double kRidge = 1e-12;
 
 // Where each entry of the fitting system comes from, worked out at compile time (the system
-// is assembled ~10^5 times per segmentation): M(p, q) is the moment of monomial p times q;
+// is assembled ~10^4 times per segmentation): M(p, q) is the moment of monomial p times q;
 // G(p, q) = sum over axes of e_p[axis] e_q[axis] times a moment (at most three terms); g_p =
-// sum over axes of e_p[axis] times a normal moment (moments.hpp).
+// sum over axes of e_p[axis] times a normal moment (moments.hpp). Only the terms that are
+// there are listed, in axis order: the sums are those over all three axes with the zero terms
+// left out (adding +0 or -0 to a sum that started at +0 leaves it unchanged).
 struct SystemLayout {
   struct Term {
     double factor = 0.0;
     int index = 0;
   };
+  struct Terms {
+    std::array<Term, 3> term{};
+    int count = 0;
+  };
   std::array<std::array<int, 10>, 10> m_index{};
-  std::array<std::array<std::array<Term, 3>, 10>, 10> g_terms{};
-  std::array<std::array<Term, 3>, 10> rhs_terms{};
+  std::array<std::array<Terms, 10>, 10> g_terms{};
+  std::array<Terms, 10> rhs_terms{};
   constexpr SystemLayout() {
     for (int p = 0; p < 10; ++p) {
       const auto& ep = kQuadricExponents[p];
       for (int q = 0; q < 10; ++q) {
         const auto& eq = kQuadricExponents[q];
         m_index[p][q] = monomial_index(ep[0] + eq[0], ep[1] + eq[1], ep[2] + eq[2]);
+        Terms& terms = g_terms[p][q];
         for (int axis = 0; axis < 3; ++axis) {
           if (ep[axis] == 0 || eq[axis] == 0) continue;
           std::array<int, 3> e{ep[0] + eq[0], ep[1] + eq[1], ep[2] + eq[2]};
           e[axis] -= 2;
-          g_terms[p][q][axis] = {static_cast<double>(ep[axis] * eq[axis]),
-                                 monomial_index(e[0], e[1], e[2])};
+          terms.term[terms.count++] = {static_cast<double>(ep[axis] * eq[axis]),
+                                       monomial_index(e[0], e[1], e[2])};
         }
       }
       // d/dx_axis of monomial p is e_p[axis] x^(e_p - 1_axis), a monomial of degree 0 or 1,
       // integrated against n_axis: int n_axis dA at [axis], int n_axis x_j dA at [3 + 3 axis + j].
+      Terms& terms = rhs_terms[p];
       for (int axis = 0; axis < 3; ++axis) {
         if (ep[axis] == 0) continue;
         std::array<int, 3> e = ep;
         e[axis] -= 1;
         const int degree = e[0] + e[1] + e[2];
         const int j = e[0] == 1 ? 0 : (e[1] == 1 ? 1 : 2);
-        rhs_terms[p][axis] = {static_cast<double>(ep[axis]), degree == 0 ? axis : 3 + 3 * axis + j};
+        terms.term[terms.count++] = {static_cast<double>(ep[axis]),
+                                     degree == 0 ? axis : 3 + 3 * axis + j};
       }
     }
   }
@@ -68,21 +78,43 @@ constexpr SystemLayout kLayout;
 
 }  // namespace
 
+namespace {
+
+// sum over the terms of factor * moment[index], from +0 in term order (SystemLayout::Terms).
+template <const SystemLayout::Terms& kTerms, std::size_t kSize>
+double term_sum(const std::array<double, kSize>& moment) {
+  double sum = 0.0;
+  if constexpr (kTerms.count > 0) sum += kTerms.term[0].factor * moment[kTerms.term[0].index];
+  if constexpr (kTerms.count > 1) sum += kTerms.term[1].factor * moment[kTerms.term[1].index];
+  if constexpr (kTerms.count > 2) sum += kTerms.term[2].factor * moment[kTerms.term[2].index];
+  return sum;
+}
+
+// Entry I = 10 p + q of the system (with g_p at q = 0), straight-line code from the layout.
+template <int I>
+void assemble_entry(const QuadricMoments& m, QuadricSystem& s) {
+  constexpr int p = I / 10, q = I % 10;
+  if constexpr (q >= p) {
+    s.M(p, q) = s.M(q, p) = m.monomial[kLayout.m_index[p][q]];
+    s.G(p, q) = s.G(q, p) = term_sum<kLayout.g_terms[p][q]>(m.monomial);
+  }
+  if constexpr (q == 0) s.g[p] = term_sum<kLayout.rhs_terms[p]>(m.normal);
+}
+
+template <int... I>
+void assemble_entries(const QuadricMoments& m, QuadricSystem& s,
+                      std::integer_sequence<int, I...> /*unused*/) {
+  (assemble_entry<I>(m, s), ...);
+}
+
+}  // namespace
+
 QuadricSystem assemble_system(const QuadricMoments& m) {
   QuadricSystem s;
   s.area = m.area();
-  for (int p = 0; p < 10; ++p) {
-    for (int q = p; q < 10; ++q) {
-      s.M(p, q) = s.M(q, p) = m.monomial[kLayout.m_index[p][q]];
-      double gpq = 0.0;
-      for (const SystemLayout::Term& t : kLayout.g_terms[p][q])
-        gpq += t.factor * m.monomial[t.index];
-      s.G(p, q) = s.G(q, p) = gpq;
-    }
-    double gp = 0.0;
-    for (const SystemLayout::Term& t : kLayout.rhs_terms[p]) gp += t.factor * m.normal[t.index];
-    s.g[p] = gp;
-  }
+  // Unrolled at compile time (the system is assembled for every quadric test): the same
+  // products and sums as loops over the layout, without its look-ups.
+  assemble_entries(m, s, std::make_integer_sequence<int, 100>{});
   return s;
 }
 
@@ -111,54 +143,75 @@ PlaneFit fit_plane(const QuadricMoments& m) {
 namespace {
 
 // Smallest eigenvalue of the area covariance from the degree <= 2 moments (index order of
-// moments.hpp: 1, x, y, z, x^2, xy, xz, y^2, yz, z^2).
-double smallest_covariance_eigenvalue(const std::array<double, kPlaneMomentCount>& m) {
+// moments.hpp: 1, x, y, z, x^2, xy, xz, y^2, yz, z^2), for N clusters at once: lane l does
+// exactly the scalar steps on m[l] (the same operations in the same order, so the same
+// bits), and the lanes' Newton iterations, each a chain of dependent divisions, interleave.
+template <std::size_t N>
+std::array<double, N> smallest_covariance_eigenvalues(const std::array<PlaneMoments, N>& m) {
   constexpr int kMaxNewtonSteps = 32;
   constexpr double kRelativeStep = 1e-12;
-  const double area = m[0];
-  if (!(area > 0.0)) return 0.0;
-  const double inv = 1.0 / area;
-  const double mx = m[1] * inv, my = m[2] * inv, mz = m[3] * inv;
-  Eigen::Matrix3d C;
-  C(0, 0) = m[4] * inv - mx * mx;
-  C(0, 1) = C(1, 0) = m[5] * inv - mx * my;
-  C(0, 2) = C(2, 0) = m[6] * inv - mx * mz;
-  C(1, 1) = m[7] * inv - my * my;
-  C(1, 2) = C(2, 1) = m[8] * inv - my * mz;
-  C(2, 2) = m[9] * inv - mz * mz;
-  // det(C - x I) = -x^3 + c2 x^2 - c1 x + c0.
-  const double c2 = C.trace();
-  const double c1 = C(0, 0) * C(1, 1) + C(0, 0) * C(2, 2) + C(1, 1) * C(2, 2) - C(0, 1) * C(0, 1) -
-                    C(0, 2) * C(0, 2) - C(1, 2) * C(1, 2);
-  const double c0 = C.determinant();
-  if (!(c0 > 0.0)) return 0.0;  // singular (exactly planar) up to rounding
-  double x = 0.0;
+  std::array<double, N> x{}, c2{}, c1{}, c0{};
+  std::array<bool, N> active{};
+  for (std::size_t l = 0; l < N; ++l) {
+    const double area = m[l][0];
+    if (!(area > 0.0)) continue;
+    const double inv = 1.0 / area;
+    const double mx = m[l][1] * inv, my = m[l][2] * inv, mz = m[l][3] * inv;
+    Eigen::Matrix3d C;
+    C(0, 0) = m[l][4] * inv - mx * mx;
+    C(0, 1) = C(1, 0) = m[l][5] * inv - mx * my;
+    C(0, 2) = C(2, 0) = m[l][6] * inv - mx * mz;
+    C(1, 1) = m[l][7] * inv - my * my;
+    C(1, 2) = C(2, 1) = m[l][8] * inv - my * mz;
+    C(2, 2) = m[l][9] * inv - mz * mz;
+    // det(C - x I) = -x^3 + c2 x^2 - c1 x + c0.
+    c2[l] = C.trace();
+    c1[l] = C(0, 0) * C(1, 1) + C(0, 0) * C(2, 2) + C(1, 1) * C(2, 2) - C(0, 1) * C(0, 1) -
+            C(0, 2) * C(0, 2) - C(1, 2) * C(1, 2);
+    c0[l] = C.determinant();
+    active[l] = c0[l] > 0.0;  // else singular (exactly planar) up to rounding: 0
+  }
   for (int step = 0; step < kMaxNewtonSteps; ++step) {
-    const double p = ((-x + c2) * x - c1) * x + c0;
-    const double dp = (-3.0 * x + 2.0 * c2) * x - c1;
-    if (!(dp < 0.0)) break;
-    const double next = x - p / dp;
-    if (!(next > x)) break;
-    const bool converged = next - x <= kRelativeStep * next;
-    x = next;
-    if (converged) break;
+    bool any = false;
+    for (std::size_t l = 0; l < N; ++l) {
+      if (!active[l]) continue;
+      const double p = ((-x[l] + c2[l]) * x[l] - c1[l]) * x[l] + c0[l];
+      const double dp = (-3.0 * x[l] + 2.0 * c2[l]) * x[l] - c1[l];
+      const double next = x[l] - p / dp;
+      if (!(dp < 0.0) || !(next > x[l])) {
+        active[l] = false;
+        continue;
+      }
+      const bool converged = next - x[l] <= kRelativeStep * next;
+      x[l] = next;
+      active[l] = !converged;
+      any = any || active[l];
+    }
+    if (!any) break;
   }
   return x;
+}
+
+PlaneMoments summed(const PlaneMoments& a, const PlaneMoments& b) {
+  PlaneMoments sum;
+  for (int k = 0; k < kPlaneMomentCount; ++k) sum[k] = a[k] + b[k];
+  return sum;
 }
 
 }  // namespace
 
 double plane_mean_squared_distance(const QuadricMoments& m) {
-  return smallest_covariance_eigenvalue(plane_part(m));
+  return smallest_covariance_eigenvalues<1>({plane_part(m)})[0];
 }
 
 double plane_mean_squared_distance(const PlaneMoments& a, const PlaneMoments& b) {
-  PlaneMoments sum;
-  for (int k = 0; k < kPlaneMomentCount; ++k) sum[k] = a[k] + b[k];
-  return smallest_covariance_eigenvalue(sum);
+  return smallest_covariance_eigenvalues<1>({summed(a, b)})[0];
 }
 
-namespace {}  // namespace
+std::array<double, 2> plane_mean_squared_distances(const PlaneMoments& a, const PlaneMoments& b0,
+                                                   const PlaneMoments& b1) {
+  return smallest_covariance_eigenvalues<2>({summed(a, b0), summed(a, b1)});
+}
 
 QuadricFit evaluate_quadric(const QuadricSystem& s, const Vector10d& a) {
   QuadricFit fit;
