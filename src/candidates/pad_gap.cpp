@@ -5,15 +5,128 @@
 #include <limits>
 #include <stdexcept>
 
-#include "quadgrasp/geometry/faces_in_box.hpp"
-
 namespace quadgrasp {
 namespace {
 
 // A ray on a shared edge counts for both triangles (the nearer wins): barycentric slack.
 constexpr double kEdgeSlack = 1e-12;
 
+// m: how far the tree's bounds reach beyond a box or face, so that rounding never skips one
+// that writes a ray. A written depth lies within the face's corner depths up to the barycentric
+// slack (1e-12 of a face's depth span, under a metre) and the rounding of products of metre-scale
+// coordinates (~1e-16 m); a nanometre is far above both and far below any gap that matters.
+constexpr double kBoundSlack = 1e-9;
+// A node is turned away from the pad when even its least unit normal . closing exceeds this:
+// far above the rounding of a normalised area vector (1e-16), so no face the exact sign test
+// (area vector . closing < 0) would see is skipped.
+constexpr double kTurnedAwaySlack = 1e-9;
+
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The grid of the window (gap and face left empty).
+GapField empty_grid(const Eigen::Vector2d& window_lo, const Eigen::Vector2d& window_hi, int nu,
+                    int nv) {
+  if (nu <= 0 || nv <= 0 || !((window_hi - window_lo).array() > 0.0).all())
+    throw std::invalid_argument("pad gap window or grid is empty");
+  GapField g;
+  g.nu = nu;
+  g.nv = nv;
+  g.u0 = window_lo.x();
+  g.v0 = window_lo.y();
+  g.du = (window_hi.x() - window_lo.x()) / nu;
+  g.dv = (window_hi.y() - window_lo.y()) / nv;
+  return g;
+}
+
+// The prism the rays sweep: the window times the depths [-behind, ahead] along the closing
+// direction, with its axis-aligned box (object frame).
+struct Prism {
+  const PadPlane& pad;
+  Eigen::Vector2d window_lo, window_hi;
+  double behind, ahead;
+  Eigen::Vector3d lo, hi;
+
+  Prism(const PadPlane& p, const Eigen::Vector2d& wlo, const Eigen::Vector2d& whi, double b,
+        double a)
+      : pad(p), window_lo(wlo), window_hi(whi), behind(b), ahead(a) {
+    lo = Eigen::Vector3d::Constant(kInfinity);
+    hi = -lo;
+    for (double u : {window_lo.x(), window_hi.x()})
+      for (double v : {window_lo.y(), window_hi.y()})
+        for (double t : {-behind, ahead}) {
+          const Eigen::Vector3d q = pad.center + u * pad.axis_u + v * pad.axis_v + t * pad.closing;
+          lo = lo.cwiseMin(q);
+          hi = hi.cwiseMax(q);
+        }
+  }
+
+  bool box_meets_box(const Eigen::Vector3d& box_lo, const Eigen::Vector3d& box_hi) const {
+    return (box_lo.array() <= hi.array()).all() && (box_hi.array() >= lo.array()).all();
+  }
+
+  // The least depth of the node's box along the closing direction when it may meet the prism
+  // (its axis-aligned box and its own three axes, widened by kBoundSlack) and may hold a face
+  // turned toward the pad, else +inf.
+  double depth_bound(const FaceTree::Node& node) const {
+    const Eigen::Vector3d& box_lo = node.lo;
+    const Eigen::Vector3d& box_hi = node.hi;
+    if (!box_meets_box(box_lo, box_hi)) return kInfinity;
+    double facing = 0.0;  // the least n . closing over the node's normal box
+    for (int k = 0; k < 3; ++k)
+      facing += pad.closing[k] * (pad.closing[k] >= 0.0 ? node.normal_lo[k] : node.normal_hi[k]);
+    if (facing > kTurnedAwaySlack) return kInfinity;
+    const Eigen::Vector3d c = 0.5 * (box_lo + box_hi) - pad.center;
+    const Eigen::Vector3d h = 0.5 * (box_hi - box_lo);
+    const auto reach = [&](const Eigen::Vector3d& axis) { return axis.cwiseAbs().dot(h); };
+    const double cu = c.dot(pad.axis_u), ru = reach(pad.axis_u) + kBoundSlack;
+    if (cu + ru < window_lo.x() || cu - ru > window_hi.x()) return kInfinity;
+    const double cv = c.dot(pad.axis_v), rv = reach(pad.axis_v) + kBoundSlack;
+    if (cv + rv < window_lo.y() || cv - rv > window_hi.y()) return kInfinity;
+    const double ct = c.dot(pad.closing), rt = reach(pad.closing) + kBoundSlack;
+    if (ct + rt < -behind || ct - rt > ahead) return kInfinity;
+    return ct - rt;
+  }
+};
+
+// Projects face f onto the grid g (see the header) and calls hit(k, t) for every ray (cell
+// k = i nv + j) it meets at a depth t in [-behind, ahead]; nothing when the face is turned
+// away from the pad or its corners all lie deeper than cutoff (+ kBoundSlack).
+template <class Hit>
+void raster_face(const TriangleMesh& mesh, int f, const PadPlane& pad, const GapField& g,
+                 double behind, double ahead, double cutoff, Hit&& hit) {
+  if (face_area_vector(mesh, f).dot(pad.closing) >= 0.0) return;  // turned away
+  const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
+  std::array<Eigen::Vector3d, 3> q;  // (u, v, t) in the pad's frame
+  for (size_t k = 0; k < 3; ++k) {
+    const Eigen::Vector3d d = corners[k] - pad.center;
+    q[k] = Eigen::Vector3d(d.dot(pad.axis_u), d.dot(pad.axis_v), d.dot(pad.closing));
+  }
+  const double t_min = std::min({q[0].z(), q[1].z(), q[2].z()});
+  const double t_max = std::max({q[0].z(), q[1].z(), q[2].z()});
+  if (t_max < -behind || t_min > ahead || t_min - kBoundSlack > cutoff) return;
+  const Eigen::Vector2d e1 = (q[1] - q[0]).head<2>(), e2 = (q[2] - q[0]).head<2>();
+  const double det = e1.x() * e2.y() - e1.y() * e2.x();
+  if (det == 0.0) return;  // edge-on to the rays
+  const double u_lo = std::min({q[0].x(), q[1].x(), q[2].x()});
+  const double u_hi = std::max({q[0].x(), q[1].x(), q[2].x()});
+  const double v_lo = std::min({q[0].y(), q[1].y(), q[2].y()});
+  const double v_hi = std::max({q[0].y(), q[1].y(), q[2].y()});
+  const int i0 = std::max(0, static_cast<int>(std::ceil((u_lo - g.u0) / g.du - 0.5)));
+  const int i1 = std::min(g.nu - 1, static_cast<int>(std::floor((u_hi - g.u0) / g.du - 0.5)));
+  const int j0 = std::max(0, static_cast<int>(std::ceil((v_lo - g.v0) / g.dv - 0.5)));
+  const int j1 = std::min(g.nv - 1, static_cast<int>(std::floor((v_hi - g.v0) / g.dv - 0.5)));
+  for (int i = i0; i <= i1; ++i) {
+    for (int j = j0; j <= j1; ++j) {
+      const Eigen::Vector2d x = g.cell_center(i, j) - q[0].head<2>();
+      const double b1 = (x.x() * e2.y() - x.y() * e2.x()) / det;
+      const double b2 = (e1.x() * x.y() - e1.y() * x.x()) / det;
+      if (b1 < -kEdgeSlack || b2 < -kEdgeSlack || b1 + b2 > 1.0 + kEdgeSlack) continue;
+      const double t = q[0].z() + b1 * (q[1].z() - q[0].z()) + b2 * (q[2].z() - q[0].z());
+      if (t < -behind || t > ahead) continue;
+      hit(static_cast<size_t>(i) * static_cast<size_t>(g.nv) + static_cast<size_t>(j), t);
+    }
+  }
+}
 
 }  // namespace
 
@@ -34,73 +147,34 @@ double GapField::min_gap() const {
 GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, const Eigen::Vector2d& window_lo,
                        const Eigen::Vector2d& window_hi, int nu, int nv, double behind,
                        double ahead) {
-  if (nu <= 0 || nv <= 0 || !((window_hi - window_lo).array() > 0.0).all())
-    throw std::invalid_argument("pad gap window or grid is empty");
-  GapField g;
-  g.nu = nu;
-  g.nv = nv;
-  g.u0 = window_lo.x();
-  g.v0 = window_lo.y();
-  g.du = (window_hi.x() - window_lo.x()) / nu;
-  g.dv = (window_hi.y() - window_lo.y()) / nv;
+  GapField g = empty_grid(window_lo, window_hi, nu, nv);
   g.gap.assign(static_cast<size_t>(nu) * static_cast<size_t>(nv), kInfinity);
   g.face.assign(g.gap.size(), -1);
   const TriangleMesh& mesh = bvh.mesh();
-  // The prism the rays sweep, as an axis-aligned box and the ball about its centre through its
-  // corners. Every face that writes a ray has a point in the prism (the ray's cell centre at its
-  // gap), so in both; for a turned pad the ball is much smaller than the box's own ball, and the
-  // same faces write, in the same (ascending) order.
-  const Eigen::Vector2d mid = 0.5 * (window_lo + window_hi);
-  const Eigen::Vector3d prism_center = pad.center + mid.x() * pad.axis_u + mid.y() * pad.axis_v +
-                                       0.5 * (ahead - behind) * pad.closing;
-  double prism_radius = 0.0;
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
-  for (double u : {window_lo.x(), window_hi.x()})
-    for (double v : {window_lo.y(), window_hi.y()})
-      for (double t : {-behind, ahead}) {
-        const Eigen::Vector3d p = pad.center + u * pad.axis_u + v * pad.axis_v + t * pad.closing;
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-        prism_radius = std::max(prism_radius, (p - prism_center).norm());
+  // Every face that writes a ray has a point in the prism (the ray's cell centre at its gap):
+  // the tree's boxes that may meet the prism, then the faces whose boxes meet the prism's box,
+  // written in ascending order (the first face wins a tie).
+  const Prism prism(pad, window_lo, window_hi, behind, ahead);
+  std::vector<int> faces;
+  bvh.tree().search(
+      [&](const FaceTree::Node& node) {
+        return std::isfinite(prism.depth_bound(node)) ? 0.0 : kInfinity;
+      },
+      [&](int f) {
+        const auto [a, b, c] = mesh.corners(f);
+        if (prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)))
+          faces.push_back(f);
+        return kInfinity;
+      },
+      kInfinity);
+  std::sort(faces.begin(), faces.end());
+  for (int f : faces)
+    raster_face(mesh, f, pad, g, behind, ahead, kInfinity, [&](size_t k, double t) {
+      if (t < g.gap[k]) {
+        g.gap[k] = t;
+        g.face[k] = f;
       }
-  for (int f : faces_in_box_near(bvh, lo, hi, prism_center, prism_radius)) {
-    if (face_area_vector(mesh, f).dot(pad.closing) >= 0.0) continue;  // turned away
-    const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
-    std::array<Eigen::Vector3d, 3> q;  // (u, v, t) in the pad's frame
-    for (size_t k = 0; k < 3; ++k) {
-      const Eigen::Vector3d d = corners[k] - pad.center;
-      q[k] = Eigen::Vector3d(d.dot(pad.axis_u), d.dot(pad.axis_v), d.dot(pad.closing));
-    }
-    const double t_min = std::min({q[0].z(), q[1].z(), q[2].z()});
-    const double t_max = std::max({q[0].z(), q[1].z(), q[2].z()});
-    if (t_max < -behind || t_min > ahead) continue;
-    const Eigen::Vector2d e1 = (q[1] - q[0]).head<2>(), e2 = (q[2] - q[0]).head<2>();
-    const double det = e1.x() * e2.y() - e1.y() * e2.x();
-    if (det == 0.0) continue;  // edge-on to the rays
-    const double u_lo = std::min({q[0].x(), q[1].x(), q[2].x()});
-    const double u_hi = std::max({q[0].x(), q[1].x(), q[2].x()});
-    const double v_lo = std::min({q[0].y(), q[1].y(), q[2].y()});
-    const double v_hi = std::max({q[0].y(), q[1].y(), q[2].y()});
-    const int i0 = std::max(0, static_cast<int>(std::ceil((u_lo - g.u0) / g.du - 0.5)));
-    const int i1 = std::min(nu - 1, static_cast<int>(std::floor((u_hi - g.u0) / g.du - 0.5)));
-    const int j0 = std::max(0, static_cast<int>(std::ceil((v_lo - g.v0) / g.dv - 0.5)));
-    const int j1 = std::min(nv - 1, static_cast<int>(std::floor((v_hi - g.v0) / g.dv - 0.5)));
-    for (int i = i0; i <= i1; ++i) {
-      for (int j = j0; j <= j1; ++j) {
-        const Eigen::Vector2d x = g.cell_center(i, j) - q[0].head<2>();
-        const double b1 = (x.x() * e2.y() - x.y() * e2.x()) / det;
-        const double b2 = (e1.x() * x.y() - e1.y() * x.x()) / det;
-        if (b1 < -kEdgeSlack || b2 < -kEdgeSlack || b1 + b2 > 1.0 + kEdgeSlack) continue;
-        const double t = q[0].z() + b1 * (q[1].z() - q[0].z()) + b2 * (q[2].z() - q[0].z());
-        if (t < -behind || t > ahead) continue;
-        const size_t k = static_cast<size_t>(i) * static_cast<size_t>(nv) + static_cast<size_t>(j);
-        if (t < g.gap[k]) {
-          g.gap[k] = t;
-          g.face[k] = f;
-        }
-      }
-    }
-  }
+    });
   return g;
 }
 
@@ -108,6 +182,41 @@ GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, double behind, d
   return pad_gap_field(bvh, pad, Eigen::Vector2d(-pad.half_u, -pad.half_v),
                        Eigen::Vector2d(pad.half_u, pad.half_v), kPadGapRays, kPadGapRays, behind,
                        ahead);
+}
+
+std::optional<PadTouch> pad_first_touch(const MeshBvh& bvh, const PadPlane& pad, double behind,
+                                        double ahead) {
+  const Eigen::Vector2d window_lo(-pad.half_u, -pad.half_v), window_hi(pad.half_u, pad.half_v);
+  const GapField g = empty_grid(window_lo, window_hi, kPadGapRays, kPadGapRays);
+  const TriangleMesh& mesh = bvh.mesh();
+  const Prism prism(pad, window_lo, window_hi, behind, ahead);
+  // The field's least gap, its first cell, that cell's first face: the least (t, k, f).
+  double best_t = kInfinity;
+  size_t best_k = 0;
+  int best_f = -1;
+  bvh.tree().search(
+      [&](const FaceTree::Node& node) { return prism.depth_bound(node); },
+      [&](int f) {
+        const auto [a, b, c] = mesh.corners(f);
+        if (!prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)))
+          return best_t;
+        raster_face(mesh, f, pad, g, behind, ahead, best_t, [&](size_t k, double t) {
+          if (t < best_t || (t == best_t && (k < best_k || (k == best_k && f < best_f)))) {
+            best_t = t;
+            best_k = k;
+            best_f = f;
+          }
+        });
+        return best_t;
+      },
+      kInfinity);
+  if (best_f < 0) return std::nullopt;
+  PadTouch touch;
+  touch.gap = best_t;
+  touch.face = best_f;
+  touch.uv = g.cell_center(static_cast<int>(best_k / static_cast<size_t>(g.nv)),
+                           static_cast<int>(best_k % static_cast<size_t>(g.nv)));
+  return touch;
 }
 
 }  // namespace quadgrasp

@@ -12,6 +12,7 @@ namespace quadgrasp {
 struct MeshBvh::Impl {
   std::shared_ptr<const TriangleMesh> mesh;
   BoundingBox bounds;
+  FaceTree tree;         // the same faces, for queries that bound the boxes themselves
   double padding = 0.0;  // m, added to every box on each side
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
@@ -95,6 +96,7 @@ MeshBvh::MeshBvh() : MeshBvh(build_mesh_bvh(std::make_shared<const TriangleMesh>
 
 const TriangleMesh& MeshBvh::mesh() const { return *impl_->mesh; }
 const BoundingBox& MeshBvh::bounds() const { return impl_->bounds; }
+const FaceTree& MeshBvh::tree() const { return impl_->tree; }
 
 void MeshBvh::visit_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                         double t_min, double t_max,
@@ -161,6 +163,7 @@ MeshBvh build_mesh_bvh(std::shared_ptr<const TriangleMesh> mesh) {
     magnitude = std::max(magnitude, v.cwiseAbs().maxCoeff());
   impl->padding = kBvhBoxPadding * magnitude;
   if (impl->mesh->empty()) return MeshBvh(std::move(impl));
+  impl->tree = FaceTree(*impl->mesh);
   // One build thread: deterministic, and frugal where the planner shares the machine.
   impl->device = rtcNewDevice("threads=1");
   if (!impl->device) throw std::runtime_error("Embree device cannot be created");

@@ -108,17 +108,13 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
     pad.closing = -side * axes.col(0);
     pad.half_u = 0.5 * gripper.pad_width;
     pad.half_v = 0.5 * gripper.pad_height;
-    const GapField g = pad_gap_field(*under.bvh, pad, behind, gripper.pad_thickness);
-    size_t k = 0;
-    for (size_t n = 0; n < g.gap.size(); ++n)
-      if (g.gap[n] < g.gap[k]) k = n;
-    if (g.face.empty() || g.face[k] < 0) return false;
-    const Eigen::Vector2d uv = g.cell_center(static_cast<int>(k / static_cast<size_t>(g.nv)),
-                                             static_cast<int>(k % static_cast<size_t>(g.nv)));
-    touch[static_cast<size_t>(i)] = g.gap[k];
+    const std::optional<PadTouch> g =
+        pad_first_touch(*under.bvh, pad, behind, gripper.pad_thickness);
+    if (!g) return false;
+    touch[static_cast<size_t>(i)] = g->gap;
     point[static_cast<size_t>(i)] =
-        pad.center + uv.x() * pad.axis_u + uv.y() * pad.axis_v + g.gap[k] * pad.closing;
-    normal[static_cast<size_t>(i)] = face_normal(under.bvh->mesh(), g.face[k]);
+        pad.center + g->uv.x() * pad.axis_u + g->uv.y() * pad.axis_v + g->gap * pad.closing;
+    normal[static_cast<size_t>(i)] = face_normal(under.bvh->mesh(), g->face);
   }
   c.width -= touch[0] + touch[1];
   c.tcp.translation() += 0.5 * (touch[0] - touch[1]) * axes.col(0);

@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <random>
 
 #include "quadgrasp/candidates/pad_gap.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
@@ -199,4 +201,49 @@ TEST(MeshContact, PadWhollyOnItsPlaneKeepsTheClosedForm) {
   EXPECT_EQ(r.pressure.model, PressureModel::kUniform);
   EXPECT_TRUE(r.pressure.closed_form);
   EXPECT_NEAR(r.pressure.area, 4e-4, 1e-12);
+}
+
+// The pads' first touch (branch and bound over the box tree) is the full field's least gap,
+// bit for bit: the same gap, cell and face, over pads placed and turned at random about a
+// noisy ellipsoid (many faces at near-equal depth under each pad) and a box (exact ties
+// along its flat faces, where the first cell and face decide), from inside and outside.
+TEST(PadGap, FirstTouchIsTheFieldsLeastGap) {
+  const double r = 0.03;  // m
+  const std::array<TriangleMesh, 2> meshes = {
+      with_vertex_noise(make_ellipsoid(Eigen::Vector3d(r, 0.8 * r, 1.2 * r), 96, 48), 2e-4),
+      make_box(Eigen::Vector3d(0.05, 0.04, 0.06), 6)};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int touched = 0, compared = 0;
+  for (const TriangleMesh& mesh : meshes) {
+    const MeshBvh bvh = build_mesh_bvh(mesh);
+    for (int n = 0; n < 200; ++n) {
+      const Eigen::Vector3d closing = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+      PadPlane pad;
+      pad.center = -0.04 * closing + 0.02 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      pad.closing = closing;
+      pad.axis_u = closing.unitOrthogonal();
+      pad.axis_v = closing.cross(pad.axis_u);
+      pad.half_u = 0.01;
+      pad.half_v = 0.009;
+      const double behind = 0.02 * (1.0 + unit(rng)), ahead = 0.006 + 0.03 * (1.0 + unit(rng));
+      const GapField g = pad_gap_field(bvh, pad, behind, ahead);
+      const std::optional<PadTouch> t = pad_first_touch(bvh, pad, behind, ahead);
+      size_t k = 0;
+      for (size_t i = 0; i < g.gap.size(); ++i)
+        if (g.gap[i] < g.gap[k]) k = i;
+      ++compared;
+      ASSERT_EQ(t.has_value(), g.face[k] >= 0);
+      if (!t) continue;
+      ++touched;
+      EXPECT_EQ(t->gap, g.gap[k]);
+      EXPECT_EQ(t->face, g.face[k]);
+      const Eigen::Vector2d uv = g.cell_center(static_cast<int>(k / static_cast<size_t>(g.nv)),
+                                               static_cast<int>(k % static_cast<size_t>(g.nv)));
+      EXPECT_EQ(t->uv, uv);
+    }
+  }
+  EXPECT_EQ(compared, 400);
+  EXPECT_GT(touched, 100);  // most pads meet the object: the comparison is not vacuous
+  EXPECT_LT(touched, 400);  // and some miss it
 }

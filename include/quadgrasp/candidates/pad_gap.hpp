@@ -5,7 +5,8 @@
 // costs O(faces under the pad + rays) instead of rays x faces.
 //
 // Inputs: the mesh's BVH (geometry/mesh_bvh.hpp: object frame, metres; the faces under the
-// pad come from its box query, geometry/faces_in_box.hpp), the pad's face
+// pad come from its box tree, geometry/face_tree.hpp, the boxes tested against the prism the
+// rays sweep), the pad's face
 // (centre, in-plane axes, closing direction toward the object), the window of the pad
 // rectangle to sample, the grid size and the depth range. Output: a GapField value.
 // Only faces turned toward the pad (outward normal against the closing direction) are seen:
@@ -13,6 +14,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "quadgrasp/geometry/mesh_bvh.hpp"
@@ -66,5 +68,20 @@ GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, double behind, d
 
 /// Rays per pad side in pad_gap_field's default: 32 x 32 rays, cells of 0.6 mm on a 20 mm pad.
 inline constexpr int kPadGapRays = 32;
+
+/// Where a closing pad first touches: the default field's least gap, at its first cell
+/// (lowest i nv + j) and that cell's face.
+struct PadTouch {
+  double gap = 0.0;                              ///< m, as GapField::gap
+  Eigen::Vector2d uv = Eigen::Vector2d::Zero();  ///< m, the cell's centre in pad coordinates
+  int face = -1;
+};
+
+/// The same as the least gap of pad_gap_field(bvh, pad, behind, ahead) (bit for bit: the same
+/// arithmetic per ray), found by branch and bound over the box tree, nearest boxes first:
+/// boxes and faces wholly deeper than the least gap found so far are skipped, so only the
+/// mesh in front of the first touch is rastered. None when no ray meets the mesh.
+std::optional<PadTouch> pad_first_touch(const MeshBvh& bvh, const PadPlane& pad, double behind,
+                                        double ahead);
 
 }  // namespace quadgrasp

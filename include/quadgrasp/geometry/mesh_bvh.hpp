@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 
+#include "quadgrasp/geometry/face_tree.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
 
 namespace quadgrasp {
@@ -35,6 +36,9 @@ class MeshBvh {
 
   const TriangleMesh& mesh() const;
   const BoundingBox& bounds() const;
+  /// The same faces in a double-precision box tree (face_tree.hpp), for branch-and-bound
+  /// queries that test the boxes themselves.
+  const FaceTree& tree() const;
 
   /// Calls visit(face, t_max) for every face whose box the segment origin + t direction,
   /// t in [t_min, t_max], may cross (a superset of the faces it hits; infinite bounds allowed:

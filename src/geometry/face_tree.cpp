@@ -1,0 +1,89 @@
+#include "quadgrasp/geometry/face_tree.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace quadgrasp {
+namespace {
+
+struct Builder {
+  const TriangleMesh& mesh;
+  std::vector<Eigen::Vector3d> centroid, normal;
+  std::vector<FaceTree::Node>& nodes;
+  std::vector<int>& faces;
+
+  void bounds(FaceTree::Node& n, int begin, int end) const {
+    n.lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    n.hi = -n.lo;
+    n.normal_lo = n.lo;
+    n.normal_hi = n.hi;
+    for (int k = begin; k < end; ++k) {
+      const int f = faces[static_cast<size_t>(k)];
+      for (const Eigen::Vector3d& p : mesh.corners(f)) {
+        n.lo = n.lo.cwiseMin(p);
+        n.hi = n.hi.cwiseMax(p);
+      }
+      n.normal_lo = n.normal_lo.cwiseMin(normal[static_cast<size_t>(f)]);
+      n.normal_hi = n.normal_hi.cwiseMax(normal[static_cast<size_t>(f)]);
+    }
+  }
+
+  // Fills node `index` with faces[begin, end).
+  void build(int index, int begin, int end) {
+    bounds(nodes[static_cast<size_t>(index)], begin, end);
+    if (end - begin <= kFaceTreeLeaf) {
+      nodes[static_cast<size_t>(index)].first = begin;
+      nodes[static_cast<size_t>(index)].count = end - begin;
+      return;
+    }
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo;
+    for (int k = begin; k < end; ++k) {
+      lo = lo.cwiseMin(centroid[static_cast<size_t>(faces[static_cast<size_t>(k)])]);
+      hi = hi.cwiseMax(centroid[static_cast<size_t>(faces[static_cast<size_t>(k)])]);
+    }
+    Eigen::Index axis = 0;
+    (hi - lo).maxCoeff(&axis);
+    const int mid = begin + (end - begin) / 2;
+    // Ties by face index: the same tree on every platform.
+    std::nth_element(faces.begin() + begin, faces.begin() + mid, faces.begin() + end,
+                     [&](int a, int b) {
+                       const double ca = centroid[static_cast<size_t>(a)](axis);
+                       const double cb = centroid[static_cast<size_t>(b)](axis);
+                       return ca < cb || (ca == cb && a < b);
+                     });
+    const int left = static_cast<int>(nodes.size());
+    nodes.emplace_back();
+    nodes.emplace_back();
+    nodes[static_cast<size_t>(index)].first = left;
+    nodes[static_cast<size_t>(index)].count = 0;
+    build(left, begin, mid);
+    build(left + 1, mid, end);
+  }
+};
+
+}  // namespace
+
+FaceTree::FaceTree(const TriangleMesh& mesh) {
+  const int n = mesh.face_count();
+  if (n == 0) return;
+  faces_.resize(static_cast<size_t>(n));
+  std::iota(faces_.begin(), faces_.end(), 0);
+  Builder b{mesh, {}, {}, nodes_, faces_};
+  b.centroid.resize(static_cast<size_t>(n));
+  b.normal.resize(static_cast<size_t>(n));
+  for (int f = 0; f < n; ++f) {
+    const auto [p, q, r] = mesh.corners(f);
+    b.centroid[static_cast<size_t>(f)] = (p + q + r) / 3.0;
+    // A degenerate face's normal is unknown: the whole range, so no node is skipped for it.
+    const Eigen::Vector3d a = face_area_vector(mesh, f);
+    const double length = a.norm();
+    b.normal[static_cast<size_t>(f)] =
+        length > 0.0 ? Eigen::Vector3d(a / length) : Eigen::Vector3d::Zero();
+  }
+  nodes_.reserve(static_cast<size_t>(2 * (n / kFaceTreeLeaf + 1)));
+  nodes_.emplace_back();
+  b.build(0, 0, n);
+}
+
+}  // namespace quadgrasp
