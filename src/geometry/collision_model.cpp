@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "quadgrasp/geometry/point_in_mesh.hpp"
 
@@ -16,6 +17,7 @@ namespace {
 /// a box touching a face within its tolerance (1e-6, FCL's collision_tolerance) as a
 /// collision, so a box resting flush on a face must reach it.
 constexpr double kCullMargin = 1e-5;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// Cells per box axis at most (a thin pad is cut into at most 4 x 4 near-square cells).
 constexpr int kMaxCellsPerAxis = 4;
 
@@ -32,6 +34,44 @@ bool separated_along_box_axes_or_normal(const std::array<Eigen::Vector3d, 3>& q,
   const Eigen::Vector3d n = (q[1] - q[0]).cross(q[2] - q[0]);
   const double reach = n.cwiseAbs().dot(h);  // the box's extent along n (Akenine-Moller 2001)
   return std::abs(n.dot(q[0])) > reach + kCullMargin * n.norm();
+}
+
+/// m: rounding to spare in the pre-test below (coordinates taken from the box's centre rather
+/// than a cell's differ by ~1e-17 m), far below kCullMargin.
+constexpr double kPreTestSlack = 1e-9;
+
+// Whether some face's corners, in the box frame (to_box, about centre), overlap the box
+// [-h, h] widened by kCullMargin on all three box axes: every face the cull below passes to
+// FCL does (it overlaps one of the box's cells so widened). Branch and bound over the face
+// tree: a node is skipped when its box misses the oriented box's axis-aligned bounds or, on
+// a box axis, the box.
+bool some_face_may_meet(const MeshBvh& surface, const Eigen::Vector3d& center,
+                        const Eigen::Matrix3d& to_box, const Eigen::Vector3d& half_extents) {
+  const Eigen::Vector3d h = half_extents.array() + kCullMargin + kPreTestSlack;
+  const Eigen::Matrix3d abs_to_box = to_box.cwiseAbs();
+  const Eigen::Vector3d world_reach = abs_to_box.transpose() * h;  // the box's bounds' half sides
+  const TriangleMesh& mesh = surface.mesh();
+  bool found = false;
+  surface.tree().search(
+      [&](const FaceTree::Node& node) {
+        const Eigen::Vector3d c = 0.5 * (node.lo + node.hi) - center;
+        const Eigen::Vector3d r = 0.5 * (node.hi - node.lo);
+        if ((c.cwiseAbs() - r - world_reach).maxCoeff() > 0.0) return kInfinity;
+        if (((to_box * c).cwiseAbs() - abs_to_box * r - h).maxCoeff() > 0.0) return kInfinity;
+        return 0.0;
+      },
+      [&](int f) {
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
+        for (const Eigen::Vector3d& p : mesh.corners(f)) {
+          const Eigen::Vector3d q = to_box * (p - center);
+          lo = lo.cwiseMin(q);
+          hi = hi.cwiseMax(q);
+        }
+        found = found || ((lo.array() <= h.array()).all() && (hi.array() >= -h.array()).all());
+        return found ? -kInfinity : 0.0;  // one is enough
+      },
+      0.0);
+  return found;
 }
 
 }  // namespace
@@ -65,6 +105,9 @@ bool box_intersects_solid(const CollisionModel& model, const Eigen::Isometry3d& 
   // traversal, without FCL's hierarchy, whose OBB fitting cost more than all the queries.
   const fcl::detail::GJKSolver_libccd<double> solver;
   const Eigen::Matrix3d to_box = pose.linear().transpose();
+  // No face near the box: the cells' cull would pass none to FCL.
+  if (!some_face_may_meet(surface, pose.translation(), to_box, half_extents))
+    return point_in_mesh(surface, pose.translation());
   // The box is tiled by near-cubic cells, each found faces by the sphere around it (a long
   // box's own sphere would take in much more of the surface beside it). A face that meets
   // the box meets some cell, whose sphere holds it and whose cull keeps it.
