@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "quadgrasp/geometry/closest_point_mesh.hpp"
 #include "quadgrasp/geometry/closest_point_triangle.hpp"
 #include "quadgrasp/geometry/convex_hull.hpp"
+#include "quadgrasp/geometry/face_tree.hpp"
 #include "quadgrasp/geometry/faces_in_box.hpp"
 #include "quadgrasp/geometry/line_hits.hpp"
 #include "quadgrasp/geometry/mesh_bvh.hpp"
@@ -300,4 +302,58 @@ TEST(FacesInBox, BvhEqualsTheLoopOverEveryFace) {
   EXPECT_TRUE(faces_in_box(bvh, Eigen::Vector3d::Constant(0.01), Eigen::Vector3d::Zero()).empty());
   EXPECT_EQ(faces_in_box(bvh, Eigen::Vector3d::Constant(-1.0), Eigen::Vector3d::Constant(1.0)),
             all_faces(sphere));
+}
+
+// The face tree holds every face once, in leaves of at most kFaceTreeLeaf, each node's box and
+// normal box bounding its faces' corners and unit normals; a branch-and-bound search for the
+// face nearest a point (bound: the box's distance) finds the loop's nearest corner.
+TEST(FaceTree, LeavesPartitionTheFacesAndBoxesBoundThem) {
+  const TriangleMesh mesh = make_ellipsoid(Eigen::Vector3d(0.04, 0.03, 0.05), 40, 20);
+  const FaceTree tree(mesh);
+  std::vector<int> seen(static_cast<size_t>(mesh.face_count()), 0);
+  // Each node's faces: a leaf's own, an inner node's its children's (children come later).
+  const auto& nodes = tree.nodes();
+  for (size_t i = nodes.size(); i-- > 0;) {
+    const FaceTree::Node& n = nodes[i];
+    if (n.count == 0) continue;
+    EXPECT_LE(n.count, kFaceTreeLeaf);
+    for (int k = n.first; k < n.first + n.count; ++k) {
+      const int f = tree.faces()[static_cast<size_t>(k)];
+      ++seen[static_cast<size_t>(f)];
+      for (const Eigen::Vector3d& p : mesh.corners(f)) {
+        EXPECT_TRUE((p.array() >= n.lo.array()).all() && (p.array() <= n.hi.array()).all());
+      }
+      const Eigen::Vector3d normal = face_normal(mesh, f);
+      EXPECT_TRUE((normal.array() >= n.normal_lo.array()).all() &&
+                  (normal.array() <= n.normal_hi.array()).all());
+    }
+  }
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const FaceTree::Node& n = nodes[i];
+    if (n.count > 0) continue;
+    for (int c : {n.first, n.first + 1}) {
+      const FaceTree::Node& child = nodes[static_cast<size_t>(c)];
+      EXPECT_TRUE((child.lo.array() >= n.lo.array()).all() &&
+                  (child.hi.array() <= n.hi.array()).all());
+    }
+  }
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
+  const Eigen::Vector3d point(0.05, 0.01, -0.02);
+  double loop = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < mesh.face_count(); ++f)
+    for (const Eigen::Vector3d& p : mesh.corners(f)) loop = std::min(loop, (p - point).norm());
+  double best = std::numeric_limits<double>::infinity();
+  int visited = 0;
+  tree.search(
+      [&](const FaceTree::Node& n) {
+        return (point.cwiseMax(n.lo).cwiseMin(n.hi) - point).norm();  // the box's distance
+      },
+      [&](int f) {
+        ++visited;
+        for (const Eigen::Vector3d& p : mesh.corners(f)) best = std::min(best, (p - point).norm());
+        return best;
+      },
+      std::numeric_limits<double>::infinity());
+  EXPECT_EQ(best, loop);
+  EXPECT_LT(visited, mesh.face_count() / 10);  // the bound pruned most of the tree
 }
