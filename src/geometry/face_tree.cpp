@@ -30,8 +30,8 @@ struct Builder {
 
   // Fills node `index` with faces[begin, end).
   void build(int index, int begin, int end) {
-    bounds(nodes[static_cast<size_t>(index)], begin, end);
     if (end - begin <= kFaceTreeLeaf) {
+      bounds(nodes[static_cast<size_t>(index)], begin, end);
       nodes[static_cast<size_t>(index)].first = begin;
       nodes[static_cast<size_t>(index)].count = end - begin;
       return;
@@ -59,6 +59,14 @@ struct Builder {
     nodes[static_cast<size_t>(index)].count = 0;
     build(left, begin, mid);
     build(left + 1, mid, end);
+    // An inner node's bounds are its children's: each face's corners are read once.
+    FaceTree::Node& n = nodes[static_cast<size_t>(index)];
+    const FaceTree::Node& l = nodes[static_cast<size_t>(left)];
+    const FaceTree::Node& r = nodes[static_cast<size_t>(left + 1)];
+    n.lo = l.lo.cwiseMin(r.lo);
+    n.hi = l.hi.cwiseMax(r.hi);
+    n.normal_lo = l.normal_lo.cwiseMin(r.normal_lo);
+    n.normal_hi = l.normal_hi.cwiseMax(r.normal_hi);
   }
 };
 
