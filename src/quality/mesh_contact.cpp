@@ -385,7 +385,9 @@ RatedContact rate_contact_on_mesh(const GraspContact& contact, const PadFrame& p
     if (s == nullptr) throw std::invalid_argument("no surface and no mesh under the pad");
     return rate_contact(contact, pad, gripper);  // nothing under the pad: the fit
   }
-  if (s != nullptr && is_graspable(s->type)) {
+  // lies_on_patch keeps only a convex patch's closed form: for any other, the fit's own
+  // (numerical) pressure solve would be thrown away.
+  if (s != nullptr && is_graspable(s->type) && s->convex()) {
     RatedContact fitted = rate_contact(contact, pad, gripper);
     if (lies_on_patch(contact, fitted, *sampled, plane, pad, ctx)) return fitted;
   }
