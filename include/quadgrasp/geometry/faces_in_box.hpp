@@ -1,6 +1,6 @@
 // The faces whose bounding boxes meet an axis-aligned box: the candidates for any query that
-// sweeps a known region (the pad gap raster of candidates/pad_gap.hpp projects every face
-// under a pad's prism).
+// sweeps a known region. (The pad gap raster of candidates/pad_gap.hpp, which used it, now
+// tests the face tree's boxes against its prism itself: geometry/face_tree.hpp.)
 //
 // Input: the mesh's BVH (mesh_bvh.hpp) and the box's corners lo <= hi (m, object frame).
 // Output: the faces, ascending, each once: exactly those whose corners' bounding box (double
