@@ -185,6 +185,20 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
   return s;
 }
 
+// The support of the cells that carry pressure, in the field's (u, v), ties broken about the
+// centre of pressure `center` (same coordinates); each point's index is its cell.
+RegionSupportAccumulator touched_support(const GapField& g, const std::vector<double>& weights,
+                                         const Eigen::Vector2d& center) {
+  RegionSupportAccumulator support;
+  support.origin = center;
+  for (int i = 0; i < g.nu; ++i)
+    for (int j = 0; j < g.nv; ++j) {
+      const size_t k = cell(g, i, j);
+      if (weights[k] > 0.0) support.add(g.cell_center(i, j), static_cast<int>(k));
+    }
+  return support;
+}
+
 MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, const Sampled& s) {
   const GapField& g = s.field;
   MeshPressure m;
@@ -202,19 +216,18 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
   m.first_touch = point(m.first_touch_uv, m.touch_gap);
   Eigen::Vector3d cop = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
   double weight = 0.0;
-  RegionSupportAccumulator support;
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
       const size_t k = cell(g, i, j);
       const double w = s.weights[k];
       if (!(w > 0.0)) continue;
       weight += w;
-      support.add(g.cell_center(i, j), static_cast<int>(k));
       cop += w * point(g.cell_center(i, j), g.gap[k]);
       normal += w * face_normal(mesh, g.face[k]);
       m.faces.push_back(g.face[k]);
     }
   m.center_of_pressure = cop / weight;
+  const RegionSupportAccumulator support = touched_support(g, s.weights, s.pressure.center);
   for (size_t d = 0; d < m.region_support.size(); ++d) {
     const size_t k = static_cast<size_t>(support.index[d]);
     m.region_support[d] = point(support.points[d], g.gap[k]);
@@ -344,10 +357,7 @@ void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPl
     const Eigen::Vector3d x = plane.center + uv.x() * plane.axis_u + uv.y() * plane.axis_v;
     return x - (x - r.position).dot(r.normal) * r.normal;
   };
-  RegionSupportAccumulator support;
-  for (int i = 0; i < g.nu; ++i)
-    for (int j = 0; j < g.nv; ++j)
-      if (weights[cell(g, i, j)] > 0.0) support.add(g.cell_center(i, j), 0);
+  const RegionSupportAccumulator support = touched_support(g, weights, p.center);
   r.center_of_pressure = on_plane(p.center);
   p.center = tangent_coordinates(r, r.center_of_pressure);
   for (size_t d = 0; d < p.support.size(); ++d)

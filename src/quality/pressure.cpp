@@ -222,12 +222,13 @@ PressureModel pressure_model_from_curvatures(const Eigen::Vector2d& k) {
 
 void RegionSupportAccumulator::add(const Eigen::Vector2d& x, int id) {
   // +u, +v, -u, -v. Of the points that reach equally far (a side of a grid), the one nearest
-  // the direction's axis: a rectangle's support is its sides' midpoints.
+  // the direction's line through the origin.
   constexpr std::array<std::array<double, 2>, kRegionSupportDirections> kDirections{
       {{1.0, 0.0}, {0.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}}};
   for (size_t i = 0; i < kDirections.size(); ++i) {
     const double r = kDirections[i][0] * x(0) + kDirections[i][1] * x(1);
-    const double off = std::abs(kDirections[i][0] * x(1) - kDirections[i][1] * x(0));
+    const Eigen::Vector2d y = x - origin;
+    const double off = std::abs(kDirections[i][0] * y(1) - kDirections[i][1] * y(0));
     if (empty || r > reach[i] || (r == reach[i] && off < off_axis[i])) {
       reach[i] = r;
       off_axis[i] = off;
@@ -238,7 +239,8 @@ void RegionSupportAccumulator::add(const Eigen::Vector2d& x, int id) {
   empty = false;
 }
 
-RegionSupport region_support(const Eigen::Matrix2d& gap, double delta, const PadRectangle& pad) {
+RegionSupport region_support(const Eigen::Matrix2d& gap, double delta, const PadRectangle& pad,
+                             const Eigen::Vector2d& center) {
   // The bounding box of the region: the pad, cut to the ellipse's where the gap is convex
   // (extent sqrt(2 delta (gap^-1)_ii) along each axis).
   PadRectangle box = pad;
@@ -251,6 +253,7 @@ RegionSupport region_support(const Eigen::Matrix2d& gap, double delta, const Pad
                        std::min(pad.v_max, ev)};
   }
   RegionSupportAccumulator acc;
+  acc.origin = center;
   const double limit = delta * (1.0 + kRegionSlack);
   for (int i = 0; i <= kRegionSupportGrid; ++i)
     for (int j = 0; j <= kRegionSupportGrid; ++j) {
@@ -266,7 +269,7 @@ RegionSupport region_support(const Eigen::Matrix2d& gap, double delta, const Pad
 ContactPressure winkler_pressure(PressureModel model, const Eigen::Matrix2d& hessian,
                                  const PadRectangle& pad, double stiffness, double force) {
   ContactPressure p = winkler_pressure_only(model, hessian, pad, stiffness, force);
-  p.support = region_support(model_gap_form(model, hessian), p.delta, pad);
+  p.support = region_support(model_gap_form(model, hessian), p.delta, pad, p.center);
   return p;
 }
 

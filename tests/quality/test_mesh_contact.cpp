@@ -107,6 +107,26 @@ TEST(MeshContact, PadOverAnEdgeCarriesTheForceOnTheHalfThatTouches) {
             kAgreement);
 }
 
+// The region's support: the touched points farthest along the pad's +-u and +-v, on the face,
+// within a cell of the touched half's sides (the cells' centres lie half a cell inside).
+TEST(MeshContact, RegionSupportReachesTheTouchedHalfsSides) {
+  const TriangleMesh mesh = make_box(Eigen::Vector3d(0.06, 0.06, 0.06), 6);
+  const MeshBvh bvh = build_mesh_bvh(mesh);
+  const PadPlane pad =
+      pad_at({0.03, 0.03, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+  const auto m = mesh_pressure(bvh, pad, kStiffness, kForce, 0.01, 0.003);
+  ASSERT_TRUE(m);
+  const double cell = 2 * pad.half_u / kPadGapRays;
+  for (const Eigen::Vector3d& x : m->region_support) EXPECT_NEAR(x.x(), 0.03, 1e-9);
+  // +u is +y: the box's edge at y = 0.03; -u the pad's side at y = 0.02; v = -z: z = -+0.01.
+  EXPECT_NEAR(m->region_support[0].y(), 0.03 - 0.5 * cell, 0.5 * cell + 1e-9);
+  EXPECT_NEAR(m->region_support[2].y(), 0.02 + 0.5 * cell, 0.5 * cell + 1e-9);
+  EXPECT_NEAR(m->region_support[1].z(), -0.01 + 0.5 * cell, 0.5 * cell + 1e-9);
+  EXPECT_NEAR(m->region_support[3].z(), 0.01 - 0.5 * cell, 0.5 * cell + 1e-9);
+  // Along v the support is the touched strip's middle (nearest the pad's axis).
+  EXPECT_NEAR(m->region_support[1].y(), 0.025, 0.5 * cell + 1e-9);
+}
+
 TEST(MeshContact, RecessedFaceTouchesTheRimFirst) {
   // A 3 mm step: the pad over it touches the raised part only.
   const TriangleMesh low = make_box(Eigen::Vector3d(0.04, 0.04, 0.04), 4);

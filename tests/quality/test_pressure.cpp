@@ -234,14 +234,14 @@ TEST(RegionSupport, FlatPadReachesThePadsSidesAndAStripItsWidth) {
   const PadRectangle pad{-0.01, 0.012, -0.008, 0.009};
   const ContactPressure flat =
       winkler_pressure(PressureModel::kUniform, Eigen::Matrix2d::Zero(), pad, k, force);
-  // +u reaches the side u = u_max at the grid point nearest v = 0 (within half a grid step),
-  // +v the side v = v_max nearest u = 0.
+  // +u reaches the side u = u_max at the grid point nearest the centre of pressure's v (the
+  // pad's centre; within half a grid step), +v the side v = v_max nearest its u.
   const double step_v = (pad.v_max - pad.v_min) / kRegionSupportGrid;
   const double step_u = (pad.u_max - pad.u_min) / kRegionSupportGrid;
   EXPECT_NEAR(flat.support[0](0), pad.u_max, 1e-15);
-  EXPECT_LE(std::abs(flat.support[0](1)), 0.5 * step_v);
+  EXPECT_LE(std::abs(flat.support[0](1) - pad.center()(1)), 0.5 * step_v);
   EXPECT_NEAR(flat.support[1](1), pad.v_max, 1e-15);
-  EXPECT_LE(std::abs(flat.support[1](0)), 0.5 * step_u);
+  EXPECT_LE(std::abs(flat.support[1](0) - pad.center()(0)), 0.5 * step_u);
   EXPECT_NEAR(flat.support[2](0), pad.u_min, 1e-15);
   EXPECT_NEAR(flat.support[3](1), pad.v_min, 1e-15);
   // A cylinder of R = 30 mm across u: the strip |u| <= a = sqrt(2 R delta), the pad's length

@@ -72,9 +72,11 @@ inline constexpr int kRegionSupportDirections = 4;
 using RegionSupport = std::array<Eigen::Vector2d, kRegionSupportDirections>;
 
 /// Collects RegionSupport from sampled points of a region: per direction, the point added
-/// that reaches farthest along it (of equals, the nearest the direction's axis, then the
-/// first), with the caller's index of that point.
+/// that reaches farthest along it (of equals, the nearest the direction's line through
+/// `origin`, then the first), with the caller's index of that point. With the centre of
+/// pressure as the origin, a rectangle's support is its sides' midpoints.
 struct RegionSupportAccumulator {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
   RegionSupport points{};
   std::array<int, kRegionSupportDirections> index{};
   std::array<double, kRegionSupportDirections> reach{};
@@ -116,11 +118,13 @@ struct ContactPressure {
 ContactPressure winkler_pressure(PressureModel model, const Eigen::Matrix2d& hessian,
                                  const PadRectangle& pad, double stiffness, double force);
 
-/// The support of the region {x in pad : 1/2 x^T gap x <= delta}: its points on a
+/// The support of the region {x in pad : 1/2 x^T gap x <= delta} (ties broken about
+/// `center`, the centre of pressure): its points on a
 /// (kRegionSupportGrid + 1)^2 grid (edges included) over the region's bounding box, so each is
 /// within one grid step of the region's true extreme and never outside the region.
 inline constexpr int kRegionSupportGrid = 32;
-RegionSupport region_support(const Eigen::Matrix2d& gap, double delta, const PadRectangle& pad);
+RegionSupport region_support(const Eigen::Matrix2d& gap, double delta, const PadRectangle& pad,
+                             const Eigen::Vector2d& center);
 
 /// The model the paper's table assigns by curvature when the surface type does not say:
 /// both curvatures positive, paraboloid; one flat, parabolic cylinder; opposite signs,
