@@ -91,19 +91,26 @@ struct Prism {
 // Projects face f onto the grid g (see the header) and calls hit(k, t) for every ray (cell
 // k = i nv + j) it meets at a depth t in [-behind, ahead]; nothing when the face is turned
 // away from the pad or its corners all lie deeper than cutoff (+ kBoundSlack).
+// The corners are face f's (the caller has them for its box test). The depths are tested
+// first: most faces a search meets lie deeper than its cutoff.
 template <class Hit>
-void raster_face(const TriangleMesh& mesh, int f, const PadPlane& pad, const GapField& g,
-                 double behind, double ahead, double cutoff, Hit&& hit) {
-  if (face_area_vector(mesh, f).dot(pad.closing) >= 0.0) return;  // turned away
-  const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
+void raster_face(const TriangleMesh& mesh, int f, const std::array<Eigen::Vector3d, 3>& corners,
+                 const PadPlane& pad, const GapField& g, double behind, double ahead, double cutoff,
+                 Hit&& hit) {
+  std::array<Eigen::Vector3d, 3> d;  // corners about the pad's centre
   std::array<Eigen::Vector3d, 3> q;  // (u, v, t) in the pad's frame
   for (size_t k = 0; k < 3; ++k) {
-    const Eigen::Vector3d d = corners[k] - pad.center;
-    q[k] = Eigen::Vector3d(d.dot(pad.axis_u), d.dot(pad.axis_v), d.dot(pad.closing));
+    d[k] = corners[k] - pad.center;
+    q[k].z() = d[k].dot(pad.closing);
   }
   const double t_min = std::min({q[0].z(), q[1].z(), q[2].z()});
   const double t_max = std::max({q[0].z(), q[1].z(), q[2].z()});
   if (t_max < -behind || t_min > ahead || t_min - kBoundSlack > cutoff) return;
+  if (face_area_vector(mesh, f).dot(pad.closing) >= 0.0) return;  // turned away
+  for (size_t k = 0; k < 3; ++k) {
+    q[k].x() = d[k].dot(pad.axis_u);
+    q[k].y() = d[k].dot(pad.axis_v);
+  }
   const Eigen::Vector2d e1 = (q[1] - q[0]).head<2>(), e2 = (q[2] - q[0]).head<2>();
   const double det = e1.x() * e2.y() - e1.y() * e2.x();
   if (det == 0.0) return;  // edge-on to the rays
@@ -169,12 +176,13 @@ GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, const Eigen::Vec
       kInfinity);
   std::sort(faces.begin(), faces.end());
   for (int f : faces)
-    raster_face(mesh, f, pad, g, behind, ahead, kInfinity, [&](size_t k, double t) {
-      if (t < g.gap[k]) {
-        g.gap[k] = t;
-        g.face[k] = f;
-      }
-    });
+    raster_face(mesh, f, mesh.corners(f), pad, g, behind, ahead, kInfinity,
+                [&](size_t k, double t) {
+                  if (t < g.gap[k]) {
+                    g.gap[k] = t;
+                    g.face[k] = f;
+                  }
+                });
   return g;
 }
 
@@ -197,10 +205,11 @@ std::optional<PadTouch> pad_first_touch(const MeshBvh& bvh, const PadPlane& pad,
   bvh.tree().search(
       [&](const FaceTree::Node& node) { return prism.depth_bound(node); },
       [&](int f) {
-        const auto [a, b, c] = mesh.corners(f);
+        const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
+        const auto& [a, b, c] = corners;
         if (!prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)))
           return best_t;
-        raster_face(mesh, f, pad, g, behind, ahead, best_t, [&](size_t k, double t) {
+        raster_face(mesh, f, corners, pad, g, behind, ahead, best_t, [&](size_t k, double t) {
           if (t < best_t || (t == best_t && (k < best_k || (k == best_k && f < best_f)))) {
             best_t = t;
             best_k = k;
