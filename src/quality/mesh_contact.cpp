@@ -91,6 +91,7 @@ ContactPressure solve_gaps(const GapField& g, double stiffness, double force, do
   const double g_min = g.min_gap();
   if (!std::isfinite(g_min)) throw std::invalid_argument("no mesh under the pad");
   std::vector<double> h;
+  h.reserve(g.gap.size());
   for (double x : g.gap)
     if (std::isfinite(x)) h.push_back(x - g_min);
   std::sort(h.begin(), h.end());
@@ -203,6 +204,9 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
   Eigen::Vector3d cop = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
   double weight = 0.0;
   RegionSupportAccumulator support;
+  // Neighbouring cells mostly hit the same face: its normal is kept from the last cell.
+  int normal_face = -1;
+  Eigen::Vector3d face_n = Eigen::Vector3d::Zero();
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
       const size_t k = cell(g, i, j);
@@ -211,7 +215,11 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
       weight += w;
       support.add(g.cell_center(i, j), static_cast<int>(k));
       cop += w * point(g.cell_center(i, j), g.gap[k]);
-      normal += w * face_normal(mesh, g.face[k]);
+      if (g.face[k] != normal_face) {
+        normal_face = g.face[k];
+        face_n = face_normal(mesh, normal_face);
+      }
+      normal += w * face_n;
       m.faces.push_back(g.face[k]);
     }
   m.center_of_pressure = cop / weight;
