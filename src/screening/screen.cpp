@@ -32,29 +32,55 @@ double support_clearance(const Gripper& gripper, const Eigen::Isometry3d& tcp, d
   return lowest;
 }
 
-std::vector<std::string> colliding_parts(const CollisionModel& object, const Gripper& gripper,
-                                         const Eigen::Isometry3d& tcp, double opening,
-                                         double contact_allowance) {
-  std::vector<std::string> parts;
+namespace {
+
+bool is_pad(const std::string& part) { return part.rfind("pad", 0) == 0; }
+
+// The gripper's boxes the collision test takes: a pad without the inner layer the soft rubber
+// may indent (kept: [w/2 + allowance, w/2 + t]; none when the allowance takes all of it).
+std::vector<GripperBox> collision_boxes(const Gripper& gripper, double opening,
+                                        double contact_allowance) {
+  std::vector<GripperBox> boxes;
   for (GripperBox box : gripper_boxes(gripper, opening)) {
-    if (box.part.rfind("pad", 0) == 0) {
-      // Drop the inner layer the soft rubber may indent: keep [w/2 + allowance, w/2 + t].
+    if (is_pad(box.part)) {
       const double kept = gripper.pad_thickness - contact_allowance;
       if (kept <= 0.0) continue;
       const double side = box.pose.translation().x() < 0.0 ? -1.0 : 1.0;
       box.half_extents.x() = 0.5 * kept;
       box.pose.translation().x() = side * (0.5 * opening + contact_allowance + 0.5 * kept);
     }
-    if (box_intersects_solid(object, tcp * box.pose, box.half_extents)) parts.push_back(box.part);
+    boxes.push_back(std::move(box));
   }
+  return boxes;
+}
+
+// Whether colliding_parts would be non-empty, stopping at the first part that collides; the
+// pads first, the parts the touching opening's bisection mostly finds colliding.
+bool any_part_collides(const CollisionModel& object, const Gripper& gripper,
+                       const Eigen::Isometry3d& tcp, double opening, double contact_allowance) {
+  std::vector<GripperBox> boxes = collision_boxes(gripper, opening, contact_allowance);
+  std::stable_partition(boxes.begin(), boxes.end(),
+                        [](const GripperBox& b) { return is_pad(b.part); });
+  return std::any_of(boxes.begin(), boxes.end(), [&](const GripperBox& b) {
+    return box_intersects_solid(object, tcp * b.pose, b.half_extents);
+  });
+}
+
+}  // namespace
+
+std::vector<std::string> colliding_parts(const CollisionModel& object, const Gripper& gripper,
+                                         const Eigen::Isometry3d& tcp, double opening,
+                                         double contact_allowance) {
+  std::vector<std::string> parts;
+  for (const GripperBox& box : collision_boxes(gripper, opening, contact_allowance))
+    if (box_intersects_solid(object, tcp * box.pose, box.half_extents)) parts.push_back(box.part);
   return parts;
 }
 
 namespace {
 
 bool only_pads(const std::vector<std::string>& parts) {
-  return std::all_of(parts.begin(), parts.end(),
-                     [](const std::string& part) { return part.rfind("pad", 0) == 0; });
+  return std::all_of(parts.begin(), parts.end(), is_pad);
 }
 
 // The smallest opening in (width, widest] at which no gripper part meets the object, found by
@@ -63,14 +89,14 @@ std::optional<double> touching_opening(const CollisionModel& object, const Gripp
                                        const Candidate& c, double widest,
                                        const ScreeningOptions& options) {
   if (!(widest > c.width) ||
-      !colliding_parts(object, gripper, c.tcp, widest, options.contact_allowance).empty())
+      any_part_collides(object, gripper, c.tcp, widest, options.contact_allowance))
     return std::nullopt;
   // 60 halvings take any stroke below a nanometre: the bound holds even for a resolution of 0.
   constexpr int kMaxBisections = 60;
   double colliding = c.width, free = widest;
   for (int step = 0; step < kMaxBisections && free - colliding > options.touch_resolution; ++step) {
     const double mid = 0.5 * (colliding + free);
-    if (colliding_parts(object, gripper, c.tcp, mid, options.contact_allowance).empty())
+    if (!any_part_collides(object, gripper, c.tcp, mid, options.contact_allowance))
       free = mid;
     else
       colliding = mid;
