@@ -198,15 +198,12 @@ GraspRating rate_rated_contacts(const std::array<RatedContact, 2>& contacts, con
     } else {
       // N P of the soft contacts bounds either model's figures from below; where it does not
       // already hold the weight in every orientation, the pads' P (its 6-D hull costs some 3x
-      // more) bounds them closer, and its figures replace all of the soft contacts' (so only
-      // their max_mass, which decides, is computed then).
-      const bool soft_holds = mass <= max_weight_held(ws.hull, n) / options.gravity;
-      if (options.patch_moments && !soft_holds) {
+      // more) bounds them closer.
+      figures(ws.hull, false);
+      if (options.patch_moments && hold_class_of(g, mass, 1.0) != HoldClass::kEveryOrientation) {
         Eigen::Matrix<double, 6, Eigen::Dynamic> both(6, sets[0].cols() + sets[1].cols());
         both << sets[0], sets[1];
         figures(convex_hull(both), false);
-      } else {
-        figures(ws.hull, false);
       }
     }
   }

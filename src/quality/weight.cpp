@@ -41,8 +41,8 @@ WeightCheck check_weight(const HalfspaceHull& hull, double total_normal_force, d
   const Eigen::Vector3d r0 = foot - center_of_mass;
   const Eigen::Vector3d e1 = axis.unitOrthogonal();
   const Eigen::Vector3d e2 = axis.cross(e1);
-  w.max_weight = max_weight_held(hull, total_normal_force);
-  w.holds_weight = weight <= w.max_weight;
+  // max_weight: min over facets of F d / |n_f|.
+  double max_weight = std::numeric_limits<double>::infinity();
   std::vector<Eigen::Vector3d> g(static_cast<size_t>(facets));
   std::vector<double> limit(static_cast<size_t>(facets));
   bool line_held = true;
@@ -50,10 +50,13 @@ WeightCheck check_weight(const HalfspaceHull& hull, double total_normal_force, d
     const Eigen::Vector3d nf = hull.normals.block<3, 1>(0, j);
     const Eigen::Vector3d nt = hull.normals.block<3, 1>(3, j);
     const double fd = total_normal_force * hull.offsets(j);
+    if (nf.norm() > 0.0) max_weight = std::min(max_weight, fd / nf.norm());
     limit[static_cast<size_t>(j)] = fd / weight;
     g[static_cast<size_t>(j)] = nf + nt.cross(r0) / torque_scale;
     if (g[static_cast<size_t>(j)].norm() > limit[static_cast<size_t>(j)]) line_held = false;
   }
+  w.max_weight = max_weight;
+  w.holds_weight = weight <= max_weight;
   if (!line_held) return w;  // even a CoM on the grasp line is not held
 
   // s_j(theta): the offset limit of facet j with the CoM displaced along
@@ -137,18 +140,6 @@ WeightCheck check_weight(const HalfspaceHull& hull, double total_normal_force, d
   }
   w.max_com_offset = refined;
   return w;
-}
-
-double max_weight_held(const HalfspaceHull& hull, double total_normal_force) {
-  if (!hull.full_dimensional || hull.facet_count() == 0 || hull.offsets.minCoeff() <= 0.0)
-    return 0.0;  // no force closure: nothing is held
-  double max_weight = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < hull.facet_count(); ++j) {
-    const Eigen::Vector3d nf = hull.normals.block<3, 1>(0, j);
-    if (nf.norm() > 0.0)
-      max_weight = std::min(max_weight, total_normal_force * hull.offsets(j) / nf.norm());
-  }
-  return max_weight;
 }
 
 HalfspaceHull per_finger_hull(const Eigen::Matrix<double, 6, Eigen::Dynamic>& first,

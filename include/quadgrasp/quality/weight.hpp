@@ -37,10 +37,6 @@ WeightCheck check_weight(const HalfspaceHull& hull, double total_normal_force, d
                          const Eigen::Vector3d& line_b, double torque_scale,
                          int offset_directions = 36);
 
-/// N, check_weight's max_weight alone (the same value): min over facets of F d / |n_f|, 0
-/// without force closure. For deciding on a further hull without the offset search.
-double max_weight_held(const HalfspaceHull& hull, double total_normal_force);
-
 /// The hull of conv({0} u W_1) + conv({0} u W_2) (unit normal force per finger; see the top).
 /// Throws HullError if Qhull fails.
 HalfspaceHull per_finger_hull(const Eigen::Matrix<double, 6, Eigen::Dynamic>& first,
