@@ -36,34 +36,31 @@ namespace {
 
 bool is_pad(const std::string& part) { return part.rfind("pad", 0) == 0; }
 
-// The gripper's boxes the collision test takes: a pad without the inner layer the soft rubber
-// may indent (kept: [w/2 + allowance, w/2 + t]; none when the allowance takes all of it).
-std::vector<GripperBox> collision_boxes(const Gripper& gripper, double opening,
-                                        double contact_allowance) {
-  std::vector<GripperBox> boxes;
-  for (GripperBox box : gripper_boxes(gripper, opening)) {
-    if (is_pad(box.part)) {
-      const double kept = gripper.pad_thickness - contact_allowance;
-      if (kept <= 0.0) continue;
-      const double side = box.pose.translation().x() < 0.0 ? -1.0 : 1.0;
-      box.half_extents.x() = 0.5 * kept;
-      box.pose.translation().x() = side * (0.5 * opening + contact_allowance + 0.5 * kept);
-    }
-    boxes.push_back(std::move(box));
-  }
-  return boxes;
+// Turns a gripper box into the one the collision test takes: a pad without the inner layer
+// the soft rubber may indent (kept: [w/2 + allowance, w/2 + t]); false when the allowance
+// takes all of it.
+bool collision_box(GripperBox& box, const Gripper& gripper, double opening,
+                   double contact_allowance) {
+  if (!is_pad(box.part)) return true;
+  const double kept = gripper.pad_thickness - contact_allowance;
+  if (kept <= 0.0) return false;
+  const double side = box.pose.translation().x() < 0.0 ? -1.0 : 1.0;
+  box.half_extents.x() = 0.5 * kept;
+  box.pose.translation().x() = side * (0.5 * opening + contact_allowance + 0.5 * kept);
+  return true;
 }
 
 // Whether colliding_parts would be non-empty, stopping at the first part that collides; the
 // pads first, the parts the touching opening's bisection mostly finds colliding.
 bool any_part_collides(const CollisionModel& object, const Gripper& gripper,
                        const Eigen::Isometry3d& tcp, double opening, double contact_allowance) {
-  std::vector<GripperBox> boxes = collision_boxes(gripper, opening, contact_allowance);
-  std::stable_partition(boxes.begin(), boxes.end(),
-                        [](const GripperBox& b) { return is_pad(b.part); });
-  return std::any_of(boxes.begin(), boxes.end(), [&](const GripperBox& b) {
-    return box_intersects_solid(object, tcp * b.pose, b.half_extents);
-  });
+  std::vector<GripperBox> boxes = gripper_boxes(gripper, opening);
+  for (const bool pads : {true, false})
+    for (GripperBox& box : boxes)
+      if (is_pad(box.part) == pads && collision_box(box, gripper, opening, contact_allowance) &&
+          box_intersects_solid(object, tcp * box.pose, box.half_extents))
+        return true;
+  return false;
 }
 
 }  // namespace
@@ -72,8 +69,10 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
                                          const Eigen::Isometry3d& tcp, double opening,
                                          double contact_allowance) {
   std::vector<std::string> parts;
-  for (const GripperBox& box : collision_boxes(gripper, opening, contact_allowance))
-    if (box_intersects_solid(object, tcp * box.pose, box.half_extents)) parts.push_back(box.part);
+  for (GripperBox box : gripper_boxes(gripper, opening))
+    if (collision_box(box, gripper, opening, contact_allowance) &&
+        box_intersects_solid(object, tcp * box.pose, box.half_extents))
+      parts.push_back(box.part);
   return parts;
 }
 

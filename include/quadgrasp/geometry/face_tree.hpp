@@ -21,6 +21,9 @@ namespace quadgrasp {
 
 /// Faces per leaf at most.
 inline constexpr int kFaceTreeLeaf = 4;
+/// Entries a search's stack is given at once: it holds at most one pending child per level,
+/// and a median-split tree of 4-face leaves is 22 levels deep for 16M faces.
+inline constexpr int kFaceTreeStackReserve = 32;
 
 class FaceTree {
  public:
@@ -46,6 +49,7 @@ class FaceTree {
   void search(Bound&& bound, Visit&& visit, double cutoff) const {
     if (nodes_.empty()) return;
     std::vector<std::pair<int, double>> stack;  // node, its bound
+    stack.reserve(kFaceTreeStackReserve);
     stack.emplace_back(0, bound(nodes_[0]));
     while (!stack.empty()) {
       const auto [index, key] = stack.back();
