@@ -32,29 +32,54 @@ double support_clearance(const Gripper& gripper, const Eigen::Isometry3d& tcp, d
   return lowest;
 }
 
+namespace {
+
+bool is_pad(const std::string& part) { return part.rfind("pad", 0) == 0; }
+
+// Turns a gripper box into the one the collision test takes: a pad without the inner layer
+// the soft rubber may indent (kept: [w/2 + allowance, w/2 + t]); false when the allowance
+// takes all of it.
+bool collision_box(GripperBox& box, const Gripper& gripper, double opening,
+                   double contact_allowance) {
+  if (!is_pad(box.part)) return true;
+  const double kept = gripper.pad_thickness - contact_allowance;
+  if (kept <= 0.0) return false;
+  const double side = box.pose.translation().x() < 0.0 ? -1.0 : 1.0;
+  box.half_extents.x() = 0.5 * kept;
+  box.pose.translation().x() = side * (0.5 * opening + contact_allowance + 0.5 * kept);
+  return true;
+}
+
+// Whether colliding_parts would be non-empty, stopping at the first part that collides; the
+// pads first, the parts the touching opening's bisection mostly finds colliding.
+bool any_part_collides(const CollisionModel& object, const Gripper& gripper,
+                       const Eigen::Isometry3d& tcp, double opening, double contact_allowance) {
+  std::vector<GripperBox> boxes = gripper_boxes(gripper, opening);
+  for (const bool pads : {true, false})
+    for (GripperBox& box : boxes)
+      if (is_pad(box.part) == pads && collision_box(box, gripper, opening, contact_allowance) &&
+          box_intersects_solid(object, tcp * box.pose, box.half_extents))
+        return true;
+  return false;
+}
+
+}  // namespace
+
 std::vector<std::string> colliding_parts(const CollisionModel& object, const Gripper& gripper,
                                          const Eigen::Isometry3d& tcp, double opening,
                                          double contact_allowance) {
   std::vector<std::string> parts;
-  for (GripperBox box : gripper_boxes(gripper, opening)) {
-    if (box.part.rfind("pad", 0) == 0) {
-      // Drop the inner layer the soft rubber may indent: keep [w/2 + allowance, w/2 + t].
-      const double kept = gripper.pad_thickness - contact_allowance;
-      if (kept <= 0.0) continue;
-      const double side = box.pose.translation().x() < 0.0 ? -1.0 : 1.0;
-      box.half_extents.x() = 0.5 * kept;
-      box.pose.translation().x() = side * (0.5 * opening + contact_allowance + 0.5 * kept);
-    }
-    if (box_intersects_solid(object, tcp * box.pose, box.half_extents)) parts.push_back(box.part);
-  }
+  for (GripperBox box : gripper_boxes(gripper, opening))
+    if (collision_box(box, gripper, opening, contact_allowance) &&
+        box_intersects_solid(object, tcp * box.pose, box.half_extents))
+      parts.push_back(box.part);
   return parts;
 }
 
 namespace {
 
 bool only_pads(const std::vector<std::string>& parts) {
-  return std::all_of(parts.begin(), parts.end(),
-                     [](const std::string& part) { return part.rfind("pad", 0) == 0; });
+  return std::all_of(parts.begin(), parts.end(), is_pad);
 }
 
 // The smallest opening in (width, widest] at which no gripper part meets the object, found by
@@ -63,14 +88,14 @@ std::optional<double> touching_opening(const CollisionModel& object, const Gripp
                                        const Candidate& c, double widest,
                                        const ScreeningOptions& options) {
   if (!(widest > c.width) ||
-      !colliding_parts(object, gripper, c.tcp, widest, options.contact_allowance).empty())
+      any_part_collides(object, gripper, c.tcp, widest, options.contact_allowance))
     return std::nullopt;
   // 60 halvings take any stroke below a nanometre: the bound holds even for a resolution of 0.
   constexpr int kMaxBisections = 60;
   double colliding = c.width, free = widest;
   for (int step = 0; step < kMaxBisections && free - colliding > options.touch_resolution; ++step) {
     const double mid = 0.5 * (colliding + free);
-    if (colliding_parts(object, gripper, c.tcp, mid, options.contact_allowance).empty())
+    if (!any_part_collides(object, gripper, c.tcp, mid, options.contact_allowance))
       free = mid;
     else
       colliding = mid;
