@@ -45,15 +45,15 @@ int main(int argc, char** argv) {
     for (int run = 0; run < runs; ++run) {
       const Clock::time_point t0 = Clock::now();
       const quadgrasp::segmentation::FitFrame frame = quadgrasp::segmentation::fit_frame(mesh);
-      const quadgrasp::segmentation::SplitMoments faces =
+      quadgrasp::segmentation::SplitMoments faces =
           quadgrasp::segmentation::face_moments(mesh, frame);
       const Clock::time_point t1 = Clock::now();
       quadgrasp::MergeTree tree =
-          quadgrasp::segmentation::cluster_faces(faces, topology, frame, options);
+          quadgrasp::segmentation::cluster_faces(std::move(faces), topology, frame, options);
       const Clock::time_point t2 = Clock::now();
       const int merges = quadgrasp::merges_within(tree, options.tolerance);
       const quadgrasp::Segmentation cut = quadgrasp::segmentation::describe_clusters(
-          mesh, topology, frame, faces, std::move(tree), merges, options);
+          mesh, topology, frame, std::move(tree), merges, options);
       const Clock::time_point t3 = Clock::now();
       const quadgrasp::Segmentation all = quadgrasp::segment(mesh, topology, options);
       const Clock::time_point t4 = Clock::now();

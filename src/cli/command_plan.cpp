@@ -228,9 +228,8 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     PlanJsonOptions json_options;
     if (!options->hand_frame.empty())
       json_options.hand_frame = hand_frame(options->hand_frame, gripper);
-    const MeshInput input =
-        describe_mesh_input(load_plan_mesh(options->mesh), options->mesh.density);
-    const auto& [loaded, topology, report] = input;
+    MeshInput input = describe_mesh_input(load_plan_mesh(options->mesh), options->mesh.density);
+    const MeshReport& report = input.report;
     const double load_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!(report.mass.mass > 0.0) && options->mass <= 0.0)
@@ -240,8 +239,10 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     model_options.density = options->mesh.density;
     if (options->mass > 0.0) model_options.mass = options->mass;
     model_options.with_hull = false;  // only validation reads it
-    const ObjectModel object =
-        build_object_model(loaded.mesh, topology, report.mass, model_options);
+    // The model takes the mesh and its topology (no second copy of either: at 1M faces they
+    // are 40 MB).
+    const ObjectModel object = build_object_model(
+        std::move(input.loaded.mesh), std::move(input.topology), report.mass, model_options);
     const double model_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - load_s;
     warn_if_larger_than_gripper(object, gripper);
@@ -274,7 +275,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     }
     json_options.top = options->top;
     json_options.all_postures = options->all_postures;
-    json_options.mesh_hash = mesh_hash(loaded.mesh);
+    json_options.mesh_hash = mesh_hash(object.mesh());
     const nlohmann::json plan_json = to_json(plan, report, gripper, json_options);
     if (!options->html.empty()) {
       ViewerInput view;

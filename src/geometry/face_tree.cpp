@@ -70,6 +70,14 @@ struct Builder {
   }
 };
 
+// Nodes of the tree over n faces (the splits are at the middle, so the count depends on n
+// alone): reserving exactly this many keeps the vector from doubling past it (at 1M faces
+// about 524k nodes, 54 MB, where a doubled capacity is 104 MB).
+std::size_t node_count(int n) {
+  if (n <= kFaceTreeLeaf) return 1;
+  return 1 + node_count(n / 2) + node_count(n - n / 2);
+}
+
 }  // namespace
 
 FaceTree::FaceTree(const TriangleMesh& mesh) {
@@ -89,7 +97,7 @@ FaceTree::FaceTree(const TriangleMesh& mesh) {
     b.normal[static_cast<size_t>(f)] =
         length > 0.0 ? Eigen::Vector3d(a / length) : Eigen::Vector3d::Zero();
   }
-  nodes_.reserve(static_cast<size_t>(2 * (n / kFaceTreeLeaf + 1)));
+  nodes_.reserve(node_count(n));
   nodes_.emplace_back();
   b.build(0, 0, n);
 }

@@ -27,16 +27,23 @@ struct SplitMoments {
   void absorb(std::size_t into, std::size_t from);
 };
 
+/// Moments of face f in the frame (the same numbers wherever computed: the clustering and
+/// the description each compute them rather than share an array of 376 bytes a face).
+QuadricMoments face_moment(const TriangleMesh& mesh, const FitFrame& frame, int f);
+
 /// Moments of every face in the frame.
 SplitMoments face_moments(const TriangleMesh& mesh, const FitFrame& frame);
 
-/// Runs the greedy merging to the end and returns the merge tree.
-MergeTree cluster_faces(const SplitMoments& face_moments, const Topology& topology,
-                        const FitFrame& frame, const SegmentationOptions& options);
+/// Runs the greedy merging to the end and returns the merge tree. face_moments as
+/// face_moments(): the working copy, a merge is `a += b` (taken by value, so a caller that
+/// does not need them again moves them in).
+MergeTree cluster_faces(SplitMoments face_moments, const Topology& topology, const FitFrame& frame,
+                        const SegmentationOptions& options);
 
-/// Builds the segmentation after `merge_count` merges of tree; face_moments as face_moments().
+/// Builds the segmentation after `merge_count` merges of tree (each cluster's moments summed
+/// from face_moment(), face by face in ascending order).
 Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topology,
-                               const FitFrame& frame, const SplitMoments& face_moments,
-                               MergeTree tree, int merge_count, const SegmentationOptions& options);
+                               const FitFrame& frame, MergeTree tree, int merge_count,
+                               const SegmentationOptions& options);
 
 }  // namespace quadgrasp::segmentation

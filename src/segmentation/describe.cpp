@@ -147,8 +147,8 @@ bool describe_cluster(const TriangleMesh& mesh, const FitFrame& frame, const Clu
 }
 
 // The two clusters the merge that made `cluster` joined, from the tree.
-std::array<Cluster, 2> split_cluster(const Cluster& cluster, const MergeTree& tree,
-                                     const SplitMoments& face_moments,
+std::array<Cluster, 2> split_cluster(const TriangleMesh& mesh, const FitFrame& frame,
+                                     const Cluster& cluster, const MergeTree& tree,
                                      std::vector<int>& side_of_face) {
   const int leaves = tree.leaf_count;
   const Merge& merge = tree.merges[static_cast<size_t>(cluster.node - leaves)];
@@ -176,7 +176,7 @@ std::array<Cluster, 2> split_cluster(const Cluster& cluster, const MergeTree& tr
   for (int f : cluster.faces) {
     Cluster& part = parts[static_cast<size_t>(side_of_face[static_cast<size_t>(f)])];
     part.faces.push_back(f);
-    part.moments += face_moments.at(static_cast<size_t>(f));
+    part.moments += face_moment(mesh, frame, f);
   }
   return parts;
 }
@@ -184,8 +184,7 @@ std::array<Cluster, 2> split_cluster(const Cluster& cluster, const MergeTree& tr
 }  // namespace
 
 Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topology,
-                               const FitFrame& frame, const SplitMoments& face_moments,
-                               MergeTree tree, int merge_count,
+                               const FitFrame& frame, MergeTree tree, int merge_count,
                                const SegmentationOptions& options) {
   const int face_count = mesh.face_count();
   const std::vector<int> node_of_face = cut_merge_tree(tree, merge_count);
@@ -205,7 +204,7 @@ Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topolog
            {}});
     }
     pending[static_cast<size_t>(c)].faces.push_back(f);
-    pending[static_cast<size_t>(c)].moments += face_moments.at(static_cast<size_t>(f));
+    pending[static_cast<size_t>(c)].moments += face_moment(mesh, frame, f);
   }
 
   // Each cluster described; one that does not fit where the pads go is replaced by the two
@@ -225,7 +224,7 @@ Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topolog
       surfaces.push_back(std::move(s));
       continue;
     }
-    std::array<Cluster, 2> parts = split_cluster(cluster, tree, face_moments, side_of_face);
+    std::array<Cluster, 2> parts = split_cluster(mesh, frame, cluster, tree, side_of_face);
     pending.push_back(std::move(parts[1]));
     pending.push_back(std::move(parts[0]));
   }

@@ -112,23 +112,25 @@ void SplitMoments::absorb(std::size_t into, std::size_t from) {
   for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
 }
 
+QuadricMoments face_moment(const TriangleMesh& mesh, const FitFrame& frame, int f) {
+  const auto [a, b, c] = mesh.corners(f);
+  return triangle_moments(frame.to_normalised(a), frame.to_normalised(b), frame.to_normalised(c),
+                          face_normal(mesh, f));
+}
+
 SplitMoments face_moments(const TriangleMesh& mesh, const FitFrame& frame) {
   SplitMoments moments;
   moments.plane.reserve(static_cast<size_t>(mesh.face_count()));  // written once, never zeroed
   moments.higher.reserve(static_cast<size_t>(mesh.face_count()));
-  for (int f = 0; f < mesh.face_count(); ++f) {
-    const auto [a, b, c] = mesh.corners(f);
-    moments.push_back(triangle_moments(frame.to_normalised(a), frame.to_normalised(b),
-                                       frame.to_normalised(c), face_normal(mesh, f)));
-  }
+  for (int f = 0; f < mesh.face_count(); ++f) moments.push_back(face_moment(mesh, frame, f));
   return moments;
 }
 
-MergeTree cluster_faces(const SplitMoments& face_moments, const Topology& topology,
-                        const FitFrame& frame, const SegmentationOptions& options) {
+MergeTree cluster_faces(SplitMoments face_moments, const Topology& topology, const FitFrame& frame,
+                        const SegmentationOptions& options) {
   const int face_count = static_cast<int>(face_moments.size());
   ClusterState state;
-  state.moments = face_moments;  // the working copy: a merge is `a += b`
+  state.moments = std::move(face_moments);
   state.slots.resize(static_cast<size_t>(face_count));
   for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 
@@ -223,11 +225,11 @@ Segmentation segment(const TriangleMesh& mesh, const Topology& topology,
                      const SegmentationOptions& options) {
   check_inputs(mesh, topology, options);
   const segmentation::FitFrame frame = segmentation::fit_frame(mesh);
-  const segmentation::SplitMoments faces = segmentation::face_moments(mesh, frame);
-  MergeTree tree = segmentation::cluster_faces(faces, topology, frame, options);
+  MergeTree tree = segmentation::cluster_faces(segmentation::face_moments(mesh, frame), topology,
+                                               frame, options);
   const int k = options.surface_count > 0 ? merges_for_count(tree, options.surface_count)
                                           : merges_within(tree, options.tolerance);
-  return segmentation::describe_clusters(mesh, topology, frame, faces, std::move(tree), k, options);
+  return segmentation::describe_clusters(mesh, topology, frame, std::move(tree), k, options);
 }
 
 Segmentation cut_segmentation(const TriangleMesh& mesh, const Topology& topology,
@@ -237,8 +239,7 @@ Segmentation cut_segmentation(const TriangleMesh& mesh, const Topology& topology
   if (tree.leaf_count != mesh.face_count())
     throw std::invalid_argument("merge tree does not belong to the mesh (face counts differ)");
   const segmentation::FitFrame frame = segmentation::fit_frame(mesh);
-  return segmentation::describe_clusters(
-      mesh, topology, frame, segmentation::face_moments(mesh, frame), tree, merge_count, options);
+  return segmentation::describe_clusters(mesh, topology, frame, tree, merge_count, options);
 }
 
 }  // namespace quadgrasp
