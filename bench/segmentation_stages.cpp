@@ -1,5 +1,5 @@
 // Wall time of each stage function of segment() for docs/profile.md: the face moments
-// (fit_frame + face_moments), the clustering (cluster_faces) and the description of the
+// (fit_frame + face_plane_moments), the clustering (cluster_faces) and the description of the
 // clusters cut at the tolerance (describe_clusters), each the minimum over the runs (the
 // machine is shared: the minimum is the least disturbed run), and segment() as a whole.
 //   quadgrasp_segmentation_stages RUNS MESH...   (a Markdown table on stdout)
@@ -45,11 +45,11 @@ int main(int argc, char** argv) {
     for (int run = 0; run < runs; ++run) {
       const Clock::time_point t0 = Clock::now();
       const quadgrasp::segmentation::FitFrame frame = quadgrasp::segmentation::fit_frame(mesh);
-      quadgrasp::segmentation::SplitMoments faces =
-          quadgrasp::segmentation::face_moments(mesh, frame);
+      quadgrasp::segmentation::PlaneMomentArray faces =
+          quadgrasp::segmentation::face_plane_moments(mesh, frame);
       const Clock::time_point t1 = Clock::now();
       quadgrasp::MergeTree tree =
-          quadgrasp::segmentation::cluster_faces(std::move(faces), topology, frame, options);
+          quadgrasp::segmentation::cluster_faces(mesh, std::move(faces), topology, frame, options);
       const Clock::time_point t2 = Clock::now();
       const int merges = quadgrasp::merges_within(tree, options.tolerance);
       const quadgrasp::Segmentation cut = quadgrasp::segmentation::describe_clusters(

@@ -25,7 +25,7 @@ MergeCost MergePolicy::evaluate(const ClusterView& a, const ClusterView& b,
   // Two parts facing away from each other on average (the faces of a thin plate) are never
   // one plane, however close their points: they may still be one quadric (an ellipsoid's
   // halves). A refused plane costs more than the tolerance.
-  const bool folded = options_.refuse_folded_planes && facing_away(a, b);
+  const bool folded = may_fold(a.plane, b.plane) && facing_away(a, b);
   MergeCost plane{folded ? tolerance_ + plane_rms : plane_rms, false};
   if (!folded && plane_rms <= plane_first_) return plane;  // Occam: the plane wins, no solve
   const QuadricMoments ma = join_moments(a.plane, a.higher);
@@ -36,12 +36,24 @@ MergeCost MergePolicy::evaluate(const ClusterView& a, const ClusterView& b,
   return {quadric.rms(), true};
 }
 
-// The area-weighted normals of the two clusters point into opposite half-spaces, and both
-// are at least a tolerance-sized patch (tolerance^2 of area): a smaller piece has no facing
-// of its own (a sliver flipped by noise), and exempting it saves a quadric solve per such
-// pair (the noisy 100k-face ellipsoid benchmark: 584 ms without, 380 ms with).
+std::optional<MergeCost> MergePolicy::plane_decides(const PlaneMoments& a, const PlaneMoments& b,
+                                                    double plane_mean_squared_distance) const {
+  if (may_fold(a, b)) return std::nullopt;
+  const double plane_rms = std::sqrt(plane_mean_squared_distance);
+  if (plane_rms <= plane_first_) return MergeCost{plane_rms, false};
+  return std::nullopt;
+}
+
+// Folding is refused only where both parts are at least a tolerance-sized patch
+// (tolerance^2 of area): a smaller piece has no facing of its own (a sliver flipped by
+// noise), and exempting it saves a quadric solve per such pair (the noisy 100k-face
+// ellipsoid benchmark: 584 ms without, 380 ms with).
+bool MergePolicy::may_fold(const PlaneMoments& a, const PlaneMoments& b) const {
+  return options_.refuse_folded_planes && std::min(a[0], b[0]) >= fold_min_area_;
+}
+
+// The area-weighted normals of the two clusters point into opposite half-spaces.
 bool MergePolicy::facing_away(const ClusterView& a, const ClusterView& b) const {
-  if (std::min(a.plane[0], b.plane[0]) < fold_min_area_) return false;
   const auto& na = a.higher.normal;
   const auto& nb = b.higher.normal;
   return na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2] < 0.0;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <utility>
@@ -31,15 +32,59 @@ struct Slot {
   double error = 0.0;  // normalised RMS error of the cluster's own fit (0 for a face)
   int size = 1;        // faces
   std::uint32_t version = 0;
-  int node = 0;  // merge tree node
+  int node = 0;     // merge tree node
+  int higher = -1;  // entry of the cluster's higher moments in the pool; -1: a single face
 };
 
+// The clusters' moments: the degree <= 2 part of every slot, the rest only of the merged
+// clusters, in a pool whose entries are reused as clusters are absorbed (a single face's are
+// computed from the mesh when the policy asks for them: storing them for every face was a
+// third of the segmentation's memory, 296 bytes a face). The numbers are those of summing
+// stored face moments: a merge adds the same two operands either way.
 struct ClusterState {
-  SplitMoments moments;
+  const TriangleMesh& mesh;
+  const FitFrame& frame;
+  PlaneMomentArray plane;
+  std::vector<HigherMoments, LargeBufferAllocator<HigherMoments>> higher_pool;
+  std::vector<int> free_entries;  // of higher_pool
   std::vector<Slot> slots;
+
   bool current(const MergeCandidate& c) const {
     return slots[static_cast<size_t>(c.a)].version == c.version_a &&
            slots[static_cast<size_t>(c.b)].version == c.version_b;
+  }
+  // The higher moments of slot s: the pool's, or a single face's computed into scratch.
+  const HigherMoments& higher(int s, HigherMoments& scratch) const {
+    const int entry = slots[static_cast<size_t>(s)].higher;
+    if (entry >= 0) return higher_pool[static_cast<size_t>(entry)];
+    scratch = higher_part(face_moment(mesh, frame, s));
+    return scratch;
+  }
+  // Slot `into` takes the sum of both (a merge is `a += b`); `from` is absorbed.
+  void absorb(int into, int from) {
+    PlaneMoments& p = plane[static_cast<size_t>(into)];
+    const PlaneMoments& q = plane[static_cast<size_t>(from)];
+    for (int k = 0; k < kPlaneMomentCount; ++k) p[k] += q[k];
+    HigherMoments scratch;
+    const HigherMoments g = higher(from, scratch);  // a copy: the pool may grow below
+    Slot& kept = slots[static_cast<size_t>(into)];
+    if (kept.higher < 0) {
+      const HigherMoments own = higher_part(face_moment(mesh, frame, into));
+      if (free_entries.empty()) {
+        kept.higher = static_cast<int>(higher_pool.size());
+        higher_pool.push_back(own);
+      } else {
+        kept.higher = free_entries.back();
+        free_entries.pop_back();
+        higher_pool[static_cast<size_t>(kept.higher)] = own;
+      }
+    }
+    HigherMoments& h = higher_pool[static_cast<size_t>(kept.higher)];
+    for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += g.monomial[k];
+    for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
+    Slot& absorbed = slots[static_cast<size_t>(from)];
+    if (absorbed.higher >= 0) free_entries.push_back(absorbed.higher);
+    absorbed.higher = -1;
   }
 };
 
@@ -62,10 +107,17 @@ MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, d
   c.version_a = state.slots[static_cast<size_t>(c.a)].version;
   c.version_b = state.slots[static_cast<size_t>(c.b)].version;
   const auto ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
-  c.place = place(state.moments.plane[ia], state.moments.plane[ib]);
-  const MergeCost cost = policy.evaluate(
-      {state.moments.plane[ia], state.moments.higher[ia], state.slots[ia].error},
-      {state.moments.plane[ib], state.moments.higher[ib], state.slots[ib].error}, plane_msd);
+  const PlaneMoments& pa = state.plane[ia];
+  const PlaneMoments& pb = state.plane[ib];
+  c.place = place(pa, pb);
+  MergeCost cost;
+  if (const std::optional<MergeCost> decided = policy.plane_decides(pa, pb, plane_msd)) {
+    cost = *decided;
+  } else {
+    HigherMoments scratch_a, scratch_b;
+    cost = policy.evaluate({pa, state.higher(a, scratch_a), state.slots[ia].error},
+                           {pb, state.higher(b, scratch_b), state.slots[ib].error}, plane_msd);
+  }
   c.set_fit(static_cast<float>(cost.cost * scale),
             cost.quadric ? ClusterModel::kQuadric : ClusterModel::kPlane);
   return c;
@@ -76,9 +128,9 @@ MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, d
 template <typename MergedSize>
 void push_candidates(const ClusterState& state, const MergePolicy& policy, double scale, int a,
                      std::span<const int> others, MergedSize merged_size, MergeHeap& heap) {
-  const PlaneMoments& pa = state.moments.plane[static_cast<size_t>(a)];
+  const PlaneMoments& pa = state.plane[static_cast<size_t>(a)];
   auto plane = [&state](int slot) -> const PlaneMoments& {
-    return state.moments.plane[static_cast<size_t>(slot)];
+    return state.plane[static_cast<size_t>(slot)];
   };
   size_t i = 0;
   for (; i + 1 < others.size(); i += 2) {
@@ -104,33 +156,28 @@ FitFrame fit_frame(const TriangleMesh& mesh) {
   return frame;
 }
 
-void SplitMoments::absorb(std::size_t into, std::size_t from) {
-  for (int k = 0; k < kPlaneMomentCount; ++k) plane[into][k] += plane[from][k];
-  HigherMoments& h = higher[into];
-  const HigherMoments& g = higher[from];
-  for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += g.monomial[k];
-  for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
-}
-
 QuadricMoments face_moment(const TriangleMesh& mesh, const FitFrame& frame, int f) {
   const auto [a, b, c] = mesh.corners(f);
   return triangle_moments(frame.to_normalised(a), frame.to_normalised(b), frame.to_normalised(c),
                           face_normal(mesh, f));
 }
 
-SplitMoments face_moments(const TriangleMesh& mesh, const FitFrame& frame) {
-  SplitMoments moments;
-  moments.plane.reserve(static_cast<size_t>(mesh.face_count()));  // written once, never zeroed
-  moments.higher.reserve(static_cast<size_t>(mesh.face_count()));
-  for (int f = 0; f < mesh.face_count(); ++f) moments.push_back(face_moment(mesh, frame, f));
-  return moments;
+PlaneMomentArray face_plane_moments(const TriangleMesh& mesh, const FitFrame& frame) {
+  PlaneMomentArray plane;
+  plane.reserve(static_cast<size_t>(mesh.face_count()));  // written once, never zeroed
+  for (int f = 0; f < mesh.face_count(); ++f)
+    plane.push_back(plane_part(face_moment(mesh, frame, f)));
+  return plane;
 }
 
-MergeTree cluster_faces(SplitMoments face_moments, const Topology& topology, const FitFrame& frame,
+MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
+                        const Topology& topology, const FitFrame& frame,
                         const SegmentationOptions& options) {
-  const int face_count = static_cast<int>(face_moments.size());
-  ClusterState state;
-  state.moments = std::move(face_moments);
+  const int face_count = static_cast<int>(face_planes.size());
+  ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}};
+  // At most half the slots are merged clusters (two faces or more each), and one more while
+  // a merge makes a new one: reserved, so the pool never moves.
+  state.higher_pool.reserve(static_cast<size_t>(face_count) / 2 + 1);
   state.slots.resize(static_cast<size_t>(face_count));
   for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 
@@ -157,7 +204,7 @@ MergeTree cluster_faces(SplitMoments face_moments, const Topology& topology, con
     Slot& b = state.slots[static_cast<size_t>(c.b)];
     tree.merges.push_back({a.node, b.node, c.cost(), c.model() == ClusterModel::kQuadric});
     a.node = face_count + static_cast<int>(tree.merges.size()) - 1;
-    state.moments.absorb(static_cast<size_t>(c.a), static_cast<size_t>(c.b));
+    state.absorb(c.a, c.b);
     a.error = c.cost() / frame.scale;
     a.size += b.size;
     ++a.version;
@@ -225,8 +272,8 @@ Segmentation segment(const TriangleMesh& mesh, const Topology& topology,
                      const SegmentationOptions& options) {
   check_inputs(mesh, topology, options);
   const segmentation::FitFrame frame = segmentation::fit_frame(mesh);
-  MergeTree tree = segmentation::cluster_faces(segmentation::face_moments(mesh, frame), topology,
-                                               frame, options);
+  MergeTree tree = segmentation::cluster_faces(mesh, segmentation::face_plane_moments(mesh, frame),
+                                               topology, frame, options);
   const int k = options.surface_count > 0 ? merges_for_count(tree, options.surface_count)
                                           : merges_within(tree, options.tolerance);
   return segmentation::describe_clusters(mesh, topology, frame, std::move(tree), k, options);

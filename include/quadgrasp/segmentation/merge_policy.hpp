@@ -14,6 +14,8 @@
 // metres). The thresholds come from SegmentationOptions (metres) and are normalised once here.
 #pragma once
 
+#include <optional>
+
 #include "quadgrasp/segmentation/fit.hpp"
 #include "quadgrasp/segmentation/moments.hpp"
 #include "quadgrasp/segmentation/segment.hpp"
@@ -40,9 +42,15 @@ class MergePolicy {
   /// The same, given plane_mean_squared_distance(a.plane, b.plane).
   MergeCost evaluate(const ClusterView& a, const ClusterView& b,
                      double plane_mean_squared_distance) const;
+  /// evaluate()'s result when the degree <= 2 moments decide it (the plane fits within
+  /// plane_first_fraction and neither part is broad enough to be folded), else nothing: a
+  /// caller that does not store the higher moments of every cluster computes them only then.
+  std::optional<MergeCost> plane_decides(const PlaneMoments& a, const PlaneMoments& b,
+                                         double plane_mean_squared_distance) const;
 
  private:
   bool facing_away(const ClusterView& a, const ClusterView& b) const;
+  bool may_fold(const PlaneMoments& a, const PlaneMoments& b) const;
   bool acceptable(const QuadricFit& quadric, double rival_rms, const ClusterView& a,
                   const ClusterView& b) const;
 
