@@ -168,7 +168,7 @@ MeshBvh build_mesh_bvh(std::shared_ptr<const TriangleMesh> mesh) {
   impl->device = rtcNewDevice("threads=1");
   if (!impl->device) throw std::runtime_error("Embree device cannot be created");
   impl->scene = rtcNewScene(impl->device);
-  rtcSetSceneFlags(impl->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneFlags(impl->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT);
   rtcSetSceneBuildQuality(impl->scene, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geometry = rtcNewGeometry(impl->device, RTC_GEOMETRY_TYPE_USER);
   rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(impl->mesh->face_count()));
