@@ -6,11 +6,19 @@
 namespace quadgrasp {
 namespace {
 
+// A face and its centroid side by side, permuted together: the splits' selection reads
+// the centroids in order instead of through the face index (at 1M faces, a cache miss per
+// comparison). The comparisons, and so the permutation, are those of sorting face indices.
+struct Entry {
+  Eigen::Vector3d centroid;
+  int face = 0;
+};
+
 struct Builder {
   const TriangleMesh& mesh;
-  std::vector<Eigen::Vector3d> centroid, normal;
+  std::vector<Entry> entries;
+  std::vector<Eigen::Vector3d> normal;
   std::vector<FaceTree::Node>& nodes;
-  std::vector<int>& faces;
 
   void bounds(FaceTree::Node& n, int begin, int end) const {
     n.lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -18,7 +26,7 @@ struct Builder {
     n.normal_lo = n.lo;
     n.normal_hi = n.hi;
     for (int k = begin; k < end; ++k) {
-      const int f = faces[static_cast<size_t>(k)];
+      const int f = entries[static_cast<size_t>(k)].face;
       for (const Eigen::Vector3d& p : mesh.corners(f)) {
         n.lo = n.lo.cwiseMin(p);
         n.hi = n.hi.cwiseMax(p);
@@ -39,18 +47,18 @@ struct Builder {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector3d hi = -lo;
     for (int k = begin; k < end; ++k) {
-      lo = lo.cwiseMin(centroid[static_cast<size_t>(faces[static_cast<size_t>(k)])]);
-      hi = hi.cwiseMax(centroid[static_cast<size_t>(faces[static_cast<size_t>(k)])]);
+      lo = lo.cwiseMin(entries[static_cast<size_t>(k)].centroid);
+      hi = hi.cwiseMax(entries[static_cast<size_t>(k)].centroid);
     }
     Eigen::Index axis = 0;
     (hi - lo).maxCoeff(&axis);
     const int mid = begin + (end - begin) / 2;
     // Ties by face index: the same tree on every platform.
-    std::nth_element(faces.begin() + begin, faces.begin() + mid, faces.begin() + end,
-                     [&](int a, int b) {
-                       const double ca = centroid[static_cast<size_t>(a)](axis);
-                       const double cb = centroid[static_cast<size_t>(b)](axis);
-                       return ca < cb || (ca == cb && a < b);
+    std::nth_element(entries.begin() + begin, entries.begin() + mid, entries.begin() + end,
+                     [axis](const Entry& a, const Entry& b) {
+                       const double ca = a.centroid(axis);
+                       const double cb = b.centroid(axis);
+                       return ca < cb || (ca == cb && a.face < b.face);
                      });
     const int left = static_cast<int>(nodes.size());
     nodes.emplace_back();
@@ -83,14 +91,11 @@ std::size_t node_count(int n) {
 FaceTree::FaceTree(const TriangleMesh& mesh) {
   const int n = mesh.face_count();
   if (n == 0) return;
-  faces_.resize(static_cast<size_t>(n));
-  std::iota(faces_.begin(), faces_.end(), 0);
-  Builder b{mesh, {}, {}, nodes_, faces_};
-  b.centroid.resize(static_cast<size_t>(n));
+  Builder b{mesh, std::vector<Entry>(static_cast<size_t>(n)), {}, nodes_};
   b.normal.resize(static_cast<size_t>(n));
   for (int f = 0; f < n; ++f) {
     const auto [p, q, r] = mesh.corners(f);
-    b.centroid[static_cast<size_t>(f)] = (p + q + r) / 3.0;
+    b.entries[static_cast<size_t>(f)] = {(p + q + r) / 3.0, f};
     // A degenerate face's normal is unknown: the whole range, so no node is skipped for it.
     const Eigen::Vector3d a = face_area_vector(mesh, f);
     const double length = a.norm();
@@ -100,6 +105,9 @@ FaceTree::FaceTree(const TriangleMesh& mesh) {
   nodes_.reserve(node_count(n));
   nodes_.emplace_back();
   b.build(0, 0, n);
+  faces_.resize(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k)
+    faces_[static_cast<size_t>(k)] = b.entries[static_cast<size_t>(k)].face;
 }
 
 }  // namespace quadgrasp
