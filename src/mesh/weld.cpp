@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <unordered_map>
+#include <utility>
 
 namespace quadgrasp {
 namespace {
@@ -44,11 +45,81 @@ ExactKey exact_key(const Eigen::Vector3d& p) {
   return key;
 }
 
+// Corners of a closed triangle mesh per vertex, about: 2 faces a vertex (Euler's formula),
+// 3 corners a face. A triangle soup's corners over this are its distinct positions.
+constexpr std::size_t kCornersPerVertex = 6;
+
 struct TripleHash {
   size_t operator()(const std::array<int, 3>& t) const {
     return static_cast<size_t>(t[0]) * 1000003u ^ static_cast<size_t>(t[1]) * 998244353u ^
            static_cast<size_t>(t[2]);
   }
+};
+
+// An open-addressing hash map (linear probing, power-of-two capacity, grown at half full):
+// the weld's lookups, one or two per input vertex, without a heap node per key (an STL file
+// of 1M faces has 3M corners). Only lookups and insertions: what a map gives here, so the
+// weld's result does not depend on the table.
+template <typename Key, typename Value, typename Hash>
+class FlatMap {
+ public:
+  explicit FlatMap(std::size_t expected) {
+    rehash(std::bit_ceil(std::max<std::size_t>(kMinCapacity, 2 * expected)));
+  }
+
+  /// The value at key, inserted as `value` when absent; second: whether it was inserted.
+  std::pair<Value*, bool> try_emplace(const Key& key, const Value& value) {
+    if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());
+    std::size_t i = slot(key);
+    if (used_[i]) return {&values_[i], false};
+    used_[i] = 1;
+    keys_[i] = key;
+    values_[i] = value;
+    ++size_;
+    return {&values_[i], true};
+  }
+  /// The value at key, or nullptr.
+  Value* find(const Key& key) {
+    const std::size_t i = slot(key);
+    return used_[i] ? &values_[i] : nullptr;
+  }
+
+ private:
+  static constexpr std::size_t kMinCapacity = 16;
+  // Fibonacci hashing (Knuth, TAOCP 3, 6.4): the product's high bits pick the slot, so keys
+  // whose hashes differ only in high bits spread too.
+  static constexpr std::uint64_t kGoldenRatio64 = 0x9E3779B97F4A7C15ULL;
+
+  // The slot holding key, or the empty slot where it would go.
+  std::size_t slot(const Key& key) const {
+    const std::size_t mask = keys_.size() - 1;
+    std::size_t i = static_cast<std::size_t>(
+        (static_cast<std::uint64_t>(Hash{}(key)) * kGoldenRatio64) >> shift_);
+    while (used_[i] && !(keys_[i] == key)) i = (i + 1) & mask;
+    return i;
+  }
+  void rehash(std::size_t capacity) {
+    shift_ = 64 - std::countr_zero(capacity);
+    std::vector<Key> keys(capacity);
+    std::vector<Value> values(capacity);
+    std::vector<char> used(capacity, 0);
+    keys.swap(keys_);
+    values.swap(values_);
+    used.swap(used_);
+    for (std::size_t j = 0; j < used.size(); ++j) {
+      if (!used[j]) continue;
+      const std::size_t i = slot(keys[j]);
+      used_[i] = 1;
+      keys_[i] = keys[j];
+      values_[i] = values[j];
+    }
+  }
+
+  std::vector<Key> keys_;
+  std::vector<Value> values_;
+  std::vector<char> used_;
+  std::size_t size_ = 0;
+  int shift_ = 64;
 };
 
 }  // namespace
@@ -72,11 +143,15 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
   const double tolerance = relative_tolerance * diagonal;
   const double cell = tolerance > 0.0 ? tolerance : 1.0;
 
-  std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
-  grid.reserve(static_cast<size_t>(n));
+  // The output vertices of each cell, in order of insertion: the first and last of a list
+  // chained through next_in_cell.
+  struct CellList {
+    int first = -1, last = -1;
+  };
+  FlatMap<CellKey, CellList, CellHash> grid(static_cast<size_t>(n) / kCornersPerVertex);
+  std::vector<int> next_in_cell;
   std::vector<int> remap(static_cast<size_t>(n), -1);
-  std::unordered_map<ExactKey, int, ExactHash> exact_vertex;
-  exact_vertex.reserve(static_cast<size_t>(n));
+  FlatMap<ExactKey, int, ExactHash> exact_vertex(static_cast<size_t>(n) / kCornersPerVertex);
   auto key_of = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d q = (p - lo) / cell;
     return CellKey{static_cast<std::int64_t>(std::floor(q.x())),
@@ -92,8 +167,8 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
       // Output vertices lie more than the tolerance apart, so one at exactly p is the only
       // one within the tolerance of p: the search below would return it.
       const auto [exact, is_new] = exact_vertex.try_emplace(exact_key(p), -1);
-      if (!is_new && exact->second >= 0) {
-        remap[static_cast<size_t>(v)] = exact->second;
+      if (!is_new && *exact >= 0) {
+        remap[static_cast<size_t>(v)] = *exact;
         ++result.welded_vertices;
         continue;
       }
@@ -102,9 +177,9 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
       for (std::int64_t dx = -1; dx <= 1 && found < 0; ++dx) {
         for (std::int64_t dy = -1; dy <= 1 && found < 0; ++dy) {
           for (std::int64_t dz = -1; dz <= 1 && found < 0; ++dz) {
-            const auto it = grid.find({key.x + dx, key.y + dy, key.z + dz});
-            if (it == grid.end()) continue;
-            for (int w : it->second) {
+            const CellList* cell = grid.find({key.x + dx, key.y + dy, key.z + dz});
+            if (cell == nullptr) continue;
+            for (int w = cell->first; w >= 0; w = next_in_cell[static_cast<size_t>(w)]) {
               if ((result.mesh.vertices[static_cast<size_t>(w)] - p).norm() <= tolerance) {
                 found = w;
                 break;
@@ -116,8 +191,14 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
       if (found < 0) {
         found = result.mesh.vertex_count();
         result.mesh.vertices.push_back(p);
-        grid[key].push_back(found);
-        exact->second = found;
+        next_in_cell.push_back(-1);
+        CellList& cell = *grid.try_emplace(key, CellList{}).first;
+        if (cell.last >= 0)
+          next_in_cell[static_cast<size_t>(cell.last)] = found;
+        else
+          cell.first = found;
+        cell.last = found;
+        *exact = found;
       } else {
         ++result.welded_vertices;
       }
@@ -138,8 +219,7 @@ CleanFacesResult drop_bad_faces(const TriangleMesh& mesh) {
   CleanFacesResult result;
   // First occurrence of each vertex set, and whether a copy with the opposite winding exists:
   // a face and its reverse are a zero-volume fin (scans have them) and both go.
-  std::unordered_map<std::array<int, 3>, int, TripleHash> first_face;
-  first_face.reserve(mesh.faces.size());
+  FlatMap<std::array<int, 3>, int, TripleHash> first_face(mesh.faces.size());
   std::vector<char> keep(mesh.faces.size(), 0);
   std::vector<char> fin(mesh.faces.size(), 0);
   auto parity = [](const Eigen::Vector3i& t) {
@@ -155,13 +235,13 @@ CleanFacesResult drop_bad_faces(const TriangleMesh& mesh) {
     }
     std::array<int, 3> sorted = {t[0], t[1], t[2]};
     std::sort(sorted.begin(), sorted.end());
-    const auto [it, inserted] = first_face.emplace(sorted, f);
+    const auto [first, inserted] = first_face.try_emplace(sorted, f);
     if (inserted) {
       keep[static_cast<size_t>(f)] = 1;
       continue;
     }
     ++result.duplicate_faces;
-    const int g = it->second;
+    const int g = *first;
     if (parity(t) != parity(mesh.faces[static_cast<size_t>(g)])) fin[static_cast<size_t>(g)] = 1;
   }
   result.mesh.vertices = mesh.vertices;
