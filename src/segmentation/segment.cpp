@@ -26,21 +26,31 @@ constexpr double kTieQuantumFraction = 1e-3;
 // over (plus a floor, so small meshes never compact).
 constexpr long kHeapCompactionFactor = 2;
 constexpr long kHeapCompactionFloor = 4096;
+// Slot::higher's codes below the pool's entries.
+constexpr int kSingleFace = -1;
+constexpr int kPairFirst = -2;
 
 // The small per-slot fields together: a candidate's validity check reads one cache line.
 struct Slot {
   double error = 0.0;  // normalised RMS error of the cluster's own fit (0 for a face)
   int size = 1;        // faces
   std::uint32_t version = 0;
-  int node = 0;     // merge tree node
-  int higher = -1;  // entry of the cluster's higher moments in the pool; -1: a single face
+  int node = 0;  // merge tree node
+  // Where the cluster's higher moments are: kSingleFace; kPairFirst - g for the pair of this
+  // slot's face and face g; otherwise the entry in the pool.
+  int higher = kSingleFace;
 };
 
-// The clusters' moments: the degree <= 2 part of every slot, the rest only of the merged
-// clusters, in a pool whose entries are reused as clusters are absorbed (a single face's are
-// computed from the mesh when the policy asks for them: storing them for every face was a
-// third of the segmentation's memory, 296 bytes a face). The numbers are those of summing
-// stored face moments: a merge adds the same two operands either way.
+void add_to(HigherMoments& h, const HigherMoments& g) {
+  for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += g.monomial[k];
+  for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
+}
+
+// The clusters' moments: the degree <= 2 part of every slot, the rest only of the clusters of
+// three faces or more, in a pool whose entries are reused as clusters are absorbed; a single
+// face's or a pair's are computed from the mesh when the policy asks for them (storing them
+// for every face was a third of the segmentation's memory, 296 bytes a face). The numbers are
+// those of summing stored face moments: a merge adds the same two operands either way.
 struct ClusterState {
   const TriangleMesh& mesh;
   const FitFrame& frame;
@@ -53,11 +63,13 @@ struct ClusterState {
     return slots[static_cast<size_t>(c.a)].version == c.version_a &&
            slots[static_cast<size_t>(c.b)].version == c.version_b;
   }
-  // The higher moments of slot s: the pool's, or a single face's computed into scratch.
+  HigherMoments face_higher(int f) const { return higher_part(face_moment(mesh, frame, f)); }
+  // The higher moments of slot s: the pool's, or computed into scratch.
   const HigherMoments& higher(int s, HigherMoments& scratch) const {
-    const int entry = slots[static_cast<size_t>(s)].higher;
-    if (entry >= 0) return higher_pool[static_cast<size_t>(entry)];
-    scratch = higher_part(face_moment(mesh, frame, s));
+    const int at = slots[static_cast<size_t>(s)].higher;
+    if (at >= 0) return higher_pool[static_cast<size_t>(at)];
+    scratch = face_higher(s);
+    if (at != kSingleFace) add_to(scratch, face_higher(kPairFirst - at));
     return scratch;
   }
   // Slot `into` takes the sum of both (a merge is `a += b`); `from` is absorbed.
@@ -65,11 +77,16 @@ struct ClusterState {
     PlaneMoments& p = plane[static_cast<size_t>(into)];
     const PlaneMoments& q = plane[static_cast<size_t>(from)];
     for (int k = 0; k < kPlaneMomentCount; ++k) p[k] += q[k];
+    Slot& kept = slots[static_cast<size_t>(into)];
+    Slot& absorbed = slots[static_cast<size_t>(from)];
+    if (kept.higher == kSingleFace && absorbed.higher == kSingleFace) {
+      kept.higher = kPairFirst - from;
+      return;
+    }
     HigherMoments scratch;
     const HigherMoments g = higher(from, scratch);  // a copy: the pool may grow below
-    Slot& kept = slots[static_cast<size_t>(into)];
     if (kept.higher < 0) {
-      const HigherMoments own = higher_part(face_moment(mesh, frame, into));
+      const HigherMoments own = higher(into, scratch);
       if (free_entries.empty()) {
         kept.higher = static_cast<int>(higher_pool.size());
         higher_pool.push_back(own);
@@ -79,12 +96,9 @@ struct ClusterState {
         higher_pool[static_cast<size_t>(kept.higher)] = own;
       }
     }
-    HigherMoments& h = higher_pool[static_cast<size_t>(kept.higher)];
-    for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += g.monomial[k];
-    for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
-    Slot& absorbed = slots[static_cast<size_t>(from)];
+    add_to(higher_pool[static_cast<size_t>(kept.higher)], g);
     if (absorbed.higher >= 0) free_entries.push_back(absorbed.higher);
-    absorbed.higher = -1;
+    absorbed.higher = kSingleFace;
   }
 };
 
@@ -175,9 +189,9 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
                         const SegmentationOptions& options) {
   const int face_count = static_cast<int>(face_planes.size());
   ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}};
-  // At most half the slots are merged clusters (two faces or more each), and one more while
-  // a merge makes a new one: reserved, so the pool never moves.
-  state.higher_pool.reserve(static_cast<size_t>(face_count) / 2 + 1);
+  // At most a third of the slots are clusters of three faces or more, and one more while a
+  // merge makes a new one: reserved, so the pool never moves.
+  state.higher_pool.reserve(static_cast<size_t>(face_count) / 3 + 1);
   state.slots.resize(static_cast<size_t>(face_count));
   for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 
