@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <sstream>
 
 #include "quadgrasp/core/error.hpp"
@@ -79,6 +82,12 @@ MeshInput describe_mesh_input(LoadedMesh loaded, double density) {
   input.topology = compute_topology(input.loaded.mesh);
   input.report = describe_mesh(input.loaded, input.topology, density);
   print_warnings(input.report.warnings);
+#if defined(__GLIBC__)
+  // Give the loader's freed memory back to the system: glibc keeps freed heap below the
+  // last block in use, and the importer's buffers and the weld's tables lie under the mesh
+  // (at 1M faces about 75 MB of the plan's peak). malloc_trim(3).
+  malloc_trim(0);
+#endif
   return input;
 }
 
