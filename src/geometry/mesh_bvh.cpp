@@ -30,6 +30,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// From this many faces on, Embree's Morton-code build (RTC_BUILD_QUALITY_LOW) instead of its
+// SAH build: at 1M faces the plan's peak memory is 48 MB less (505 -> 457 MB). Its boxes cull
+// a little less tightly, which only costs time (the queries' results do not depend on the
+// hierarchy): about 3% of the 16k-face mug's plan, where memory does not matter.
+constexpr int kMortonBuildFaces = 250000;
+
 // Embree's intersection context, extended by the query (Embree passes the context pointer
 // through to the user callbacks unchanged; the standard way to carry per-query data).
 struct RayQuery {
@@ -169,7 +175,9 @@ MeshBvh build_mesh_bvh(std::shared_ptr<const TriangleMesh> mesh) {
   if (!impl->device) throw std::runtime_error("Embree device cannot be created");
   impl->scene = rtcNewScene(impl->device);
   rtcSetSceneFlags(impl->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT);
-  rtcSetSceneBuildQuality(impl->scene, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneBuildQuality(impl->scene, impl->mesh->face_count() >= kMortonBuildFaces
+                                           ? RTC_BUILD_QUALITY_LOW
+                                           : RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geometry = rtcNewGeometry(impl->device, RTC_GEOMETRY_TYPE_USER);
   rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(impl->mesh->face_count()));
   rtcSetGeometryUserData(geometry, impl.get());
