@@ -79,6 +79,14 @@ void check_binary_stl_header(const std::string& path, long limit) {
 // Collects every triangle of every mesh in the (pre-transformed) scene.
 void collect_triangles(const aiScene& scene, std::vector<Eigen::Vector3d>& positions,
                        std::vector<Eigen::Vector3i>& faces, LoadReport& report) {
+  std::size_t vertex_total = 0, face_total = 0;  // reserved: no copies as the arrays grow
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    if (scene.mMeshes[m] == nullptr) continue;
+    vertex_total += scene.mMeshes[m]->mNumVertices;
+    face_total += scene.mMeshes[m]->mNumFaces;
+  }
+  positions.reserve(positions.size() + vertex_total);
+  faces.reserve(faces.size() + face_total);
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh* mesh = scene.mMeshes[m];
     if (mesh == nullptr) continue;
