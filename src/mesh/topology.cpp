@@ -14,22 +14,32 @@ struct DirectedEdge {
   bool forward;  // t[k] == lo
 };
 
+// Every face's edges ordered by (lo, hi, face): bucketed by lo (a counting sort, in face
+// order), then each bucket (a vertex's edges to higher vertices, a handful) by hi, stably.
+// The order of a sort by the three keys, in O(F) instead of O(F log F) over 3F edges.
 std::vector<DirectedEdge> sorted_edges(const TriangleMesh& mesh) {
-  std::vector<DirectedEdge> edges;
-  edges.reserve(static_cast<size_t>(mesh.face_count()) * 3);
+  std::vector<int> start(static_cast<size_t>(mesh.vertex_count()) + 1, 0);
+  for (const Eigen::Vector3i& t : mesh.faces)
+    for (int k = 0; k < 3; ++k) ++start[static_cast<size_t>(std::min(t[k], t[(k + 1) % 3])) + 1];
+  for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  std::vector<DirectedEdge> edges(static_cast<size_t>(mesh.face_count()) * 3);
+  std::vector<int> next(start.begin(), start.end() - 1);
   for (int f = 0; f < mesh.face_count(); ++f) {
     const Eigen::Vector3i& t = mesh.faces[static_cast<size_t>(f)];
     for (int k = 0; k < 3; ++k) {
       const int a = t[k];
       const int b = t[(k + 1) % 3];
-      edges.push_back({std::min(a, b), std::max(a, b), f, k, a < b});
+      const int lo = std::min(a, b);
+      edges[static_cast<size_t>(next[static_cast<size_t>(lo)]++)] = {lo, std::max(a, b), f, k,
+                                                                     a < b};
     }
   }
-  std::sort(edges.begin(), edges.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
-    if (x.lo != y.lo) return x.lo < y.lo;
-    if (x.hi != y.hi) return x.hi < y.hi;
-    return x.face < y.face;
-  });
+  for (size_t v = 0; v + 1 < start.size(); ++v) {
+    // Insertion sort by hi: stable, so faces stay ascending within equal keys.
+    const auto begin = edges.begin() + start[v], end = edges.begin() + start[v + 1];
+    for (auto i = begin; i != end; ++i)
+      for (auto j = i; j != begin && (j - 1)->hi > j->hi; --j) std::iter_swap(j - 1, j);
+  }
   return edges;
 }
 
