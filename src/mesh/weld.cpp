@@ -28,7 +28,9 @@ struct CellHash {
 // lookup instead of the 27-cell search.
 struct ExactKey {
   std::array<std::uint64_t, 3> bits;
-  bool operator==(const ExactKey& o) const { return bits == o.bits; }
+  bool operator==(const ExactKey& o) const {
+    return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2];
+  }
 };
 
 struct ExactHash {
