@@ -122,4 +122,22 @@ QuadricMoments triangle_moments(const Eigen::Vector3d& a, const Eigen::Vector3d&
   return m;
 }
 
+PlaneMoments triangle_plane_moments(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c) {
+  std::array<double, kMonomialCount> sum{};
+  PlaneMoments plane{};
+  const double area = 0.5 * (b - a).cross(c - a).norm();
+  if (!(area > 0.0)) return plane;
+  const TriangleRule& rule = dunavant_degree4();
+  for (int p = 0; p < TriangleRule::kPoints; ++p) {
+    const Eigen::Vector3d x =
+        rule.barycentric[p][0] * a + rule.barycentric[p][1] * b + rule.barycentric[p][2] * c;
+    // The degree <= 2 monomials' parents are of degree <= 1: the recurrence's first terms.
+    accumulate_monomials(x, rule.weight[p] * area, sum,
+                         std::make_integer_sequence<int, kPlaneMomentCount - 1>{});
+  }
+  std::copy(sum.begin(), sum.begin() + kPlaneMomentCount, plane.begin());
+  return plane;
+}
+
 }  // namespace quadgrasp::segmentation

@@ -46,11 +46,13 @@ void add_to(HigherMoments& h, const HigherMoments& g) {
   for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
 }
 
-// The clusters' moments: the degree <= 2 part of every slot, the rest only of the clusters of
-// three faces or more, in a pool whose entries are reused as clusters are absorbed; a single
-// face's or a pair's are computed from the mesh when the policy asks for them (storing them
-// for every face was a third of the segmentation's memory, 296 bytes a face). The numbers are
-// those of summing stored face moments: a merge adds the same two operands either way.
+// The clusters' moments: the degree <= 2 part of every slot; the rest, in a pool whose
+// entries are reused as clusters are absorbed, only of the clusters whose higher moments were
+// asked for (the policy asks when the plane test does not decide) or that have three faces or
+// more. A single face's are computed from the mesh when first asked for, a pair's as the sum
+// of its two faces'. Storing them for every face was a third of the segmentation's memory
+// (296 bytes a face); on a smooth mesh most faces are never asked for. The numbers are those
+// of summing stored face moments: a merge adds the same two operands either way.
 struct ClusterState {
   const TriangleMesh& mesh;
   const FitFrame& frame;
@@ -64,13 +66,30 @@ struct ClusterState {
            slots[static_cast<size_t>(c.b)].version == c.version_b;
   }
   HigherMoments face_higher(int f) const { return higher_part(face_moment(mesh, frame, f)); }
-  // The higher moments of slot s: the pool's, or computed into scratch.
-  const HigherMoments& higher(int s, HigherMoments& scratch) const {
+  // The higher moments of slot s, stored or not.
+  HigherMoments higher_value(int s) const {
     const int at = slots[static_cast<size_t>(s)].higher;
     if (at >= 0) return higher_pool[static_cast<size_t>(at)];
-    scratch = face_higher(s);
-    if (at != kSingleFace) add_to(scratch, face_higher(kPairFirst - at));
-    return scratch;
+    HigherMoments h = face_higher(s);
+    if (at != kSingleFace) add_to(h, face_higher(kPairFirst - at));
+    return h;
+  }
+  // A pool entry holding h. The pool never moves: it is reserved for one entry a slot.
+  int new_entry(const HigherMoments& h) {
+    if (free_entries.empty()) {
+      higher_pool.push_back(h);
+      return static_cast<int>(higher_pool.size()) - 1;
+    }
+    const int entry = free_entries.back();
+    free_entries.pop_back();
+    higher_pool[static_cast<size_t>(entry)] = h;
+    return entry;
+  }
+  // The higher moments of slot s, stored from now on (the policy may ask again).
+  const HigherMoments& higher(int s) {
+    Slot& slot = slots[static_cast<size_t>(s)];
+    if (slot.higher < 0) slot.higher = new_entry(higher_value(s));
+    return higher_pool[static_cast<size_t>(slot.higher)];
   }
   // Slot `into` takes the sum of both (a merge is `a += b`); `from` is absorbed.
   void absorb(int into, int from) {
@@ -83,19 +102,8 @@ struct ClusterState {
       kept.higher = kPairFirst - from;
       return;
     }
-    HigherMoments scratch;
-    const HigherMoments g = higher(from, scratch);  // a copy: the pool may grow below
-    if (kept.higher < 0) {
-      const HigherMoments own = higher(into, scratch);
-      if (free_entries.empty()) {
-        kept.higher = static_cast<int>(higher_pool.size());
-        higher_pool.push_back(own);
-      } else {
-        kept.higher = free_entries.back();
-        free_entries.pop_back();
-        higher_pool[static_cast<size_t>(kept.higher)] = own;
-      }
-    }
+    const HigherMoments g = higher_value(from);
+    if (kept.higher < 0) kept.higher = new_entry(higher_value(into));
     add_to(higher_pool[static_cast<size_t>(kept.higher)], g);
     if (absorbed.higher >= 0) free_entries.push_back(absorbed.higher);
     absorbed.higher = kSingleFace;
@@ -113,8 +121,8 @@ float place(const PlaneMoments& a, const PlaneMoments& b) {
 
 // A candidate merge of slots a and b: the policy's cost and model, the heap's bookkeeping.
 // plane_msd: plane_mean_squared_distance of the two.
-MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, double scale, int a,
-                         int b, double plane_msd) {
+MergeCandidate candidate(ClusterState& state, const MergePolicy& policy, double scale, int a, int b,
+                         double plane_msd) {
   MergeCandidate c;
   c.a = std::min(a, b);
   c.b = std::max(a, b);
@@ -128,9 +136,8 @@ MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, d
   if (const std::optional<MergeCost> decided = policy.plane_decides(pa, pb, plane_msd)) {
     cost = *decided;
   } else {
-    HigherMoments scratch_a, scratch_b;
-    cost = policy.evaluate({pa, state.higher(a, scratch_a), state.slots[ia].error},
-                           {pb, state.higher(b, scratch_b), state.slots[ib].error}, plane_msd);
+    cost = policy.evaluate({pa, state.higher(a), state.slots[ia].error},
+                           {pb, state.higher(b), state.slots[ib].error}, plane_msd);
   }
   c.set_fit(static_cast<float>(cost.cost * scale),
             cost.quadric ? ClusterModel::kQuadric : ClusterModel::kPlane);
@@ -140,7 +147,7 @@ MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, d
 // Pushes the candidate merges of slot a with each slot of others (the heap's tie-break size
 // from merged_size(other)), their plane tests two at a time (fit.hpp).
 template <typename MergedSize>
-void push_candidates(const ClusterState& state, const MergePolicy& policy, double scale, int a,
+void push_candidates(ClusterState& state, const MergePolicy& policy, double scale, int a,
                      std::span<const int> others, MergedSize merged_size, MergeHeap& heap) {
   const PlaneMoments& pa = state.plane[static_cast<size_t>(a)];
   auto plane = [&state](int slot) -> const PlaneMoments& {
@@ -179,8 +186,11 @@ QuadricMoments face_moment(const TriangleMesh& mesh, const FitFrame& frame, int 
 PlaneMomentArray face_plane_moments(const TriangleMesh& mesh, const FitFrame& frame) {
   PlaneMomentArray plane;
   plane.reserve(static_cast<size_t>(mesh.face_count()));  // written once, never zeroed
-  for (int f = 0; f < mesh.face_count(); ++f)
-    plane.push_back(plane_part(face_moment(mesh, frame, f)));
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    const auto [a, b, c] = mesh.corners(f);
+    plane.push_back(triangle_plane_moments(frame.to_normalised(a), frame.to_normalised(b),
+                                           frame.to_normalised(c)));
+  }
   return plane;
 }
 
@@ -189,9 +199,9 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
                         const SegmentationOptions& options) {
   const int face_count = static_cast<int>(face_planes.size());
   ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}};
-  // At most a third of the slots are clusters of three faces or more, and one more while a
-  // merge makes a new one: reserved, so the pool never moves.
-  state.higher_pool.reserve(static_cast<size_t>(face_count) / 3 + 1);
+  // One entry a live cluster at most (reserved address space; only the entries used are
+  // touched), so the pool never moves while the policy holds two of them.
+  state.higher_pool.reserve(static_cast<size_t>(face_count) + 1);
   state.slots.resize(static_cast<size_t>(face_count));
   for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 

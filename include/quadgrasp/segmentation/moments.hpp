@@ -75,6 +75,11 @@ QuadricMoments join_moments(const PlaneMoments& plane, const HigherMoments& high
 QuadricMoments triangle_moments(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                 const Eigen::Vector3d& c, const Eigen::Vector3d& n);
 
+/// plane_part(triangle_moments(a, b, c, n)): the same numbers (the same products and sums),
+/// without the degree 3-4 and normal moments (a quarter of the work).
+PlaneMoments triangle_plane_moments(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c);
+
 /// The Dunavant degree-4 rule: barycentric points and weights (summing to 1; multiply by
 /// the triangle's area). Shared with the error evaluation of fitted surfaces.
 struct TriangleRule {
