@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <utility>
@@ -25,6 +26,9 @@ constexpr double kTieQuantumFraction = 1e-3;
 // over (plus a floor, so small meshes never compact).
 constexpr long kHeapCompactionFactor = 2;
 constexpr long kHeapCompactionFloor = 4096;
+// Slot::higher's codes below the pool's entries.
+constexpr int kSingleFace = -1;
+constexpr int kPairFirst = -2;
 
 // The small per-slot fields together: a candidate's validity check reads one cache line.
 struct Slot {
@@ -32,14 +36,77 @@ struct Slot {
   int size = 1;        // faces
   std::uint32_t version = 0;
   int node = 0;  // merge tree node
+  // Where the cluster's higher moments are: kSingleFace; kPairFirst - g for the pair of this
+  // slot's face and face g; otherwise the entry in the pool.
+  int higher = kSingleFace;
 };
 
+void add_to(HigherMoments& h, const HigherMoments& g) {
+  for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += g.monomial[k];
+  for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
+}
+
+// The clusters' moments: the degree <= 2 part of every slot; the rest, in a pool whose
+// entries are reused as clusters are absorbed, only of the clusters whose higher moments were
+// asked for (the policy asks when the plane test does not decide) or that have three faces or
+// more. A single face's are computed from the mesh when first asked for, a pair's as the sum
+// of its two faces'. Storing them for every face was a third of the segmentation's memory
+// (296 bytes a face); on a smooth mesh most faces are never asked for. The numbers are those
+// of summing stored face moments: a merge adds the same two operands either way.
 struct ClusterState {
-  SplitMoments moments;
+  const TriangleMesh& mesh;
+  const FitFrame& frame;
+  PlaneMomentArray plane;
+  std::vector<HigherMoments, LargeBufferAllocator<HigherMoments>> higher_pool;
+  std::vector<int> free_entries;  // of higher_pool
   std::vector<Slot> slots;
+
   bool current(const MergeCandidate& c) const {
     return slots[static_cast<size_t>(c.a)].version == c.version_a &&
            slots[static_cast<size_t>(c.b)].version == c.version_b;
+  }
+  HigherMoments face_higher(int f) const { return higher_part(face_moment(mesh, frame, f)); }
+  // The higher moments of slot s, stored or not.
+  HigherMoments higher_value(int s) const {
+    const int at = slots[static_cast<size_t>(s)].higher;
+    if (at >= 0) return higher_pool[static_cast<size_t>(at)];
+    HigherMoments h = face_higher(s);
+    if (at != kSingleFace) add_to(h, face_higher(kPairFirst - at));
+    return h;
+  }
+  // A pool entry holding h. The pool never moves: it is reserved for one entry a slot.
+  int new_entry(const HigherMoments& h) {
+    if (free_entries.empty()) {
+      higher_pool.push_back(h);
+      return static_cast<int>(higher_pool.size()) - 1;
+    }
+    const int entry = free_entries.back();
+    free_entries.pop_back();
+    higher_pool[static_cast<size_t>(entry)] = h;
+    return entry;
+  }
+  // The higher moments of slot s, stored from now on (the policy may ask again).
+  const HigherMoments& higher(int s) {
+    Slot& slot = slots[static_cast<size_t>(s)];
+    if (slot.higher < 0) slot.higher = new_entry(higher_value(s));
+    return higher_pool[static_cast<size_t>(slot.higher)];
+  }
+  // Slot `into` takes the sum of both (a merge is `a += b`); `from` is absorbed.
+  void absorb(int into, int from) {
+    PlaneMoments& p = plane[static_cast<size_t>(into)];
+    const PlaneMoments& q = plane[static_cast<size_t>(from)];
+    for (int k = 0; k < kPlaneMomentCount; ++k) p[k] += q[k];
+    Slot& kept = slots[static_cast<size_t>(into)];
+    Slot& absorbed = slots[static_cast<size_t>(from)];
+    if (kept.higher == kSingleFace && absorbed.higher == kSingleFace) {
+      kept.higher = kPairFirst - from;
+      return;
+    }
+    const HigherMoments g = higher_value(from);
+    if (kept.higher < 0) kept.higher = new_entry(higher_value(into));
+    add_to(higher_pool[static_cast<size_t>(kept.higher)], g);
+    if (absorbed.higher >= 0) free_entries.push_back(absorbed.higher);
+    absorbed.higher = kSingleFace;
   }
 };
 
@@ -54,18 +121,24 @@ float place(const PlaneMoments& a, const PlaneMoments& b) {
 
 // A candidate merge of slots a and b: the policy's cost and model, the heap's bookkeeping.
 // plane_msd: plane_mean_squared_distance of the two.
-MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, double scale, int a,
-                         int b, double plane_msd) {
+MergeCandidate candidate(ClusterState& state, const MergePolicy& policy, double scale, int a, int b,
+                         double plane_msd) {
   MergeCandidate c;
   c.a = std::min(a, b);
   c.b = std::max(a, b);
   c.version_a = state.slots[static_cast<size_t>(c.a)].version;
   c.version_b = state.slots[static_cast<size_t>(c.b)].version;
   const auto ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
-  c.place = place(state.moments.plane[ia], state.moments.plane[ib]);
-  const MergeCost cost = policy.evaluate(
-      {state.moments.plane[ia], state.moments.higher[ia], state.slots[ia].error},
-      {state.moments.plane[ib], state.moments.higher[ib], state.slots[ib].error}, plane_msd);
+  const PlaneMoments& pa = state.plane[ia];
+  const PlaneMoments& pb = state.plane[ib];
+  c.place = place(pa, pb);
+  MergeCost cost;
+  if (const std::optional<MergeCost> decided = policy.plane_decides(pa, pb, plane_msd)) {
+    cost = *decided;
+  } else {
+    cost = policy.evaluate({pa, state.higher(a), state.slots[ia].error},
+                           {pb, state.higher(b), state.slots[ib].error}, plane_msd);
+  }
   c.set_fit(static_cast<float>(cost.cost * scale),
             cost.quadric ? ClusterModel::kQuadric : ClusterModel::kPlane);
   return c;
@@ -74,11 +147,11 @@ MergeCandidate candidate(const ClusterState& state, const MergePolicy& policy, d
 // Pushes the candidate merges of slot a with each slot of others (the heap's tie-break size
 // from merged_size(other)), their plane tests two at a time (fit.hpp).
 template <typename MergedSize>
-void push_candidates(const ClusterState& state, const MergePolicy& policy, double scale, int a,
+void push_candidates(ClusterState& state, const MergePolicy& policy, double scale, int a,
                      std::span<const int> others, MergedSize merged_size, MergeHeap& heap) {
-  const PlaneMoments& pa = state.moments.plane[static_cast<size_t>(a)];
+  const PlaneMoments& pa = state.plane[static_cast<size_t>(a)];
   auto plane = [&state](int slot) -> const PlaneMoments& {
-    return state.moments.plane[static_cast<size_t>(slot)];
+    return state.plane[static_cast<size_t>(slot)];
   };
   size_t i = 0;
   for (; i + 1 < others.size(); i += 2) {
@@ -104,31 +177,31 @@ FitFrame fit_frame(const TriangleMesh& mesh) {
   return frame;
 }
 
-void SplitMoments::absorb(std::size_t into, std::size_t from) {
-  for (int k = 0; k < kPlaneMomentCount; ++k) plane[into][k] += plane[from][k];
-  HigherMoments& h = higher[into];
-  const HigherMoments& g = higher[from];
-  for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += g.monomial[k];
-  for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
+QuadricMoments face_moment(const TriangleMesh& mesh, const FitFrame& frame, int f) {
+  const auto [a, b, c] = mesh.corners(f);
+  return triangle_moments(frame.to_normalised(a), frame.to_normalised(b), frame.to_normalised(c),
+                          face_normal(mesh, f));
 }
 
-SplitMoments face_moments(const TriangleMesh& mesh, const FitFrame& frame) {
-  SplitMoments moments;
-  moments.plane.reserve(static_cast<size_t>(mesh.face_count()));  // written once, never zeroed
-  moments.higher.reserve(static_cast<size_t>(mesh.face_count()));
+PlaneMomentArray face_plane_moments(const TriangleMesh& mesh, const FitFrame& frame) {
+  PlaneMomentArray plane;
+  plane.reserve(static_cast<size_t>(mesh.face_count()));  // written once, never zeroed
   for (int f = 0; f < mesh.face_count(); ++f) {
     const auto [a, b, c] = mesh.corners(f);
-    moments.push_back(triangle_moments(frame.to_normalised(a), frame.to_normalised(b),
-                                       frame.to_normalised(c), face_normal(mesh, f)));
+    plane.push_back(triangle_plane_moments(frame.to_normalised(a), frame.to_normalised(b),
+                                           frame.to_normalised(c)));
   }
-  return moments;
+  return plane;
 }
 
-MergeTree cluster_faces(const SplitMoments& face_moments, const Topology& topology,
-                        const FitFrame& frame, const SegmentationOptions& options) {
-  const int face_count = static_cast<int>(face_moments.size());
-  ClusterState state;
-  state.moments = face_moments;  // the working copy: a merge is `a += b`
+MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
+                        const Topology& topology, const FitFrame& frame,
+                        const SegmentationOptions& options) {
+  const int face_count = static_cast<int>(face_planes.size());
+  ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}};
+  // One entry a live cluster at most (reserved address space; only the entries used are
+  // touched), so the pool never moves while the policy holds two of them.
+  state.higher_pool.reserve(static_cast<size_t>(face_count) + 1);
   state.slots.resize(static_cast<size_t>(face_count));
   for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 
@@ -155,7 +228,7 @@ MergeTree cluster_faces(const SplitMoments& face_moments, const Topology& topolo
     Slot& b = state.slots[static_cast<size_t>(c.b)];
     tree.merges.push_back({a.node, b.node, c.cost(), c.model() == ClusterModel::kQuadric});
     a.node = face_count + static_cast<int>(tree.merges.size()) - 1;
-    state.moments.absorb(static_cast<size_t>(c.a), static_cast<size_t>(c.b));
+    state.absorb(c.a, c.b);
     a.error = c.cost() / frame.scale;
     a.size += b.size;
     ++a.version;
@@ -223,11 +296,11 @@ Segmentation segment(const TriangleMesh& mesh, const Topology& topology,
                      const SegmentationOptions& options) {
   check_inputs(mesh, topology, options);
   const segmentation::FitFrame frame = segmentation::fit_frame(mesh);
-  const segmentation::SplitMoments faces = segmentation::face_moments(mesh, frame);
-  MergeTree tree = segmentation::cluster_faces(faces, topology, frame, options);
+  MergeTree tree = segmentation::cluster_faces(mesh, segmentation::face_plane_moments(mesh, frame),
+                                               topology, frame, options);
   const int k = options.surface_count > 0 ? merges_for_count(tree, options.surface_count)
                                           : merges_within(tree, options.tolerance);
-  return segmentation::describe_clusters(mesh, topology, frame, faces, std::move(tree), k, options);
+  return segmentation::describe_clusters(mesh, topology, frame, std::move(tree), k, options);
 }
 
 Segmentation cut_segmentation(const TriangleMesh& mesh, const Topology& topology,
@@ -237,8 +310,7 @@ Segmentation cut_segmentation(const TriangleMesh& mesh, const Topology& topology
   if (tree.leaf_count != mesh.face_count())
     throw std::invalid_argument("merge tree does not belong to the mesh (face counts differ)");
   const segmentation::FitFrame frame = segmentation::fit_frame(mesh);
-  return segmentation::describe_clusters(
-      mesh, topology, frame, segmentation::face_moments(mesh, frame), tree, merge_count, options);
+  return segmentation::describe_clusters(mesh, topology, frame, tree, merge_count, options);
 }
 
 }  // namespace quadgrasp
