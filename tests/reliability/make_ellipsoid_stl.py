@@ -2,18 +2,25 @@
 """Writes a closed UV ellipsoid as a binary STL for the memory figures in
 docs/benchmarks.md (not committed: 1M faces is 50 MB).
   make_ellipsoid_stl.py FACES OUT.stl [RX RY RZ]   radii in metres (default 0.04 0.03 0.05)
-Faces come out as 2 * slices * (stacks - 1), slices = 2 * stacks, close to FACES."""
+  make_ellipsoid_stl.py --grid STACKS SLICES OUT.stl [RX RY RZ]
+Faces come out as 2 * slices * (stacks - 1): with FACES, slices = 2 * stacks, close to FACES;
+with --grid, the bands (pole to pole) and the segments around as given."""
 import math
 import struct
 import sys
 
 
 def main():
-    faces_wanted = int(sys.argv[1])
-    out = sys.argv[2]
-    rx, ry, rz = (float(v) for v in sys.argv[3:6]) if len(sys.argv) >= 6 else (0.04, 0.03, 0.05)
-    stacks = max(2, round(math.sqrt(faces_wanted / 4.0)))
-    slices = 2 * stacks
+    args = sys.argv[1:]
+    if args and args[0] == "--grid":
+        stacks, slices = max(2, int(args[1])), max(3, int(args[2]))
+        args = args[3:]
+    else:
+        stacks = max(2, round(math.sqrt(int(args[0]) / 4.0)))
+        slices = 2 * stacks
+        args = args[1:]
+    out = args[0]
+    rx, ry, rz = (float(v) for v in args[1:4]) if len(args) >= 4 else (0.04, 0.03, 0.05)
 
     def vertex(i, j):  # ring i in 0..stacks (poles at 0 and stacks), slice j
         theta = math.pi * i / stacks
