@@ -92,7 +92,7 @@ TEST(MeshContact, PlaneAgreesWithUniform) {
   EXPECT_NEAR(m->center_of_pressure.y(), 0.004, 1e-6);
 }
 
-TEST(MeshContact, PadOverAnEdgeCarriesTheForceOnTheHalfThatTouches) {
+TEST(MeshContact, PadOverAnEdgeCarriesTheForceOnTheHalfThatTouchesAndReachesItsSides) {
   // The pad's centre on the box's edge: half the pad on the face, the force on that half.
   const TriangleMesh mesh = make_box(Eigen::Vector3d(0.06, 0.06, 0.06), 6);
   const MeshBvh bvh = build_mesh_bvh(mesh);
@@ -105,17 +105,8 @@ TEST(MeshContact, PadOverAnEdgeCarriesTheForceOnTheHalfThatTouches) {
   EXPECT_NEAR(m->center_of_pressure.y(), 0.025, 2e-4);
   EXPECT_LT(rel(m->pressure.torsion_radius, torsion_radius_uniform_rectangle(0.005, 0.01)),
             kAgreement);
-}
-
-// The region's support: the touched points farthest along the pad's +-u and +-v, on the face,
-// within a cell of the touched half's sides (the cells' centres lie half a cell inside).
-TEST(MeshContact, RegionSupportReachesTheTouchedHalfsSides) {
-  const TriangleMesh mesh = make_box(Eigen::Vector3d(0.06, 0.06, 0.06), 6);
-  const MeshBvh bvh = build_mesh_bvh(mesh);
-  const PadPlane pad =
-      pad_at({0.03, 0.03, 0.0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
-  const auto m = mesh_pressure(bvh, pad, kStiffness, kForce, 0.01, 0.003);
-  ASSERT_TRUE(m);
+  // The region's support: the touched points farthest along the pad's +-u and +-v, on the
+  // face, within a cell of the touched half's sides (the cells' centres lie half a cell in).
   const double cell = 2 * pad.half_u / kPadGapRays;
   for (const Eigen::Vector3d& x : m->region_support) EXPECT_NEAR(x.x(), 0.03, 1e-9);
   // +u is +y: the box's edge at y = 0.03; -u the pad's side at y = 0.02; v = -z: z = -+0.01.
