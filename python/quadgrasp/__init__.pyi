@@ -117,6 +117,11 @@ def plan(
     tolerance: float = 0.0015,
     mass: Optional[float] = None,
     hand_frame: Optional[str] = None,
+    postures: str = "search",
+    contacts: str = "mesh",
+    weight_model: str = "patch",
+    support: Union[None, str, Sequence[float]] = None,
+    support_clearance: float = 0.002,
 ) -> Plan: ...
 def gripper_presets() -> list[str]: ...
 def hand_frames() -> list[str]: ...

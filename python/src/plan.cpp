@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <cmath>
 #include <map>
 
 #include "bindings.hpp"
@@ -14,6 +15,8 @@
 #include "quadgrasp/output/json.hpp"
 #include "quadgrasp/output/plan_json.hpp"
 #include "quadgrasp/output/validation_context.hpp"
+#include "quadgrasp/plan/plan.hpp"
+#include "quadgrasp/screening/screen.hpp"
 #include "quadgrasp/simulation/from_plan.hpp"
 #include "quadgrasp/simulation/validate.hpp"
 
@@ -98,10 +101,58 @@ std::string plan_json_text(const PlanObject& p) {
   return dump_json(to_json(p.plan, p.mesh->report, p.gripper, options));
 }
 
+// The plan options of `quadgrasp plan`'s --postures, --contacts, --weight-model, --support
+// and --support-clearance.
+struct PlanChoices {
+  std::string postures = "search";
+  std::string contacts = "mesh";
+  std::string weight_model = "patch";
+  py::object support = py::none();  // None, "lowest" or (nx, ny, nz, d)
+  double support_clearance = ScreeningOptions{}.support_clearance;
+};
+
+PlanOptions plan_options_for(const PlanChoices& c, const TriangleMesh& mesh) {
+  auto one_of = [](const std::string& value, const char* name, const char* a, const char* b) {
+    if (value != a && value != b)
+      throw UsageError(std::string(name) + " must be '" + a + "' or '" + b + "', got '" + value +
+                       "'");
+  };
+  one_of(c.postures, "postures", "search", "paper");
+  one_of(c.contacts, "contacts", "mesh", "fitted");
+  one_of(c.weight_model, "weight_model", "patch", "point");
+  if (!(c.support_clearance >= 0.0) || !std::isfinite(c.support_clearance))
+    throw UsageError("support_clearance must be a non-negative number of metres");
+  PlanOptions options;
+  options.screening.contacts = c.contacts == "fitted" ? ContactModel::kFitted : ContactModel::kMesh;
+  options.rating.patch_moments = c.weight_model == "patch";
+  if (c.postures == "paper") options = paper_method(options);
+  options.screening.support_clearance = c.support_clearance;
+  if (py::isinstance<py::str>(c.support)) {
+    if (c.support.cast<std::string>() != "lowest")
+      throw UsageError("support must be None, 'lowest' or (nx, ny, nz, d)");
+    options.screening.support = lowest_support(mesh);
+  } else if (!c.support.is_none()) {
+    const auto v = c.support.cast<std::vector<double>>();
+    if (v.size() != 4) throw UsageError("support must be None, 'lowest' or (nx, ny, nz, d)");
+    try {
+      options.screening.support = support_plane(Eigen::Vector3d(v[0], v[1], v[2]), v[3]);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
+  return options;
+}
+
 PlanHandle run_plan(const MeshHandle& mesh, const py::object& gripper_spec, double tolerance,
-                    const std::optional<double>& mass, const std::optional<std::string>& hand) {
+                    const std::optional<double>& mass, const std::optional<std::string>& hand,
+                    const std::string& postures, const std::string& contacts,
+                    const std::string& weight_model, const py::object& support,
+                    double support_clearance) {
   if (!(tolerance > 0.0)) throw UsageError("tolerance must be positive (metres)");
   if (mass && !(*mass > 0.0)) throw UsageError("mass must be positive (kg)");
+  PlanOptions options =
+      plan_options_for(PlanChoices{postures, contacts, weight_model, support, support_clearance},
+                       mesh->model->mesh());
   auto result = std::make_shared<PlanObject>();
   result->mesh = mesh;
   result->gripper = resolve_gripper(gripper_spec);
@@ -110,7 +161,6 @@ PlanHandle run_plan(const MeshHandle& mesh, const py::object& gripper_spec, doub
   if (!(report.mass.mass > 0.0) && !mass)
     throw InputError(report.load.file,
                      "the mesh encloses no volume, so its mass is unknown: give --mass");
-  PlanOptions options;
   options.segmentation.tolerance = tolerance;
   {
     py::gil_scoped_release release;
@@ -340,10 +390,17 @@ void bind_plan(py::module_& m) {
   m.def("plan", &run_plan, py::arg("mesh"), py::arg("gripper") = py::str(kDefaultGripperPreset),
         py::kw_only(), py::arg("tolerance") = kDefaultSegmentationTolerance,
         py::arg("mass") = py::none(), py::arg("hand_frame") = py::none(),
+        py::arg("postures") = "search", py::arg("contacts") = "mesh",
+        py::arg("weight_model") = "patch", py::arg("support") = py::none(),
+        py::arg("support_clearance") = ScreeningOptions{}.support_clearance,
         "Plans grasps on a Mesh (`quadgrasp plan`). gripper: a preset ('franka', "
         "'robotiq_2f85', 'generic'), a YAML path or a dict of the YAML keys. tolerance: the "
         "segmentation tolerance, m. mass: kg (default: volume x the mesh's density). "
-        "hand_frame: a URDF link (hand_frames()) whose pose each grasp also gives. A plan "
+        "hand_frame: a URDF link (hand_frames()) whose pose each grasp also gives. postures "
+        "('search' | 'paper'), contacts ('mesh' | 'fitted'), weight_model ('patch' | "
+        "'point'), support (None, 'lowest' or (nx, ny, nz, d), object frame, m) and "
+        "support_clearance (m): as the CLI's --postures, --contacts, --weight-model, "
+        "--support and --support-clearance. A plan "
         "without feasible grasps is returned (feasible_count 0), not raised. The GIL is "
         "released while planning.");
   m.def("gripper_presets", &gripper_preset_names, "Names of the shipped gripper presets.");

@@ -202,3 +202,27 @@ def test_validate_without_a_grasp_raises_no_grasp_error():
     with pytest.raises(quadgrasp.NoGraspError) as e:
         quadgrasp.validate(mesh, plan)
     assert e.value.exit_status == 5
+
+
+def test_python_plan_options_equal_the_cli_options(tmp_path):
+    # The CLI's --postures, --contacts, --weight-model, --support and --support-clearance as
+    # keywords: the same JSON, every grasp and every number.
+    mesh = quadgrasp.load_mesh(str(SOUP_CAN))
+    cases = [
+        ({"postures": "paper"}, ["--postures", "paper"]),
+        ({"contacts": "fitted", "weight_model": "point"},
+         ["--contacts", "fitted", "--weight-model", "point"]),
+        ({"support": "lowest", "support_clearance": 0.004},
+         ["--support", "lowest", "--support-clearance", 0.004]),
+        ({"support": (0, 0, 2, -0.1)}, ["--support", "0,0,2,-0.1"]),
+    ]
+    for i, (keywords, flags) in enumerate(cases):
+        out = tmp_path / f"can{i}.json"
+        run_cli("plan", SOUP_CAN, *flags, "--out", out)
+        cli = json.loads(out.read_text())
+        plan = quadgrasp.plan(mesh, **keywords)
+        assert without_timing(plan.to_json()) == without_timing(cli), keywords
+    with pytest.raises(quadgrasp.UsageError):
+        quadgrasp.plan(mesh, weight_model="area")
+    with pytest.raises(quadgrasp.UsageError):
+        quadgrasp.plan(mesh, support=(0, 0, 0, 1))

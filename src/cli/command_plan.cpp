@@ -48,8 +48,7 @@ std::optional<SupportPlane> parse_plane(const std::string& text, std::string& er
     error = "the support plane needs four finite numbers and a non-zero normal, got '" + text + "'";
     return std::nullopt;
   }
-  // n . x = D with n scaled to unit length: D scales with it.
-  return SupportPlane{n / n.norm(), v[3] / n.norm()};
+  return support_plane(n, v[3]);
 }
 
 std::string support_validator(const std::string& text) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "quadgrasp/candidates/antipodal.hpp"
@@ -17,6 +18,13 @@ SupportPlane lowest_support(const TriangleMesh& mesh) {
   SupportPlane plane;
   plane.offset = mesh.vertices.empty() ? 0.0 : bounding_box(mesh).min.z();
   return plane;
+}
+
+SupportPlane support_plane(const Eigen::Vector3d& normal, double offset) {
+  if (!normal.allFinite() || !std::isfinite(offset) || !(normal.norm() > 0.0))
+    throw std::invalid_argument("the support plane needs a non-zero normal and finite numbers");
+  // n . x = D with n scaled to unit length: D scales with it.
+  return SupportPlane{normal / normal.norm(), offset / normal.norm()};
 }
 
 double support_clearance(const Gripper& gripper, const Eigen::Isometry3d& tcp, double opening,

@@ -58,6 +58,10 @@ struct SupportPlane {
 /// The plane z = the mesh's lowest z, normal +z (the object resting in its file's pose).
 SupportPlane lowest_support(const TriangleMesh& mesh);
 
+/// The plane normal . x = offset (m), the normal scaled to unit length (and the offset with
+/// it). Throws std::invalid_argument for a zero or non-finite normal or offset.
+SupportPlane support_plane(const Eigen::Vector3d& normal, double offset);
+
 /// m, the lowest height above the support of a corner of the gripper's boxes at this TCP pose
 /// (object frame) and opening.
 double support_clearance(const Gripper& gripper, const Eigen::Isometry3d& tcp, double opening,
