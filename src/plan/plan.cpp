@@ -43,7 +43,7 @@ int Plan::distinct_count() const {
 
 std::optional<GraspRating> rate_posture(GraspRater& rater, const std::vector<Surface>& surfaces,
                                         const Gripper& gripper, const Candidate& c,
-                                        ContactModel contacts, bool exact_weight) {
+                                        ContactModel contacts, WeightFigures figures) {
   if (!c.feasible() || c.contacts.size() != 2) return std::nullopt;
   std::array<GraspContact, 2> rated;
   for (size_t i = 0; i < 2; ++i) {
@@ -57,7 +57,15 @@ std::optional<GraspRating> rate_posture(GraspRater& rater, const std::vector<Sur
   // With mesh contacts the pads sit where the hand closes to (they touched the mesh there).
   const double opening = contacts == ContactModel::kMesh ? c.hand_opening() : c.width;
   const std::array<PadFrame, 2> pads = pad_frames(gripper, c.tcp, opening);
-  return exact_weight ? rater.rate_exact(rated, pads) : rater.rate(rated, pads);
+  switch (figures) {
+    case WeightFigures::kExact:
+      return rater.rate_exact(rated, pads);
+    case WeightFigures::kReported:
+      return rater.rate_with_pads_figures(rated, pads);
+    case WeightFigures::kRanking:
+      break;
+  }
+  return rater.rate(rated, pads);
 }
 
 namespace {
@@ -155,7 +163,10 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
   const MeshContactContext mesh_contacts =
       make_mesh_contact_context(object.surface, surfaces, contact_model,
                                 options.segmentation.tolerance, gripper.pad_thickness);
-  GraspRater rater(object, gripper, options.rating, &mesh_contacts);
+  // Ranking needs the classes; the pads' figures only for the grasps reported (below).
+  RatingOptions rating_options = options.rating;
+  rating_options.pads_hull_only_to_decide = true;
+  GraspRater rater(object, gripper, rating_options, &mesh_contacts);
   double rating_s = 0.0;
   const PostureRating rate = [&](const Candidate& c) {
     const auto rating_start = Clock::now();
@@ -204,7 +215,8 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
   if (options.exact_weight_top < 0)
     for (PlannedGrasp& g : plan.grasps)
       if (g.rating)
-        g.rating = rate_posture(rater, surfaces, gripper, g.candidate, contact_model, true);
+        g.rating = rate_posture(rater, surfaces, gripper, g.candidate, contact_model,
+                                WeightFigures::kExact);
   for (;;) {
     for (PlannedGrasp& g : plan.grasps) g.alternatives = g.duplicate_of = 0;
     std::sort(plan.grasps.begin(), plan.grasps.end(), ranks_before);
@@ -215,13 +227,23 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
       if (!g.distinct() || distinct++ >= options.exact_weight_top) break;
       const bool open = g.rating && g.rating->hold_class != g.rating->hold_class_bound;
       if (g.rating && !g.rating->weight_exact && (open || options.exact_weight_figures)) {
-        g.rating = rate_posture(rater, surfaces, gripper, g.candidate, contact_model, true);
+        g.rating = rate_posture(rater, surfaces, gripper, g.candidate, contact_model,
+                                WeightFigures::kExact);
         // A rating that stays inexact (no wrench set to build the exact one from) cannot
         // change the order again: the loop ends.
         changed = changed || (g.rating && g.rating->weight_exact);
       }
     }
     if (!changed) break;
+  }
+  // The classes decided the order; the grasps reported also get the pads' figures where the
+  // ranking left the soft contacts' (the same classes, so the same order).
+  int reported = 0;
+  for (PlannedGrasp& g : plan.grasps) {
+    if (!g.distinct() || reported++ >= options.exact_weight_top) break;
+    if (g.rating && g.rating->weight_from_soft)
+      g.rating = rate_posture(rater, surfaces, gripper, g.candidate, contact_model,
+                              WeightFigures::kReported);
   }
   rating_s += seconds_since(exact_start);
   plan.contacts_rated = rater.contacts_rated();

@@ -116,6 +116,39 @@ HoldClass hold_class_of(const GraspRating& g, double mass, double factor) {
   return HoldClass::kNone;
 }
 
+// Relative margin on the class thresholds for deciding them by bounds: far above the
+// rounding of Qhull's facet offsets (about 1e-13 relative for these unit-scaled 6-D sets),
+// so a bound decides a threshold only where the figure it bounds is on the same side too.
+constexpr double kBoundDecisionMargin = 1e-6;
+
+// Whether the pads' figures, known to lie between the soft contacts' (g's) and `upper` (kg),
+// put the mass on the same side of every threshold of hold_class (factor 1) and
+// hold_class_bound (factor 2) as both bounds do: for the rating's approach and for the
+// approach reversed (with_reversed_approach).
+struct ClassesDecided {
+  bool as_made = false;
+  bool reversed = false;
+};
+ClassesDecided classes_decided(const GraspRating& g, const WeightUpperBounds& upper_kg,
+                               double mass) {
+  const bool with_approach = g.approach.squaredNorm() > 0.0;
+  ClassesDecided d{true, true};
+  for (const double factor : {1.0, 2.0}) {
+    const double need = mass / factor;
+    auto decided = [&](double lower, double upper) {
+      return need <= lower * (1.0 - kBoundDecisionMargin) ||
+             need > upper * (1.0 + kBoundDecisionMargin);
+    };
+    if (need <= g.max_mass * (1.0 - kBoundDecisionMargin)) continue;  // every orientation
+    if (!decided(g.max_mass, upper_kg.max_weight)) return ClassesDecided{};
+    if (with_approach) {
+      d.as_made = d.as_made && decided(g.max_mass_approach_down, upper_kg.along_down);
+      d.reversed = d.reversed && decided(g.max_mass_approach_up, upper_kg.along_up);
+    }
+  }
+  return d;
+}
+
 void set_hold_classes(GraspRating& g, double mass) {
   g.hold_class = hold_class_of(g, mass, 1.0);
   g.hold_class_bound = g.weight_exact ? g.hold_class : hold_class_of(g, mass, 2.0);
@@ -203,7 +236,22 @@ GraspRating rate_rated_contacts(const std::array<RatedContact, 2>& contacts, con
       if (options.patch_moments && hold_class_of(g, mass, 1.0) != HoldClass::kEveryOrientation) {
         Eigen::Matrix<double, 6, Eigen::Dynamic> both(6, sets[0].cols() + sets[1].cols());
         both << sets[0], sets[1];
-        figures(convex_hull(both), false);
+        bool decided = false;
+        if (options.pads_hull_only_to_decide) {
+          WeightUpperBounds upper = weight_upper_bounds(ws.hull, both, n, z);
+          upper.max_weight /= options.gravity;
+          upper.along_down /= options.gravity;
+          upper.along_up /= options.gravity;
+          const ClassesDecided d = classes_decided(g, upper, mass);
+          decided = d.as_made;
+          g.reversed_classes_open = !d.reversed;
+        }
+        if (decided)
+          g.weight_from_soft = true;
+        else {
+          g.reversed_classes_open = false;
+          figures(convex_hull(both), false);
+        }
       }
     }
   }
@@ -277,39 +325,56 @@ const RatedContact& GraspRater::contact(const GraspContact& c, const PadFrame& p
 
 GraspRating GraspRater::rate(const std::array<GraspContact, 2>& contacts,
                              const std::array<PadFrame, 2>& pads) {
-  return rate_with(contacts, pads, options_.exact_weight);
+  return rate_with(contacts, pads, options_.exact_weight ? Figures::kExact : Figures::kAsOptions);
 }
 
 GraspRating GraspRater::rate_exact(const std::array<GraspContact, 2>& contacts,
                                    const std::array<PadFrame, 2>& pads) {
-  return rate_with(contacts, pads, true);
+  return rate_with(contacts, pads, Figures::kExact);
+}
+
+GraspRating GraspRater::rate_with_pads_figures(const std::array<GraspContact, 2>& contacts,
+                                               const std::array<PadFrame, 2>& pads) {
+  return rate_with(contacts, pads, options_.exact_weight ? Figures::kExact : Figures::kPads);
 }
 
 GraspRating GraspRater::rate_with(const std::array<GraspContact, 2>& contacts,
-                                  const std::array<PadFrame, 2>& pads, bool exact) {
+                                  const std::array<PadFrame, 2>& pads, Figures figures) {
   ++requests_;
   const ContactKey k0 = contact_key(contacts[0], pads[0]);
   const ContactKey k1 = contact_key(contacts[1], pads[1]);
   const bool swap = k1 < k0;
   const std::pair<ContactKey, ContactKey> pair_key = swap ? std::pair{k1, k0} : std::pair{k0, k1};
+  const bool exact = figures == Figures::kExact;
   auto& cache = exact ? exact_grasps_ : grasps_;
   auto it = cache.find(pair_key);
-  if (it == cache.end()) {
+  // A rating left with the soft contacts' figures is made again for the pads' from the same
+  // contacts and approach, so it is the one made with them at first.
+  const bool reversed = it != cache.end() && it->second.approach.dot(pads[0].axis_v) < 0.0;
+  const bool remake =
+      it != cache.end() && it->second.rating.weight_from_soft &&
+      (figures == Figures::kPads || (reversed && it->second.rating.reversed_classes_open));
+  if (it == cache.end() || remake) {
     const RatedContact& c0 = contact(contacts[0], pads[0], k0);
     const RatedContact& c1 = contact(contacts[1], pads[1], k1);
     const std::array<RatedContact, 2> ordered = swap ? std::array{c1, c0} : std::array{c0, c1};
     RatingOptions options = options_;
     options.exact_weight = exact;
-    it = cache
-             .emplace(pair_key, rate_rated_contacts(ordered, gripper_, center_of_mass_,
-                                                    torque_scale_, mass_, options, pads[0].axis_v))
-             .first;
+    if (figures != Figures::kAsOptions || remake) options.pads_hull_only_to_decide = false;
+    const Eigen::Vector3d approach = remake ? it->second.approach : pads[0].axis_v;
+    PairRating made{rate_rated_contacts(ordered, gripper_, center_of_mass_, torque_scale_, mass_,
+                                        options, approach),
+                    approach};
+    if (remake)
+      it->second = std::move(made);
+    else
+      it = cache.emplace(pair_key, std::move(made)).first;
   }
   // The key takes the pad axes as lines: a posture approaching from the other side shares
   // the rating with its approach-down figures turned round.
-  GraspRating rating = it->second.approach.dot(pads[0].axis_v) < 0.0
-                           ? with_reversed_approach(it->second, mass_)
-                           : it->second;
+  const GraspRating& made = it->second.rating;
+  GraspRating rating =
+      made.approach.dot(pads[0].axis_v) < 0.0 ? with_reversed_approach(made, mass_) : made;
   if (swap) std::swap(rating.contacts[0], rating.contacts[1]);
   return rating;
 }

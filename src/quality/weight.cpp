@@ -166,4 +166,25 @@ double max_weight_along(const HalfspaceHull& hull, double force, const Eigen::Ve
   return best;
 }
 
+WeightUpperBounds weight_upper_bounds(const HalfspaceHull& inner,
+                                      const Eigen::Matrix<double, 6, Eigen::Dynamic>& points,
+                                      double force, const Eigen::Vector3d& down) {
+  constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+  WeightUpperBounds b{kUnbounded, kUnbounded, kUnbounded};
+  if (inner.dimension != 6 || !inner.full_dimensional || inner.facet_count() == 0 ||
+      points.cols() == 0)
+    return b;
+  for (int j = 0; j < inner.facet_count(); ++j) {
+    const double moved = (inner.normals.col(j).transpose() * points).maxCoeff();
+    if (!(moved > 0.0)) return WeightUpperBounds{};  // the origin is outside the whole hull
+    const Eigen::Vector3d nf = inner.normals.block<3, 1>(0, j);
+    const double limit = force * moved;
+    if (nf.norm() > 0.0) b.max_weight = std::min(b.max_weight, limit / nf.norm());
+    const double along = -nf.dot(down);
+    if (along > 0.0) b.along_down = std::min(b.along_down, limit / along);
+    if (along < 0.0) b.along_up = std::min(b.along_up, limit / -along);
+  }
+  return b;
+}
+
 }  // namespace quadgrasp

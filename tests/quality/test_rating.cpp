@@ -312,6 +312,143 @@ TEST(RateGrasp, PadsResistTheMomentOfAWeightOffTheirWallByTheirPressureRegion) {
   EXPECT_GE(r.max_mass, p.max_mass);
 }
 
+// The wall grasp above, its faces tilted by `tilt` (rad) about y (a wedge, thinner upwards
+// for tilt > 0, so approaching down and up differ): the pads' region carries moments the soft
+// contacts cannot, so their figures differ by a factor of several.
+struct WallGrasp {
+  static constexpr double kHalfWall = 0.005;
+  explicit WallGrasp(double tilt = 0.0)
+      : left_normal(-std::cos(tilt), 0, std::sin(tilt)),
+        right_normal(std::cos(tilt), 0, std::sin(tilt)) {}
+  Gripper gripper = test_gripper();
+  Eigen::Vector3d left_normal, right_normal;
+  Surface left = plane(0, left_normal, kHalfWall* std::cos(std::asin(left_normal.z())));
+  Surface right = plane(1, right_normal, kHalfWall* std::cos(std::asin(right_normal.z())));
+  std::array<GraspContact, 2> contacts() const {
+    return {GraspContact{&left, Eigen::Vector3d(-kHalfWall, 0, 0), left_normal},
+            GraspContact{&right, Eigen::Vector3d(kHalfWall, 0, 0), right_normal}};
+  }
+  std::array<PadFrame, 2> pads(double approach_sign) const {
+    return pad_frames(gripper, tcp_across_x(Eigen::Vector3d::Zero(), approach_sign), 2 * kHalfWall);
+  }
+};
+
+TEST(WeightUpperBounds, MovedFacetsOfTheWholeSetAreItsFiguresAndOfAPartBoundThemFromAbove) {
+  const WallGrasp wall;
+  const auto pads = wall.pads(1.0);
+  const Eigen::Vector3d com(0.03, 0.01, -0.02), down = -pads[0].axis_v;
+  std::vector<SoftContact> soft;
+  for (const RatedContact& c : {rate_contact(wall.contacts()[0], pads[0], wall.gripper),
+                                rate_contact(wall.contacts()[1], pads[1], wall.gripper)}) {
+    SoftContact s;
+    s.position = c.center_of_pressure;
+    s.normal = c.normal;
+    s.tangent_u = c.tangent_u;
+    s.friction = wall.gripper.friction;
+    s.torsion_radius = c.pressure.torsion_radius;
+    for (const Eigen::Vector2d& x : c.pressure.support)
+      s.region_support.push_back(c.position + x(0) * c.tangent_u + x(1) * c.tangent_v);
+    soft.push_back(s);
+  }
+  const LimitSurfaceSampling sampling;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> points_only(6, 0), all(6, 0);
+  for (const SoftContact& s : soft) {
+    const auto w = contact_wrenches(s, com, kRho, sampling);
+    const auto extra = support_wrenches(s, com, kRho);
+    const Eigen::Index at = points_only.cols();
+    points_only.conservativeResize(Eigen::NoChange, at + w.cols());
+    points_only.rightCols(w.cols()) = w;
+    const Eigen::Index k = all.cols();
+    all.conservativeResize(Eigen::NoChange, k + w.cols() + extra.cols());
+    all.middleCols(k, w.cols()) = w;
+    all.rightCols(extra.cols()) = extra;
+  }
+  const double n = wall.gripper.grip_force, weight = 1.0;
+  const HalfspaceHull part = convex_hull(points_only), whole = convex_hull(all);
+  ASSERT_TRUE(part.full_dimensional);
+  ASSERT_GT(part.offsets.minCoeff(), 0.0);  // the soft contacts alone are in force closure
+  const Eigen::Vector3d a = soft[0].position, b = soft[1].position;
+  const double whole_max = check_weight(whole, n, weight, com, a, b, kRho).max_weight;
+  const double whole_down = max_weight_along(whole, n, down);
+  const double whole_up = max_weight_along(whole, n, -down);
+  // Of the whole set: its own facets, so its figures (up to the hull's rounding).
+  const WeightUpperBounds self = weight_upper_bounds(whole, all, n, down);
+  EXPECT_NEAR(self.max_weight, whole_max, 1e-9 * whole_max);
+  EXPECT_NEAR(self.along_down, whole_down, 1e-9 * whole_down);
+  EXPECT_NEAR(self.along_up, whole_up, 1e-9 * whole_up);
+  // Of the soft contacts' part: above the whole set's figures, and above the part's own.
+  const WeightUpperBounds moved = weight_upper_bounds(part, all, n, down);
+  EXPECT_GE(moved.max_weight, whole_max * (1 - 1e-12));
+  EXPECT_GE(moved.along_down, whole_down * (1 - 1e-12));
+  EXPECT_GE(moved.along_up, whole_up * (1 - 1e-12));
+  EXPECT_GT(whole_down, 2 * max_weight_along(part, n, down));  // the pads' moments count
+  // A set whose moved facets leave the origin outside bounds every figure by 0.
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> shifted =
+      all.colwise() + 10.0 * part.normals.col(0) * all.cwiseAbs().maxCoeff();
+  const WeightUpperBounds outside = weight_upper_bounds(part, -shifted, n, down);
+  EXPECT_EQ(outside.max_weight, 0.0);
+  EXPECT_EQ(outside.along_down, 0.0);
+}
+
+TEST(GraspRater, ThePadsHullOnlyToDecideGivesTheSameClassesAndOnRequestTheSameRating) {
+  constexpr double kTilt = 0.2;  // rad: the wedge's faces hold the weight better one way up
+  RatingOptions decide;
+  decide.pads_hull_only_to_decide = true;
+  int decided_by_bounds = 0, built = 0;
+  // CoM off the wall and masses from below the soft contacts' figures to far above the pads',
+  // 10% apart: some classes are decided by the bounds, some need the pads' hull.
+  constexpr int kMassSteps = 60;
+  constexpr double kLightest = 0.005, kMassRatio = 1.1;  // kg; up to 1.4 kg
+  // The wedge either way up: the bounds decide the classes of the first approach sense before
+  // those of the other, or after.
+  for (const double tilt : {kTilt, -kTilt}) {
+    const WallGrasp wall(tilt);
+    for (const Eigen::Vector3d& com :
+         {Eigen::Vector3d(0.02, 0, 0.03), Eigen::Vector3d(0.05, 0, -0.02),
+          Eigen::Vector3d(0.1, 0.01, 0.03)}) {
+      const double off = com.x();
+      for (int step = 0; step < kMassSteps; ++step) {
+        const double mass = kLightest * std::pow(kMassRatio, step);
+        GraspRater plain(wall.gripper, com, kRho, mass);
+        GraspRater deciding(wall.gripper, com, kRho, mass, decide);
+        // The first posture approaches along +z, the second (sharing its rating) along -z.
+        for (const double sense : {1.0, -1.0}) {
+          const auto pads = wall.pads(sense);
+          const GraspRating full = plain.rate(wall.contacts(), pads);
+          const GraspRating r = deciding.rate(wall.contacts(), pads);
+          ASSERT_FALSE(full.weight_from_soft);
+          EXPECT_EQ(r.hold_class, full.hold_class) << off << " m, " << mass << " kg, " << sense;
+          EXPECT_EQ(r.hold_class_bound, full.hold_class_bound) << off << " m, " << mass << " kg";
+          EXPECT_EQ(r.epsilon, full.epsilon);
+          if (r.weight_from_soft) {
+            ++decided_by_bounds;
+            EXPECT_LE(r.max_mass, full.max_mass);  // lower bounds
+            EXPECT_LE(r.max_mass_approach_down, full.max_mass_approach_down);
+          } else {
+            ++built;
+          }
+        }
+        // Asked for the pads' figures (after both senses), the very rating made without the
+        // option.
+        for (const double sense : {1.0, -1.0}) {
+          const auto pads = wall.pads(sense);
+          const GraspRating full = plain.rate(wall.contacts(), pads);
+          const GraspRating asked = deciding.rate_with_pads_figures(wall.contacts(), pads);
+          EXPECT_FALSE(asked.weight_from_soft);
+          EXPECT_EQ(asked.max_mass, full.max_mass);
+          EXPECT_EQ(asked.max_mass_approach_down, full.max_mass_approach_down);
+          EXPECT_EQ(asked.max_mass_approach_up, full.max_mass_approach_up);
+          EXPECT_EQ(asked.max_com_offset, full.max_com_offset);
+          EXPECT_EQ(asked.hold_class, full.hold_class);
+        }
+        EXPECT_EQ(deciding.grasps_rated(), 1u);
+      }
+    }
+  }
+  EXPECT_GT(decided_by_bounds, 0);
+  EXPECT_GT(built, 0);
+}
+
 TEST(RateGrasp, SphereContactsUseTheParaboloid) {
   const Gripper g = test_gripper();
   const double radius = 0.03;

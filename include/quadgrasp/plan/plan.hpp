@@ -52,7 +52,9 @@ struct PlanOptions {
   /// exact; < 0: every feasible posture gets them.
   int exact_weight_top = 5;
   /// Give the first exact_weight_top distinct grasps the exact figures even where the bounds
-  /// decide the class (the figures otherwise are the conservative lower bounds).
+  /// decide the class (the figures otherwise are the conservative lower bounds: the pads'
+  /// pooled P's for those grasps, and for the others possibly the soft contacts' alone,
+  /// GraspRating::weight_from_soft, which decide their classes all the same).
   bool exact_weight_figures = false;
 };
 
@@ -102,6 +104,12 @@ struct Plan {
 /// contacts on the fitted surfaces.
 PlanOptions paper_method(PlanOptions options);
 
+/// The weight figures rate_posture asks the rater for: those the rater's options give
+/// (ranking: with RatingOptions::pads_hull_only_to_decide, possibly the soft contacts' alone),
+/// the pads' where those were the soft contacts' (reported grasps), or the exact per-finger
+/// ones.
+enum class WeightFigures { kRanking, kReported, kExact };
+
 /// Rates one feasible two-contact posture with the plan's rater: the single place where the
 /// contact model meets the rating (a contact on no surface, surface -1, is rated on the mesh;
 /// with mesh contacts the pads sit at the hand's closing opening). nullopt for a posture that
@@ -110,7 +118,7 @@ PlanOptions paper_method(PlanOptions options);
 std::optional<GraspRating> rate_posture(GraspRater& rater, const std::vector<Surface>& surfaces,
                                         const Gripper& gripper, const Candidate& candidate,
                                         ContactModel contacts = ContactModel::kMesh,
-                                        bool exact_weight = false);
+                                        WeightFigures figures = WeightFigures::kRanking);
 
 /// Plans for the object; see the top of this header. Throws std::invalid_argument when the
 /// object's mass is not positive, WorkLimitError when a bound of options.candidates is hit.

@@ -32,7 +32,11 @@
 // hold_class_bound is the class the upper bounds allow. With patch_moments, P is first that
 // of the soft contacts alone (the wrench space's, already built: it lies in the pads' P, so
 // it bounds from below too) and only where that does not hold the weight in every
-// orientation the pads' P.
+// orientation the pads' P. Each facet of the soft contacts' P, moved out to the farthest of
+// the pads' wrenches, bounds the pads' P from above; where those bounds and the soft
+// contacts' figures put the mass on the same side of every class threshold (factor 1 and 2,
+// both approach senses), the pads' P cannot change a class and need not be built
+// (pads_hull_only_to_decide).
 // holds_weight and max_mass evaluate it at q = c; max_com_offset is the largest s such that it
 // holds for every q at distance <= s from the grasp line (the line through the two centres of
 // pressure), in every orientation. (The paper reads its rating 0.0098 for 100 g as 1 cm: a
@@ -111,6 +115,13 @@ struct RatingOptions {
   /// (wrench_space.hpp support_wrenches), so a pad resists moments about its face's axes;
   /// false: the soft-finger point contacts of the wrench space alone. Epsilon is not affected.
   bool patch_moments = true;
+  /// With patch_moments: build the pads' P only where the soft contacts' figures (lower
+  /// bounds) and the pads' upper bounds (weight.hpp weight_upper_bounds, from the soft
+  /// contacts' hull) leave hold_class or hold_class_bound open, for either sense of the
+  /// approach; elsewhere the figures stay the soft contacts' (GraspRating::weight_from_soft).
+  /// The classes are the same either way; the hull costs some 3x the soft contacts' (see the
+  /// top). Plan sets it, and gives the grasps it reports the pads' figures.
+  bool pads_hull_only_to_decide = false;
 };
 
 /// Which orientations of the hand a grasp holds the object's weight in (see the top).
@@ -145,6 +156,12 @@ struct GraspRating {
   /// True: max_mass, max_com_offset and the approach figures are the per-finger set's; false:
   /// the conservative lower bounds N P (the class was decided without the per-finger set).
   bool weight_exact = false;
+  /// True: the figures are the soft contacts' N P alone, lower bounds of the pads' (the
+  /// classes are the pads' all the same; RatingOptions::pads_hull_only_to_decide).
+  bool weight_from_soft = false;
+  /// With weight_from_soft: those figures decide the classes for this approach only, not with
+  /// it reversed (with_reversed_approach then needs the pads' figures; GraspRater makes them).
+  bool reversed_classes_open = false;
   double com_offset = 0.0;      ///< m, distance of the centre of mass from the grasp line
   double max_com_offset = 0.0;  ///< m, the largest such distance it tolerates (see top)
 };
@@ -168,7 +185,8 @@ GraspRating rate_rated_contacts(const std::array<RatedContact, 2>& contacts, con
                                 const Eigen::Vector3d& approach = Eigen::Vector3d::Zero());
 
 /// The rating as seen with the approach axis reversed (swaps the approach-down figures and
-/// re-derives the hold class for the object's mass, kg).
+/// re-derives the hold class for the object's mass, kg). Not for a rating whose
+/// reversed_classes_open is set (its figures do not decide the reversed classes).
 GraspRating with_reversed_approach(GraspRating rating, double mass);
 
 /// Rates a grasp (the approach axis from the pads' axis_v). See the top of this header. Throws
@@ -221,6 +239,11 @@ class GraspRater {
   GraspRating rate_exact(const std::array<GraspContact, 2>& contacts,
                          const std::array<PadFrame, 2>& pads);
 
+  /// As rate, with the pads' figures where rate left the soft contacts' (weight_from_soft;
+  /// RatingOptions::pads_hull_only_to_decide): the rating rate_grasp gives without that option.
+  GraspRating rate_with_pads_figures(const std::array<GraspContact, 2>& contacts,
+                                     const std::array<PadFrame, 2>& pads);
+
   std::size_t contacts_rated() const { return contacts_.size(); }  ///< distinct contacts
   std::size_t grasps_rated() const { return grasps_.size(); }      ///< distinct contact pairs
   std::size_t requests() const { return requests_; }
@@ -235,11 +258,17 @@ class GraspRater {
   RatingOptions options_;
   const MeshContactContext* mesh_ = nullptr;
   std::map<ContactKey, RatedContact> contacts_;
+  enum class Figures { kAsOptions, kPads, kExact };
   GraspRating rate_with(const std::array<GraspContact, 2>& contacts,
-                        const std::array<PadFrame, 2>& pads, bool exact);
+                        const std::array<PadFrame, 2>& pads, Figures figures);
 
-  std::map<std::pair<ContactKey, ContactKey>, GraspRating> grasps_;
-  std::map<std::pair<ContactKey, ContactKey>, GraspRating> exact_grasps_;
+  // A pair's rating with the approach axis it was made for (to make it again).
+  struct PairRating {
+    GraspRating rating;
+    Eigen::Vector3d approach;
+  };
+  std::map<std::pair<ContactKey, ContactKey>, PairRating> grasps_;
+  std::map<std::pair<ContactKey, ContactKey>, PairRating> exact_grasps_;
   std::size_t requests_ = 0;
 };
 

@@ -46,4 +46,21 @@ HalfspaceHull per_finger_hull(const Eigen::Matrix<double, 6, Eigen::Dynamic>& fi
 /// the centre of mass at c: the grasp must apply -m g [down; 0], so per facet
 /// m g (-n_f . down) <= F d. Infinite when no facet limits it; 0 without force closure.
 double max_weight_along(const HalfspaceHull& hull, double force, const Eigen::Vector3d& down);
+
+/// N, upper bounds of the figures of check_weight (max_weight) and max_weight_along (along
+/// `down` and along -`down`) for the hull of `points`, from the hull of a subset of them:
+/// each facet n . x <= d of `inner`, moved out to the farthest of the points
+/// (n . x <= max_i n . p_i), is a halfspace holding the whole hull, so the figures it allows
+/// bound the whole hull's from above (the same per-facet conditions as above). Where a moved
+/// facet leaves the origin outside, every bound is 0; where `inner` has no facets (not full
+/// dimensional), every bound is infinite. Costs a product of the facets with the points, not
+/// a hull.
+struct WeightUpperBounds {
+  double max_weight = 0.0;
+  double along_down = 0.0;
+  double along_up = 0.0;
+};
+WeightUpperBounds weight_upper_bounds(const HalfspaceHull& inner,
+                                      const Eigen::Matrix<double, 6, Eigen::Dynamic>& points,
+                                      double force, const Eigen::Vector3d& down);
 }  // namespace quadgrasp
