@@ -101,6 +101,8 @@ nlohmann::json to_json(const PlannedGrasp& g, const Gripper& gripper,
     j["hold_class"] = to_string(r.hold_class);
     j["max_mass_approach_down"] = r.max_mass_approach_down;
     j["weight_exact"] = r.weight_exact;
+    // Only grasps past those plan reports carry the soft contacts' figures (plan.hpp).
+    if (r.weight_from_soft) j["weight_from_soft"] = true;
     j["com_offset"] = r.com_offset;
     j["max_com_offset"] = r.max_com_offset;
     j["hull_facets"] = r.hull_facets;
