@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 namespace quadgrasp {
 namespace {
@@ -186,16 +187,29 @@ PostureSearch::PostureSearch(const TriangleMesh& mesh, const std::vector<Surface
 
 PostureSearch::~PostureSearch() = default;
 
-const PostureSearch::Footprint& PostureSearch::footprint(int surface,
+PostureSearch::FootprintKey PostureSearch::footprint_key(int surface,
                                                          const Eigen::Vector3d& closing) {
   const Eigen::Vector3d line = line_direction(closing);
   std::array<long long, 3> q{};
   for (int i = 0; i < 3; ++i) q[static_cast<size_t>(i)] = std::llround(line(i) / kLineKeyQuantum);
-  auto& slot = footprints_[{surface, q}];
+  return {surface, q};
+}
+
+const PostureSearch::Footprint& PostureSearch::footprint(int surface,
+                                                         const Eigen::Vector3d& closing) {
+  auto& slot = footprints_[footprint_key(surface, closing)];
   if (!slot)
-    slot = build_footprint(mesh_, surfaces_[static_cast<size_t>(surface)], line,
+    slot = build_footprint(mesh_, surfaces_[static_cast<size_t>(surface)], line_direction(closing),
                            std::min(gripper_.pad_width, gripper_.pad_height));
   return *slot;
+}
+
+const PostureSearch::Footprint& PostureSearch::prepared_footprint(
+    int surface, const Eigen::Vector3d& closing) const {
+  const auto it = footprints_.find(footprint_key(surface, closing));
+  if (it == footprints_.end() || !it->second)
+    throw std::logic_error("posture search: a footprint was not prepared");
+  return *it->second;
 }
 
 Candidate PostureSearch::screened(Candidate c) const {
@@ -207,16 +221,24 @@ Candidate PostureSearch::screened(Candidate c) const {
 }
 
 SearchResult PostureSearch::search(const Candidate& paper_seed, const PostureRating& rate) {
+  SearchTrial trial = screen_seed(paper_seed);
+  prepare(trial);
+  screen_placements(trial);
+  return choose(trial, rate);
+}
+
+SearchTrial PostureSearch::screen_seed(const Candidate& paper_seed) const {
   // Two planes are taken along their common normal (aligned_to_normals), the paper's closing
   // line being tilted against them where their centroids are not opposite.
   std::optional<Candidate> aligned;
   if (options_.enabled && paper_seed.rejection == Rejection::kNone)
     aligned = aligned_to_normals(paper_seed);
-  const Candidate& seed = aligned ? *aligned : paper_seed;
-  SearchResult result;
-  result.candidate = screened(seed);
-  result.screened = 1;
-  const Rejection r = result.candidate.rejection;
+  SearchTrial trial;
+  trial.seed = aligned ? std::move(*aligned) : paper_seed;
+  const Candidate& seed = trial.seed;
+  trial.screened_seed = screened(seed);
+  trial.screened = 1;
+  const Rejection r = trial.screened_seed.rejection;
   // Only a posture the gripper cannot take at the paper's placement is searched (the cost:
   // every searched placement has contacts of its own to rate; search.hpp).
   // too_wide too: on two planes that are not parallel the width changes along the faces.
@@ -224,18 +246,49 @@ SearchResult PostureSearch::search(const Candidate& paper_seed, const PostureRat
   // the paper's postures.
   const bool paper_kind =
       seed.kind != CandidateKind::kWall && seed.kind != CandidateKind::kAntipodal;
-  const bool searchable =
+  trial.searchable =
       options_.enabled && paper_kind && seed.contacts.size() == 2 &&
       seed.rejection == Rejection::kNone &&
       (r == Rejection::kCollision || r == Rejection::kBelowSupport || r == Rejection::kTooWide);
-  if (!searchable) {
-    if (result.candidate.feasible() && result.candidate.contacts.size() == 2) {
-      result.rating = rate(result.candidate);
-      result.rated = 1;
-    }
-    return result;
-  }
+  if (!trial.searchable && trial.screened_seed.feasible() &&
+      trial.screened_seed.contacts.size() == 2)
+    trial.to_rate.push_back(trial.screened_seed);
+  return trial;
+}
 
+void PostureSearch::prepare(const SearchTrial& trial) {
+  if (!trial.searchable) return;
+  // The footprints screen_placements reads, in its order (a contact on an unknown surface
+  // ends the search there).
+  for (const Contact& contact : trial.seed.contacts) {
+    if (contact.surface < 0 || static_cast<size_t>(contact.surface) >= surfaces_.size()) return;
+    if (surfaces_[static_cast<size_t>(contact.surface)].type == SurfaceType::kPlane)
+      footprint(contact.surface, trial.seed.tcp.linear().col(0));
+  }
+}
+
+SearchResult PostureSearch::choose(const SearchTrial& trial, const PostureRating& rate) const {
+  SearchResult result;
+  result.candidate = trial.screened_seed;
+  result.screened = trial.screened;
+  std::optional<SearchResult> best;
+  for (const Candidate& c : trial.to_rate) {
+    std::optional<GraspRating> rating = rate(c);
+    ++result.rated;
+    if (!rating) continue;
+    if (!best || better(*rating, *best->rating)) best = SearchResult{c, rating, 0, 0};
+  }
+  if (best) {
+    result.candidate = std::move(best->candidate);
+    result.rating = std::move(best->rating);
+  }
+  return result;
+}
+
+void PostureSearch::screen_placements(SearchTrial& trial) const {
+  if (!trial.searchable) return;
+  const Candidate& seed = trial.seed;
+  const Rejection r = trial.screened_seed.rejection;
   const Eigen::Matrix3d frame = seed.tcp.linear();
   const Eigen::Vector3d x = frame.col(0), y0 = frame.col(1), z0 = frame.col(2);
   const Eigen::Vector3d t0 = seed.tcp.translation();
@@ -254,11 +307,10 @@ SearchResult PostureSearch::search(const Candidate& paper_seed, const PostureRat
   for (size_t i = 0; i < 2; ++i) {
     Side& s = sides[i];
     s.contact = seed.contacts[i];
-    if (s.contact.surface < 0 || static_cast<size_t>(s.contact.surface) >= surfaces_.size())
-      return result;
+    if (s.contact.surface < 0 || static_cast<size_t>(s.contact.surface) >= surfaces_.size()) return;
     s.surface = &surfaces_[static_cast<size_t>(s.contact.surface)];
     if (s.surface->type == SurfaceType::kPlane) {
-      s.print = &footprint(s.contact.surface, x);
+      s.print = &prepared_footprint(s.contact.surface, x);
       const auto [al, ah] = s.print->extent(y0, t0);
       const auto [bl, bh] = s.print->extent(z0, t0);
       a_lo = std::max(a_lo, al), a_hi = std::min(a_hi, ah);
@@ -292,7 +344,7 @@ SearchResult PostureSearch::search(const Candidate& paper_seed, const PostureRat
         const Eigen::Vector3d p = t0 + a * y0 + b * z0;
         any = any || fits(line_along(sides[1], p) - line_along(sides[0], p));
       }
-    if (!any || !(a_hi >= a_lo) || !(b_hi >= b_lo)) return result;
+    if (!any || !(a_hi >= a_lo) || !(b_hi >= b_lo)) return;
   }
 
   // The placements, nearest the centre of mass first.
@@ -359,29 +411,22 @@ SearchResult PostureSearch::search(const Candidate& paper_seed, const PostureRat
     return c;
   };
 
-  std::optional<SearchResult> best;
+  int to_rate = 0;
   for (const PlacementKey& k : keys) {
-    if (result.screened >= options_.max_screened || result.rated >= options_.max_rated) break;
+    if (trial.screened >= options_.max_screened || to_rate >= options_.max_rated) break;
     Candidate c;
     if (k.order == 0) {
-      c = result.candidate;  // the paper's placement, screened above
+      c = trial.screened_seed;  // the paper's placement, screened above
     } else {
       std::optional<Candidate> placed = place(k);
       if (!placed) continue;
       c = screened(std::move(*placed));
-      ++result.screened;
+      ++trial.screened;
     }
     if (!c.feasible()) continue;
-    std::optional<GraspRating> rating = rate(c);
-    ++result.rated;
-    if (!rating) continue;
-    if (!best || better(*rating, *best->rating)) best = SearchResult{std::move(c), rating, 0, 0};
+    trial.to_rate.push_back(std::move(c));
+    ++to_rate;
   }
-  if (best) {
-    result.candidate = std::move(best->candidate);
-    result.rating = std::move(best->rating);
-  }
-  return result;
 }
 
 }  // namespace quadgrasp

@@ -68,8 +68,21 @@ struct SearchResult {
   int rated = 0;                      ///< placements rated
 };
 
-/// The search over one object. Holds the patches' footprints (built on first use, per
-/// surface and closing line), so one instance serves every seed of a plan. Not thread-safe.
+/// What the search screens for one seed before it rates anything: which placements get
+/// rated depends on the screening alone (the first max_rated collision-free ones), so the
+/// screening can run ahead of the rating, and on several threads (plan --jobs).
+struct SearchTrial {
+  Candidate seed;                  ///< the posture searched around (aligned), unscreened
+  Candidate screened_seed;         ///< seed, screened
+  bool searchable = false;         ///< the seed is searched around (see the top)
+  std::vector<Candidate> to_rate;  ///< the collision-free postures to rate, in order
+  int screened = 0;                ///< placements screened (the seed's own included)
+};
+
+/// The search over one object. Holds the patches' footprints (built by prepare or search,
+/// per surface and closing line, the first request's kept), so one instance serves every
+/// seed of a plan. search and prepare are not thread-safe; screen_seed and, for a trial
+/// already prepared, screen_placements are (const, over immutable data).
 class PostureSearch {
  public:
   /// All references must outlive the instance.
@@ -85,10 +98,21 @@ class PostureSearch {
   /// or a pair test or the opening rejected it, searches around it (see the top).
   SearchResult search(const Candidate& seed, const PostureRating& rate);
 
+  /// search() in its steps: screen the seed, build the footprints its placements need (in
+  /// seed order, as search() would), screen the placements, then rate and keep the best.
+  /// choose(screen_placements(prepare(screen_seed(s)))) gives search(s)'s result.
+  SearchTrial screen_seed(const Candidate& seed) const;
+  void prepare(const SearchTrial& trial);
+  void screen_placements(SearchTrial& trial) const;
+  SearchResult choose(const SearchTrial& trial, const PostureRating& rate) const;
+
   struct Footprint;
 
  private:
+  using FootprintKey = std::pair<int, std::array<long long, 3>>;
+  static FootprintKey footprint_key(int surface, const Eigen::Vector3d& closing);
   const Footprint& footprint(int surface, const Eigen::Vector3d& closing);
+  const Footprint& prepared_footprint(int surface, const Eigen::Vector3d& closing) const;
   Candidate screened(Candidate c) const;
 
   const TriangleMesh& mesh_;
@@ -99,7 +123,7 @@ class PostureSearch {
   PostureSearchOptions options_;
   Eigen::Vector3d center_of_mass_;
   const MeshUnderPads* under_;  ///< the mesh the pads close onto (contacts = mesh), or null
-  std::map<std::pair<int, std::array<long long, 3>>, std::unique_ptr<Footprint>> footprints_;
+  std::map<FootprintKey, std::unique_ptr<Footprint>> footprints_;
 };
 
 }  // namespace quadgrasp
