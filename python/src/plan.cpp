@@ -147,8 +147,9 @@ PlanHandle run_plan(const MeshHandle& mesh, const py::object& gripper_spec, doub
                     const std::optional<double>& mass, const std::optional<std::string>& hand,
                     const std::string& postures, const std::string& contacts,
                     const std::string& weight_model, const py::object& support,
-                    double support_clearance) {
+                    double support_clearance, int jobs) {
   if (!(tolerance > 0.0)) throw UsageError("tolerance must be positive (metres)");
+  if (jobs < 1) throw UsageError("jobs must be at least 1 (threads)");
   if (mass && !(*mass > 0.0)) throw UsageError("mass must be positive (kg)");
   PlanOptions options =
       plan_options_for(PlanChoices{postures, contacts, weight_model, support, support_clearance},
@@ -162,6 +163,7 @@ PlanHandle run_plan(const MeshHandle& mesh, const py::object& gripper_spec, doub
     throw InputError(report.load.file,
                      "the mesh encloses no volume, so its mass is unknown: give --mass");
   options.segmentation.tolerance = tolerance;
+  options.jobs = jobs;
   {
     py::gil_scoped_release release;
     const auto start = Clock::now();
@@ -392,7 +394,7 @@ void bind_plan(py::module_& m) {
         py::arg("mass") = py::none(), py::arg("hand_frame") = py::none(),
         py::arg("postures") = "search", py::arg("contacts") = "mesh",
         py::arg("weight_model") = "patch", py::arg("support") = py::none(),
-        py::arg("support_clearance") = ScreeningOptions{}.support_clearance,
+        py::arg("support_clearance") = ScreeningOptions{}.support_clearance, py::arg("jobs") = 1,
         "Plans grasps on a Mesh (`quadgrasp plan`). gripper: a preset ('franka', "
         "'robotiq_2f85', 'generic'), a YAML path or a dict of the YAML keys. tolerance: the "
         "segmentation tolerance, m. mass: kg (default: volume x the mesh's density). "
@@ -400,7 +402,8 @@ void bind_plan(py::module_& m) {
         "('search' | 'paper'), contacts ('mesh' | 'fitted'), weight_model ('patch' | "
         "'point'), support (None, 'lowest' or (nx, ny, nz, d), object frame, m) and "
         "support_clearance (m): as the CLI's --postures, --contacts, --weight-model, "
-        "--support and --support-clearance. A plan "
+        "--support and --support-clearance. jobs: threads for the search's screening and "
+        "the ratings (--jobs; the plan is the same for any number). A plan "
         "without feasible grasps is returned (feasible_count 0), not raised. The GIL is "
         "released while planning.");
   m.def("gripper_presets", &gripper_preset_names, "Names of the shipped gripper presets.");

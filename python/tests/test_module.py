@@ -205,8 +205,8 @@ def test_validate_without_a_grasp_raises_no_grasp_error():
 
 
 def test_python_plan_options_equal_the_cli_options(tmp_path):
-    # The CLI's --postures, --contacts, --weight-model, --support and --support-clearance as
-    # keywords: the same JSON, every grasp and every number.
+    # The CLI's --postures, --contacts, --weight-model, --support, --support-clearance and
+    # --jobs as keywords: the same JSON, every grasp and every number.
     mesh = quadgrasp.load_mesh(str(SOUP_CAN))
     cases = [
         ({"postures": "paper"}, ["--postures", "paper"]),
@@ -215,6 +215,7 @@ def test_python_plan_options_equal_the_cli_options(tmp_path):
         ({"support": "lowest", "support_clearance": 0.004},
          ["--support", "lowest", "--support-clearance", 0.004]),
         ({"support": (0, 0, 2, -0.1)}, ["--support", "0,0,2,-0.1"]),
+        ({"jobs": 2}, []),  # threads do not change the plan
     ]
     for i, (keywords, flags) in enumerate(cases):
         out = tmp_path / f"can{i}.json"
@@ -224,5 +225,7 @@ def test_python_plan_options_equal_the_cli_options(tmp_path):
         assert without_timing(plan.to_json()) == without_timing(cli), keywords
     with pytest.raises(quadgrasp.UsageError):
         quadgrasp.plan(mesh, weight_model="area")
+    with pytest.raises(quadgrasp.UsageError):
+        quadgrasp.plan(mesh, jobs=0)
     with pytest.raises(quadgrasp.UsageError):
         quadgrasp.plan(mesh, support=(0, 0, 0, 1))

@@ -28,6 +28,9 @@
 namespace quadgrasp::cli {
 namespace {
 
+// --jobs above this is surely a typo (threads, not objects).
+constexpr int kMaxPlanJobs = 256;
+
 constexpr int kDefaultTop = 5;
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
@@ -151,6 +154,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     double duplicate_angle_deg = PlanOptions{}.duplicate_angle / kDegree;
     bool all_postures = false;
     bool exact_weight = false;
+    int jobs = 1;
     WorkLimits limits;
   };
   auto options = std::make_shared<Options>();
@@ -213,6 +217,11 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
   command->add_flag("--exact-weight", options->exact_weight,
                     "Give the listed grasps the exact per-finger weight figures, not the "
                     "conservative bounds where those decide the hold class (slower)");
+  command
+      ->add_option("--jobs,-j", options->jobs,
+                   "Threads for the posture search's screening and the ratings (default 1); "
+                   "the plan is the same for any number")
+      ->check(CLI::Range(1, kMaxPlanJobs));
   command->add_option("--out,-o", options->out, "Write the JSON to this file instead of stdout");
   command->add_option("--scene", options->scene,
                       "Also write a GLB scene: the object coloured by surface and the gripper "
@@ -254,6 +263,7 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     if (options->postures == "paper") plan_options = paper_method(plan_options);
     plan_options.exact_weight_top = options->all_postures ? -1 : options->top;
     plan_options.exact_weight_figures = options->exact_weight;
+    plan_options.jobs = options->jobs;
     plan_options.screening.support_clearance = options->support_clearance;
     if (options->support == "lowest") {
       plan_options.screening.support = lowest_support(object.mesh());

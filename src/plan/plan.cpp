@@ -7,6 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "quadgrasp/core/parallel.hpp"
 #include "quadgrasp/quality/mesh_contact.hpp"
 
 namespace quadgrasp {
@@ -41,31 +42,39 @@ int Plan::distinct_count() const {
                                         [](const PlannedGrasp& g) { return g.distinct(); }));
 }
 
-std::optional<GraspRating> rate_posture(GraspRater& rater, const std::vector<Surface>& surfaces,
-                                        const Gripper& gripper, const Candidate& c,
-                                        ContactModel contacts, WeightFigures figures) {
+std::optional<GraspRater::Request> rating_request(const std::vector<Surface>& surfaces,
+                                                  const Gripper& gripper, const Candidate& c,
+                                                  ContactModel contacts) {
   if (!c.feasible() || c.contacts.size() != 2) return std::nullopt;
-  std::array<GraspContact, 2> rated;
+  GraspRater::Request request;
   for (size_t i = 0; i < 2; ++i) {
     const Contact& k = c.contacts[i];
     if (k.surface >= static_cast<int>(surfaces.size()))
       throw std::logic_error("candidate contact names an unknown surface");
     // A contact on no surface (an antipodal sample on an unsegmented face) is rated on the mesh.
     const Surface* on = k.surface >= 0 ? &surfaces[static_cast<size_t>(k.surface)] : nullptr;
-    rated[i] = GraspContact{on, k.position, k.normal};
+    request.contacts[i] = GraspContact{on, k.position, k.normal};
   }
   // With mesh contacts the pads sit where the hand closes to (they touched the mesh there).
   const double opening = contacts == ContactModel::kMesh ? c.hand_opening() : c.width;
-  const std::array<PadFrame, 2> pads = pad_frames(gripper, c.tcp, opening);
+  request.pads = pad_frames(gripper, c.tcp, opening);
+  return request;
+}
+
+std::optional<GraspRating> rate_posture(GraspRater& rater, const std::vector<Surface>& surfaces,
+                                        const Gripper& gripper, const Candidate& c,
+                                        ContactModel contacts, WeightFigures figures) {
+  const std::optional<GraspRater::Request> r = rating_request(surfaces, gripper, c, contacts);
+  if (!r) return std::nullopt;
   switch (figures) {
     case WeightFigures::kExact:
-      return rater.rate_exact(rated, pads);
+      return rater.rate_exact(r->contacts, r->pads);
     case WeightFigures::kReported:
-      return rater.rate_with_pads_figures(rated, pads);
+      return rater.rate_with_pads_figures(r->contacts, r->pads);
     case WeightFigures::kRanking:
       break;
   }
-  return rater.rate(rated, pads);
+  return rater.rate(r->contacts, r->pads);
 }
 
 namespace {
@@ -176,9 +185,28 @@ Plan plan_grasps(const ObjectModel& object, const Gripper& gripper, const PlanOp
   };
   PostureSearch search(mesh, surfaces, object.collision, gripper, options.screening, options.search,
                        plan.center_of_mass, pads_close_on);
+  // The search in its steps (search.hpp): what gets rated depends on the screening alone,
+  // so the screening and then the ratings run ahead on options.jobs threads; choosing in seed
+  // order then reads the ratings as one thread would have made them.
+  std::vector<SearchTrial> trials(seeds.size());
+  parallel_for(seeds.size(), options.jobs,
+               [&](size_t i) { trials[i] = search.screen_seed(seeds[i]); });
+  for (const SearchTrial& t : trials) search.prepare(t);
+  parallel_for(trials.size(), options.jobs, [&](size_t i) { search.screen_placements(trials[i]); });
+  if (options.jobs > 1) {
+    const auto ahead_start = Clock::now();
+    std::vector<GraspRater::Request> requests;
+    for (const SearchTrial& t : trials)
+      for (const Candidate& c : t.to_rate)
+        if (std::optional<GraspRater::Request> r =
+                rating_request(surfaces, gripper, c, contact_model))
+          requests.push_back(std::move(*r));
+    rater.rate_ahead(requests, options.jobs);
+    rating_s += seconds_since(ahead_start);
+  }
   plan.grasps.reserve(seeds.size());
   for (size_t i = 0; i < seeds.size(); ++i) {
-    SearchResult r = search.search(seeds[i], rate);
+    SearchResult r = search.choose(trials[i], rate);
     plan.placements_screened += static_cast<size_t>(r.screened);
     plan.placements_rated += static_cast<size_t>(r.rated);
     PlannedGrasp g;

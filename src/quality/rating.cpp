@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <set>
 #include <stdexcept>
 
+#include "quadgrasp/core/parallel.hpp"
 #include "quadgrasp/quality/curvature.hpp"
 #include "quadgrasp/quality/mesh_contact.hpp"
 #include "quadgrasp/quality/weight.hpp"
@@ -336,6 +339,71 @@ GraspRating GraspRater::rate_exact(const std::array<GraspContact, 2>& contacts,
 GraspRating GraspRater::rate_with_pads_figures(const std::array<GraspContact, 2>& contacts,
                                                const std::array<PadFrame, 2>& pads) {
   return rate_with(contacts, pads, options_.exact_weight ? Figures::kExact : Figures::kPads);
+}
+
+void GraspRater::rate_ahead(const std::vector<Request>& requests, int jobs) {
+  if (options_.exact_weight) return;  // rate() asks for the exact cache: left to it
+  // Contacts first (a pair's rating reads its two), each from its first request.
+  struct ContactJob {
+    ContactKey key;
+    const GraspContact* contact;
+    const PadFrame* pad;
+  };
+  std::vector<ContactJob> contact_jobs;
+  std::set<ContactKey> queued;
+  for (const Request& r : requests)
+    for (size_t i = 0; i < 2; ++i) {
+      const ContactKey k = contact_key(r.contacts[i], r.pads[i]);
+      if (!contacts_.contains(k) && queued.insert(k).second)
+        contact_jobs.push_back({k, &r.contacts[i], &r.pads[i]});
+    }
+  std::vector<std::optional<RatedContact>> rated(contact_jobs.size());
+  parallel_for(contact_jobs.size(), jobs, [&](size_t j) {
+    const ContactJob& job = contact_jobs[j];
+    try {
+      rated[j] = mesh_ ? rate_contact_on_mesh(*job.contact, *job.pad, gripper_, *mesh_)
+                       : rate_contact(*job.contact, *job.pad, gripper_);
+    } catch (const std::exception&) {
+      // rate() meets it again, at the request that names it
+    }
+  });
+  for (size_t j = 0; j < contact_jobs.size(); ++j)
+    if (rated[j]) contacts_.emplace(contact_jobs[j].key, std::move(*rated[j]));
+  // Then the pairs whose contacts are both rated.
+  struct PairJob {
+    std::pair<ContactKey, ContactKey> key;
+    std::array<const RatedContact*, 2> ordered;
+    Eigen::Vector3d approach;
+  };
+  std::vector<PairJob> pair_jobs;
+  std::set<std::pair<ContactKey, ContactKey>> pairs_queued;
+  for (const Request& r : requests) {
+    const ContactKey k0 = contact_key(r.contacts[0], r.pads[0]);
+    const ContactKey k1 = contact_key(r.contacts[1], r.pads[1]);
+    const bool swap = k1 < k0;
+    const std::pair<ContactKey, ContactKey> key = swap ? std::pair{k1, k0} : std::pair{k0, k1};
+    const auto c0 = contacts_.find(k0), c1 = contacts_.find(k1);
+    if (c0 == contacts_.end() || c1 == contacts_.end() || grasps_.contains(key) ||
+        !pairs_queued.insert(key).second)
+      continue;
+    const RatedContact* first = &c0->second;
+    const RatedContact* second = &c1->second;
+    if (swap) std::swap(first, second);
+    pair_jobs.push_back({key, {first, second}, r.pads[0].axis_v});
+  }
+  std::vector<std::optional<GraspRating>> made(pair_jobs.size());
+  parallel_for(pair_jobs.size(), jobs, [&](size_t j) {
+    const PairJob& job = pair_jobs[j];
+    try {
+      made[j] = rate_rated_contacts({*job.ordered[0], *job.ordered[1]}, gripper_, center_of_mass_,
+                                    torque_scale_, mass_, options_, job.approach);
+    } catch (const std::exception&) {
+      // rate() meets it again
+    }
+  });
+  for (size_t j = 0; j < pair_jobs.size(); ++j)
+    if (made[j])
+      grasps_.emplace(pair_jobs[j].key, PairRating{std::move(*made[j]), pair_jobs[j].approach});
 }
 
 GraspRating GraspRater::rate_with(const std::array<GraspContact, 2>& contacts,

@@ -115,3 +115,25 @@ TEST(PlanCli, SupportAndPostureOptions) {
   const nlohmann::json k = nlohmann::json::parse(quadgrasp::testing::read_file(dir + "/n.json"));
   EXPECT_EQ(k["grasps"], j["grasps"]);
 }
+
+// --jobs runs the screening and the ratings on threads; the plan must not depend on it. The
+// mug: many seeds, wall postures whose mirrored postures share ratings, and pairs rated from
+// the first posture that names them.
+TEST(PlanCli, AnyNumberOfJobsGivesTheSamePlan) {
+  const std::string mug = quadgrasp::testing::test_data("ycb/025_mug.obj");
+  auto plan_without_timing = [&](int jobs) {
+    const auto r = run_cli("plan " + mug + " --mass 0.118 --top 8 --jobs " + std::to_string(jobs) +
+                           " --out -");
+    EXPECT_EQ(r.exit_status, kExitOk) << r.err;
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    j.erase("timing");
+    return j;
+  };
+  const nlohmann::json one = plan_without_timing(1);
+  ASSERT_GE(one["summary"]["contact_pairs_rated"].get<int>(), 100);  // a plan worth threading
+  for (const int jobs : {2, 3}) {
+    const nlohmann::json many = plan_without_timing(jobs);
+    EXPECT_EQ(many.dump(), one.dump()) << jobs << " jobs";
+  }
+  EXPECT_EQ(run_cli("plan " + mug + " --jobs 0").exit_status, kExitUsage);
+}

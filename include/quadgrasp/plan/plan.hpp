@@ -56,6 +56,9 @@ struct PlanOptions {
   /// pooled P's for those grasps, and for the others possibly the soft contacts' alone,
   /// GraspRating::weight_from_soft, which decide their classes all the same).
   bool exact_weight_figures = false;
+  /// Threads for the posture search's screening and the ratings (plan --jobs); the plan is
+  /// the same for any count (see plan_grasps).
+  int jobs = 1;
 };
 
 struct PlannedGrasp {
@@ -103,6 +106,13 @@ struct Plan {
 /// generators only (no wall or antipodal postures), its placements (no search) and its
 /// contacts on the fitted surfaces.
 PlanOptions paper_method(PlanOptions options);
+
+/// What the rater is asked for a feasible two-contact posture: its contacts and the pads'
+/// frames (rate_posture). nullopt for a posture that is not feasible or lacks two contacts.
+std::optional<GraspRater::Request> rating_request(const std::vector<Surface>& surfaces,
+                                                  const Gripper& gripper,
+                                                  const Candidate& candidate,
+                                                  ContactModel contacts = ContactModel::kMesh);
 
 /// The weight figures rate_posture asks the rater for: those the rater's options give
 /// (ranking: with RatingOptions::pads_hull_only_to_decide, possibly the soft contacts' alone),

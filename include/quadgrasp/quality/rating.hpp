@@ -244,6 +244,16 @@ class GraspRater {
   GraspRating rate_with_pads_figures(const std::array<GraspContact, 2>& contacts,
                                      const std::array<PadFrame, 2>& pads);
 
+  /// Rates ahead, on up to `jobs` threads, what rate() will be asked for these postures in
+  /// this order: each contact and contact pair not yet rated, from the first posture that
+  /// names it (as rate() would), so later rate() calls return exactly what they would have
+  /// without it. A rating that throws is left for rate() to throw again.
+  struct Request {
+    std::array<GraspContact, 2> contacts;
+    std::array<PadFrame, 2> pads;
+  };
+  void rate_ahead(const std::vector<Request>& requests, int jobs);
+
   std::size_t contacts_rated() const { return contacts_.size(); }  ///< distinct contacts
   std::size_t grasps_rated() const { return grasps_.size(); }      ///< distinct contact pairs
   std::size_t requests() const { return requests_; }
