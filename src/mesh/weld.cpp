@@ -71,19 +71,19 @@ class FlatMap {
 
   /// The value at key, inserted as `value` when absent; second: whether it was inserted.
   std::pair<Value*, bool> try_emplace(const Key& key, const Value& value) {
-    if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());
-    std::size_t i = slot(key);
-    if (used_[i]) return {&values_[i], false};
-    used_[i] = 1;
-    keys_[i] = key;
-    values_[i] = value;
+    if (2 * (size_ + 1) > slots_.size()) rehash(2 * slots_.size());
+    Slot& s = slots_[slot(key)];
+    if (s.used) return {&s.value, false};
+    s.used = true;
+    s.key = key;
+    s.value = value;
     ++size_;
-    return {&values_[i], true};
+    return {&s.value, true};
   }
   /// The value at key, or nullptr.
   Value* find(const Key& key) {
-    const std::size_t i = slot(key);
-    return used_[i] ? &values_[i] : nullptr;
+    Slot& s = slots_[slot(key)];
+    return s.used ? &s.value : nullptr;
   }
 
  private:
@@ -92,37 +92,86 @@ class FlatMap {
   // whose hashes differ only in high bits spread too.
   static constexpr std::uint64_t kGoldenRatio64 = 0x9E3779B97F4A7C15ULL;
 
+  // Key, value and flag side by side: a probe touches one cache line, not three arrays.
+  struct Slot {
+    Key key{};
+    Value value{};
+    bool used = false;
+  };
+
   // The slot holding key, or the empty slot where it would go.
   std::size_t slot(const Key& key) const {
-    const std::size_t mask = keys_.size() - 1;
+    const std::size_t mask = slots_.size() - 1;
     std::size_t i = static_cast<std::size_t>(
         (static_cast<std::uint64_t>(Hash{}(key)) * kGoldenRatio64) >> shift_);
-    while (used_[i] && !(keys_[i] == key)) i = (i + 1) & mask;
+    while (slots_[i].used && !(slots_[i].key == key)) i = (i + 1) & mask;
     return i;
   }
   void rehash(std::size_t capacity) {
     shift_ = 64 - std::countr_zero(capacity);
-    std::vector<Key> keys(capacity);
-    std::vector<Value> values(capacity);
-    std::vector<char> used(capacity, 0);
-    keys.swap(keys_);
-    values.swap(values_);
-    used.swap(used_);
-    for (std::size_t j = 0; j < used.size(); ++j) {
-      if (!used[j]) continue;
-      const std::size_t i = slot(keys[j]);
-      used_[i] = 1;
-      keys_[i] = keys[j];
-      values_[i] = values[j];
-    }
+    std::vector<Slot> slots(capacity);
+    slots.swap(slots_);
+    for (const Slot& s : slots)
+      if (s.used) slots_[slot(s.key)] = s;
   }
 
-  std::vector<Key> keys_;
-  std::vector<Value> values_;
-  std::vector<char> used_;
+  std::vector<Slot> slots_;
   std::size_t size_ = 0;
   int shift_ = 64;
 };
+
+// A set of grid cells that may hold a vertex, as one bit per hashed cell: no false negatives
+// (a cell inserted is always reported), some false positives. The weld asks it about the
+// coarse cells around a position before looking up the 27 fine cells one by one: most new
+// vertices have no neighbour, and a few bits in cache answer that.
+class CellBits {
+ public:
+  explicit CellBits(std::size_t bits)
+      : words_(std::bit_ceil(std::max<std::size_t>(bits, kWordBits)) / kWordBits),
+        mask_(words_.size() * kWordBits - 1) {}
+  void insert(const CellKey& k) {
+    const std::size_t b = index(k);
+    words_[b / kWordBits] |= std::uint64_t{1} << (b % kWordBits);
+  }
+  bool may_contain(const CellKey& k) const {
+    const std::size_t b = index(k);
+    return (words_[b / kWordBits] >> (b % kWordBits)) & 1u;
+  }
+
+ private:
+  static constexpr std::size_t kWordBits = 64;
+  static constexpr std::uint64_t kGoldenRatio64 = 0x9E3779B97F4A7C15ULL;
+  std::size_t index(const CellKey& k) const {
+    return static_cast<std::size_t>((static_cast<std::uint64_t>(CellHash{}(k)) * kGoldenRatio64) >>
+                                    32) &
+           mask_;
+  }
+  std::vector<std::uint64_t> words_;
+  std::size_t mask_;
+};
+
+// The coarse cells are kCoarseCellShift binary orders bigger than the weld's cells (the
+// tolerance): the 3 x 3 x 3 fine cells around a position lie in at most 2 x 2 x 2 of them,
+// usually 1 or 2. Bits of the coarse-cell set per input corner: at 1M faces (3M corners,
+// 0.5M vertices) 16M bits, 2 MB, about 3% set.
+constexpr int kCoarseCellShift = 3;
+constexpr std::size_t kCoarseBitsPerCorner = 4;
+
+CellKey coarse(const CellKey& k) {
+  // Arithmetic shifts: the floor of the division, negative cells included.
+  return {k.x >> kCoarseCellShift, k.y >> kCoarseCellShift, k.z >> kCoarseCellShift};
+}
+
+// Whether any fine cell within one of key (in each axis) may hold a vertex.
+bool neighbourhood_may_be_occupied(const CellBits& occupied, const CellKey& key) {
+  const CellKey lo = coarse({key.x - 1, key.y - 1, key.z - 1});
+  const CellKey hi = coarse({key.x + 1, key.y + 1, key.z + 1});
+  for (std::int64_t x = lo.x; x <= hi.x; ++x)
+    for (std::int64_t y = lo.y; y <= hi.y; ++y)
+      for (std::int64_t z = lo.z; z <= hi.z; ++z)
+        if (occupied.may_contain({x, y, z})) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -151,6 +200,7 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
     int first = -1, last = -1;
   };
   FlatMap<CellKey, CellList, CellHash> grid(static_cast<size_t>(n) / kCornersPerVertex);
+  CellBits occupied(static_cast<size_t>(n) * kCoarseBitsPerCorner);
   std::vector<int> next_in_cell;
   std::vector<int> remap(static_cast<size_t>(n), -1);
   FlatMap<ExactKey, int, ExactHash> exact_vertex(static_cast<size_t>(n) / kCornersPerVertex);
@@ -176,7 +226,9 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
       }
       const CellKey key = key_of(p);
       int found = -1;
-      for (std::int64_t dx = -1; dx <= 1 && found < 0; ++dx) {
+      // Skipping an empty neighbourhood skips only lookups that would find nothing.
+      const bool search = neighbourhood_may_be_occupied(occupied, key);
+      for (std::int64_t dx = -1; search && dx <= 1 && found < 0; ++dx) {
         for (std::int64_t dy = -1; dy <= 1 && found < 0; ++dy) {
           for (std::int64_t dz = -1; dz <= 1 && found < 0; ++dz) {
             const CellList* cell = grid.find({key.x + dx, key.y + dy, key.z + dz});
@@ -195,6 +247,7 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
         result.mesh.vertices.push_back(p);
         next_in_cell.push_back(-1);
         CellList& cell = *grid.try_emplace(key, CellList{}).first;
+        occupied.insert(coarse(key));
         if (cell.last >= 0)
           next_in_cell[static_cast<size_t>(cell.last)] = found;
         else
