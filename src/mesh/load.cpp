@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -59,21 +60,63 @@ void check_face_limit(const aiScene& scene, const std::string& name, long limit)
   if (faces > limit) throw InputError(name, over_limit(faces, limit));
 }
 
-// A binary STL states its triangle count at byte 80: refuse a huge one before reading it.
-// (An ASCII STL starts with "solid"; some binary ones do too, so the count must also match
-// the file size, 84 + 50 n bytes, to be believed.)
-void check_binary_stl_header(const std::string& path, long limit) {
-  constexpr std::uintmax_t kHeaderBytes = 84, kTriangleBytes = 50;
-  if (limit <= 0) return;
+// A binary STL: an 80-byte header, the triangle count (uint32), then 50 bytes a triangle:
+// its normal and three corners (float x, y, z each), and a 16-bit attribute. All
+// little-endian, as the format defines (and as Assimp reads them: raw, on this host).
+constexpr std::uintmax_t kStlHeaderBytes = 84, kStlTriangleBytes = 50;
+constexpr std::size_t kStlCountOffset = 80, kStlCornersOffset = 12;  // bytes
+
+// The triangle count of the binary STL at path: nullopt unless the file is one, i.e. its size
+// is exactly 84 + 50 n bytes for the count n at byte 80 (an ASCII STL starts with "solid";
+// some binary ones do too, so only the size is believed). Assimp tests the same, modulo 2^32.
+std::optional<std::uint32_t> binary_stl_triangles(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  char header[kHeaderBytes];
-  if (!in.read(header, sizeof header)) return;
+  char header[kStlHeaderBytes];
+  if (!in.read(header, sizeof header)) return std::nullopt;
   std::uint32_t count = 0;
-  std::memcpy(&count, header + 80, sizeof count);  // little-endian, as the format defines
+  std::memcpy(&count, header + kStlCountOffset, sizeof count);
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec || size != kHeaderBytes + kTriangleBytes * count) return;
-  if (static_cast<long>(count) > limit) throw InputError(path, over_limit(count, limit));
+  if (ec || size != kStlHeaderBytes + kStlTriangleBytes * count) return std::nullopt;
+  return count;
+}
+
+// A binary STL states its triangle count: refuse a huge one before reading it.
+void check_binary_stl_header(const std::string& path, std::optional<std::uint32_t> count,
+                             long limit) {
+  if (limit > 0 && count && static_cast<long>(*count) > limit)
+    throw InputError(path, over_limit(static_cast<long>(*count), limit));
+}
+
+// The corners of a binary STL of `count` (> 0) triangles, read straight from the file: the
+// soup Assimp's STL reader makes (three corners a triangle, in the file's order, as floats;
+// Assimp 5.2's pre-transform copies them unchanged under its identity transforms), without
+// its scene, normals, per-face index arrays and the post-processing copy (about 400 bytes a
+// triangle more, and most of the load's time at 1M faces). tests/test_load.cpp checks the
+// result is bit for bit Assimp's.
+void read_binary_stl(const std::string& path, std::uint32_t count,
+                     std::vector<Eigen::Vector3d>& positions, std::vector<Eigen::Vector3i>& faces) {
+  constexpr std::size_t kChunkTriangles = 4096;  // read a few hundred KB at a time
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(kStlHeaderBytes));
+  positions.reserve(3 * static_cast<std::size_t>(count));
+  faces.reserve(count);
+  std::vector<char> chunk(kChunkTriangles * kStlTriangleBytes);
+  for (std::size_t done = 0; done < count;) {
+    const std::size_t n = std::min<std::size_t>(kChunkTriangles, count - done);
+    if (!in.read(chunk.data(), static_cast<std::streamsize>(n * kStlTriangleBytes)))
+      throw InputError(path, "cannot read mesh (read error)");
+    for (std::size_t t = 0; t < n; ++t) {
+      float corners[9];
+      std::memcpy(corners, chunk.data() + t * kStlTriangleBytes + kStlCornersOffset,
+                  sizeof corners);
+      for (int c = 0; c < 3; ++c)
+        positions.emplace_back(corners[3 * c], corners[3 * c + 1], corners[3 * c + 2]);
+      const int first = static_cast<int>(3 * (done + t));
+      faces.emplace_back(first, first + 1, first + 2);
+    }
+    done += n;
+  }
 }
 
 // Collects every triangle of every mesh in the (pre-transformed) scene.
@@ -150,6 +193,23 @@ LengthUnit likely_unit(double diagonal_as_metres) {
   return best;
 }
 
+LoadReport start_report(const std::string& name, const std::string& format,
+                        const LoadOptions& options) {
+  LoadReport report;
+  report.file = name;
+  report.format = format;
+  report.unit_assumed = !options.unit.has_value();
+  report.unit = options.unit.value_or(LengthUnit::kMetre);
+  if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
+    throw InputError(name, "scale must be a positive finite number");
+  }
+  report.scale_to_metres = metres_per(report.unit) * options.scale;
+  return report;
+}
+
+LoadedMesh finish_soup(std::vector<Eigen::Vector3d> positions, std::vector<Eigen::Vector3i> faces,
+                       LoadReport report, const std::string& name, const LoadOptions& options);
+
 LoadedMesh finish(const aiScene* scene, Assimp::Importer& importer, const std::string& name,
                   const std::string& format, const LoadOptions& options) {
   if (scene == nullptr) throw_read_error(importer, name);
@@ -160,21 +220,19 @@ LoadedMesh finish(const aiScene* scene, Assimp::Importer& importer, const std::s
     throw InputError(name, std::string("cannot read mesh (") + e.what() + ")");
   }
   if (scene == nullptr) throw_read_error(importer, name);
-  LoadedMesh out;
-  LoadReport& report = out.report;
-  report.file = name;
-  report.format = format;
-  report.unit_assumed = !options.unit.has_value();
-  report.unit = options.unit.value_or(LengthUnit::kMetre);
-  if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
-    throw InputError(name, "scale must be a positive finite number");
-  }
-  report.scale_to_metres = metres_per(report.unit) * options.scale;
+  LoadReport report = start_report(name, format, options);
   check_face_limit(*scene, name, options.max_faces);
-
   std::vector<Eigen::Vector3d> positions;
   std::vector<Eigen::Vector3i> faces;
   collect_triangles(*scene, positions, faces, report);
+  return finish_soup(std::move(positions), std::move(faces), std::move(report), name, options);
+}
+
+LoadedMesh finish_soup(std::vector<Eigen::Vector3d> positions, std::vector<Eigen::Vector3i> faces,
+                       LoadReport report_in, const std::string& name, const LoadOptions& options) {
+  LoadedMesh out;
+  LoadReport& report = out.report;
+  report = std::move(report_in);
   report.input_vertices = static_cast<int>(positions.size());
   report.input_faces = static_cast<int>(faces.size());
   if (faces.empty()) {
@@ -295,7 +353,17 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (const auto problem = detail::ply_problem(bytes)) throw InputError(path, *problem);
   }
-  if (ext == "stl") check_binary_stl_header(path, options.max_faces);
+  if (ext == "stl") {
+    const std::optional<std::uint32_t> triangles = binary_stl_triangles(path);
+    check_binary_stl_header(path, triangles, options.max_faces);
+    if (triangles && *triangles > 0) {  // Assimp refuses an empty one: its message, below
+      LoadReport report = start_report(path, ext, options);
+      std::vector<Eigen::Vector3d> positions;
+      std::vector<Eigen::Vector3i> faces;
+      read_binary_stl(path, *triangles, positions, faces);
+      return finish_soup(std::move(positions), std::move(faces), std::move(report), path, options);
+    }
+  }
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFile(path, kReadFlags);
