@@ -79,7 +79,12 @@ LoadedMesh load_mesh_from_options(const MeshOptions& options) {
 
 MeshInput describe_mesh_input(LoadedMesh loaded, double density) {
   MeshInput input{std::move(loaded), {}, {}};
-  input.topology = compute_topology(input.loaded.mesh);
+  if (input.loaded.topology) {  // the loader's, of this very mesh
+    input.topology = std::move(*input.loaded.topology);
+    input.loaded.topology.reset();
+  } else {
+    input.topology = compute_topology(input.loaded.mesh);
+  }
   input.report = describe_mesh(input.loaded, input.topology, density);
   print_warnings(input.report.warnings);
 #if defined(__GLIBC__)

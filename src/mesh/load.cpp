@@ -193,6 +193,64 @@ LengthUnit likely_unit(double diagonal_as_metres) {
   return best;
 }
 
+void check_soup(const std::vector<Eigen::Vector3d>& positions,
+                const std::vector<Eigen::Vector3i>& faces) {
+  const int n = static_cast<int>(positions.size());
+  for (size_t f = 0; f < faces.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = faces[f][k];
+      if (v < 0 || v >= n) {
+        throw InputError("", "face " + std::to_string(f) + " indexes vertex " + std::to_string(v) +
+                                 ", which does not exist (" + std::to_string(n) + " vertices)");
+      }
+      if (!positions[static_cast<size_t>(v)].allFinite()) {
+        throw InputError(
+            "", "vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)");
+      }
+    }
+  }
+}
+
+// clean_mesh() after the weld. `topology`, when given, receives the result's topology if
+// orienting computed it and flipped no face (then it is the result's own).
+TriangleMesh clean_welded(WeldResult welded, std::size_t input_faces, bool orient,
+                          LoadReport& report, std::optional<Topology>* topology) {
+  report.welded_vertices = welded.welded_vertices;
+  report.unused_vertices = welded.unused_vertices;
+  CleanFacesResult cleaned = drop_bad_faces(welded.mesh);
+  welded = {};  // its mesh is copied: released before orienting
+  report.degenerate_faces = cleaned.degenerate_faces;
+  report.duplicate_faces = cleaned.duplicate_faces;
+  report.zero_area_faces = cleaned.zero_area_faces;
+  if (cleaned.mesh.empty()) {
+    throw InputError("", "every face is degenerate (" + std::to_string(input_faces) +
+                             " faces, none with three distinct vertices)");
+  }
+  if (report.degenerate_faces > 0) {
+    report.warnings.push_back(std::to_string(report.degenerate_faces) +
+                              " degenerate faces dropped");
+  }
+  if (report.duplicate_faces > 0) {
+    report.warnings.push_back(std::to_string(report.duplicate_faces) + " duplicate faces dropped");
+  }
+  if (!orient) return std::move(cleaned.mesh);
+  Orientation oriented = orient_outward(std::move(cleaned.mesh));
+  report.flipped_faces = oriented.flipped_faces;
+  report.inverted_components = oriented.inverted_components;
+  if (oriented.inverted_components > 0) {
+    report.warnings.push_back("mesh was inside-out (" +
+                              std::to_string(oriented.inverted_components) +
+                              " closed components): winding reversed");
+  } else if (oriented.flipped_faces > 0) {
+    report.warnings.push_back(std::to_string(oriented.flipped_faces) +
+                              " faces had inconsistent winding: reversed");
+  }
+  // No face flipped: no face changed (a face flipped twice is as it was).
+  if (topology != nullptr && oriented.flipped_faces == 0)
+    *topology = std::move(oriented.input_topology);
+  return std::move(oriented.mesh);
+}
+
 LoadReport start_report(const std::string& name, const std::string& format,
                         const LoadOptions& options) {
   LoadReport report;
@@ -225,6 +283,7 @@ LoadedMesh finish(const aiScene* scene, Assimp::Importer& importer, const std::s
   std::vector<Eigen::Vector3d> positions;
   std::vector<Eigen::Vector3i> faces;
   collect_triangles(*scene, positions, faces, report);
+  importer.FreeScene();  // copied: released before cleaning
   return finish_soup(std::move(positions), std::move(faces), std::move(report), name, options);
 }
 
@@ -244,7 +303,12 @@ LoadedMesh finish_soup(std::vector<Eigen::Vector3d> positions, std::vector<Eigen
   // Check before scaling so a NaN is reported as such, and scale into metres.
   for (Eigen::Vector3d& p : positions) p *= report.scale_to_metres;
   try {
-    out.mesh = clean_mesh(positions, faces, options.orient, report);
+    check_soup(positions, faces);
+    WeldResult welded = weld_vertices(positions, faces, kWeldRelativeTolerance);
+    const std::size_t input_faces = faces.size();
+    positions = {};  // the soup is not needed past the weld
+    faces = {};
+    out.mesh = clean_welded(std::move(welded), input_faces, options.orient, report, &out.topology);
   } catch (const InputError& e) {
     throw InputError(name, e.problem());
   }
@@ -281,51 +345,9 @@ LoadedMesh finish_soup(std::vector<Eigen::Vector3d> positions, std::vector<Eigen
 TriangleMesh clean_mesh(const std::vector<Eigen::Vector3d>& positions,
                         const std::vector<Eigen::Vector3i>& faces, bool orient,
                         LoadReport& report) {
-  const int n = static_cast<int>(positions.size());
-  for (size_t f = 0; f < faces.size(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int v = faces[f][k];
-      if (v < 0 || v >= n) {
-        throw InputError("", "face " + std::to_string(f) + " indexes vertex " + std::to_string(v) +
-                                 ", which does not exist (" + std::to_string(n) + " vertices)");
-      }
-      if (!positions[static_cast<size_t>(v)].allFinite()) {
-        throw InputError(
-            "", "vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)");
-      }
-    }
-  }
-  WeldResult welded = weld_vertices(positions, faces, kWeldRelativeTolerance);
-  report.welded_vertices = welded.welded_vertices;
-  report.unused_vertices = welded.unused_vertices;
-  CleanFacesResult cleaned = drop_bad_faces(welded.mesh);
-  report.degenerate_faces = cleaned.degenerate_faces;
-  report.duplicate_faces = cleaned.duplicate_faces;
-  report.zero_area_faces = cleaned.zero_area_faces;
-  if (cleaned.mesh.empty()) {
-    throw InputError("", "every face is degenerate (" + std::to_string(faces.size()) +
-                             " faces, none with three distinct vertices)");
-  }
-  if (report.degenerate_faces > 0) {
-    report.warnings.push_back(std::to_string(report.degenerate_faces) +
-                              " degenerate faces dropped");
-  }
-  if (report.duplicate_faces > 0) {
-    report.warnings.push_back(std::to_string(report.duplicate_faces) + " duplicate faces dropped");
-  }
-  if (!orient) return std::move(cleaned.mesh);
-  Orientation oriented = orient_outward(cleaned.mesh);
-  report.flipped_faces = oriented.flipped_faces;
-  report.inverted_components = oriented.inverted_components;
-  if (oriented.inverted_components > 0) {
-    report.warnings.push_back("mesh was inside-out (" +
-                              std::to_string(oriented.inverted_components) +
-                              " closed components): winding reversed");
-  } else if (oriented.flipped_faces > 0) {
-    report.warnings.push_back(std::to_string(oriented.flipped_faces) +
-                              " faces had inconsistent winding: reversed");
-  }
-  return std::move(oriented.mesh);
+  check_soup(positions, faces);
+  return clean_welded(weld_vertices(positions, faces, kWeldRelativeTolerance), faces.size(), orient,
+                      report, nullptr);
 }
 
 LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 #include <queue>
+#include <utility>
 
 namespace quadgrasp {
 namespace {
@@ -120,12 +121,13 @@ Topology compute_topology(const TriangleMesh& mesh) {
   return topo;
 }
 
-Orientation orient_outward(const TriangleMesh& mesh) {
+Orientation orient_outward(TriangleMesh mesh) {
   Orientation result;
-  result.mesh = mesh;
+  result.mesh = std::move(mesh);
   TriangleMesh& out = result.mesh;
-  const int face_count = mesh.face_count();
-  const Topology topo = compute_topology(mesh);
+  const int face_count = out.face_count();
+  result.input_topology = compute_topology(out);  // of the mesh as given: before any flip
+  const Topology& topo = result.input_topology;
 
   // Breadth-first over the dual graph: a neighbour that traverses the shared edge in the same
   // direction as an already-fixed face gets flipped.

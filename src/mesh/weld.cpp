@@ -202,6 +202,10 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
   FlatMap<CellKey, CellList, CellHash> grid(static_cast<size_t>(n) / kCornersPerVertex);
   CellBits occupied(static_cast<size_t>(n) * kCoarseBitsPerCorner);
   std::vector<int> next_in_cell;
+  // At most one output vertex a corner: reserved (address space; only the pages written are
+  // touched), the arrays are not copied as they grow.
+  result.mesh.vertices.reserve(static_cast<size_t>(n));
+  next_in_cell.reserve(static_cast<size_t>(n));
   std::vector<int> remap(static_cast<size_t>(n), -1);
   FlatMap<ExactKey, int, ExactHash> exact_vertex(static_cast<size_t>(n) / kCornersPerVertex);
   auto key_of = [&](const Eigen::Vector3d& p) {
@@ -299,7 +303,7 @@ CleanFacesResult drop_bad_faces(const TriangleMesh& mesh) {
     const int g = *first;
     if (parity(t) != parity(mesh.faces[static_cast<size_t>(g)])) fin[static_cast<size_t>(g)] = 1;
   }
-  result.mesh.vertices = mesh.vertices;
+  result.mesh.faces.reserve(mesh.faces.size());  // no copies as it grows
   for (int f = 0; f < mesh.face_count(); ++f) {
     if (!keep[static_cast<size_t>(f)]) continue;
     if (fin[static_cast<size_t>(f)]) {
@@ -312,6 +316,7 @@ CleanFacesResult drop_bad_faces(const TriangleMesh& mesh) {
   // Vertices only dropped faces used are dropped too, keeping the order.
   std::vector<int> remap(mesh.vertices.size(), -1);
   std::vector<Eigen::Vector3d> kept;
+  kept.reserve(mesh.vertices.size());
   for (Eigen::Vector3i& t : result.mesh.faces) {
     for (int k = 0; k < 3; ++k) {
       int& r = remap[static_cast<size_t>(t[k])];

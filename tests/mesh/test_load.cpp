@@ -344,3 +344,29 @@ TEST(LoadMesh, BinaryStlReadDirectlyIsBitForBitAssimps) {
     }
   }
 }
+
+// The loader hands over the topology orienting computed only when no face was flipped, and
+// then it is the mesh's own.
+TEST(LoadMesh, TopologyFromTheLoaderIsTheMeshs) {
+  const std::string dir = temp_dir("loader_topology");
+  write_text(dir + "/inside_out.obj",
+             "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 2 3 4\nf 1 3 4\n");
+  for (const std::string& path : {test_data("ycb/005_tomato_soup_can.stl"),
+                                  test_data("ycb/025_mug.obj"), test_data("bad/open_sheet.obj"),
+                                  test_data("bad/nonmanifold_fan.obj"), dir + "/inside_out.obj"}) {
+    SCOPED_TRACE(path);
+    LoadOptions options;
+    options.unit = LengthUnit::kMillimetre;
+    const LoadedMesh loaded = load_mesh(path, options);
+    const Topology expected = compute_topology(loaded.mesh);
+    EXPECT_EQ(loaded.topology.has_value(), loaded.report.flipped_faces == 0);
+    if (!loaded.topology) continue;
+    const Topology& t = *loaded.topology;
+    EXPECT_EQ(t.face_neighbors, expected.face_neighbors);
+    EXPECT_EQ(t.boundary_edges, expected.boundary_edges);
+    EXPECT_EQ(t.nonmanifold_edges, expected.nonmanifold_edges);
+    EXPECT_EQ(t.inconsistent_edges, expected.inconsistent_edges);
+    EXPECT_EQ(t.face_component, expected.face_component);
+    EXPECT_EQ(t.component_count, expected.component_count);
+  }
+}

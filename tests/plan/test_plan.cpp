@@ -231,7 +231,7 @@ TEST(Plan, NarrowWidthOfARoundedBoxBeatsAGraspOntoItsEdges) {
 TEST(Plan, JsonIsDeterministicApartFromTiming) {
   const Object box = make_object(make_box({0.04, 0.05, 0.07}, 3));
   const Gripper g = test_gripper();
-  LoadedMesh loaded{box.mesh, {}};
+  LoadedMesh loaded{box.mesh, {}, {}};
   const MeshReport report = describe_mesh(loaded, box.topology);
   auto json_of = [&]() {
     Plan p = plan_grasps(box.mesh, box.topology, box.mass, g);

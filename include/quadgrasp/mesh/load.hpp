@@ -17,6 +17,7 @@
 
 #include "quadgrasp/core/units.hpp"
 #include "quadgrasp/mesh/mesh.hpp"
+#include "quadgrasp/mesh/topology.hpp"
 
 namespace quadgrasp {
 
@@ -64,6 +65,9 @@ struct LoadReport {
 struct LoadedMesh {
   TriangleMesh mesh;
   LoadReport report;
+  /// The mesh's topology when the loader has it at hand (orienting computed it and flipped no
+  /// face): the same as compute_topology(mesh), not computed twice. Else nullopt.
+  std::optional<Topology> topology;
 };
 
 /// Loads the mesh file at path. See the top of this header.

@@ -46,11 +46,14 @@ struct Orientation {
   TriangleMesh mesh;            ///< consistently wound, outward where the component is closed
   int flipped_faces = 0;        ///< faces whose winding was reversed
   int inverted_components = 0;  ///< closed components that were inside-out as a whole
+  /// The topology of the mesh as given, computed on the way: also the result's own when
+  /// flipped_faces == 0 (no face changed).
+  Topology input_topology;
 };
 
 /// Makes the winding consistent across manifold edges (breadth-first over the dual graph,
 /// lowest face index first, so the result is deterministic) and turns every closed
 /// component whose signed volume is negative outward.
-Orientation orient_outward(const TriangleMesh& mesh);
+Orientation orient_outward(TriangleMesh mesh);
 
 }  // namespace quadgrasp
