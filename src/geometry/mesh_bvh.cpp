@@ -33,8 +33,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // From this many faces on, Embree's Morton-code build (RTC_BUILD_QUALITY_LOW) instead of its
 // SAH build: at 1M faces the plan's peak memory is 48 MB less (505 -> 457 MB). Its boxes cull
 // a little less tightly, which only costs time (the queries' results do not depend on the
-// hierarchy): about 3% of the 16k-face mug's plan, where memory does not matter.
-constexpr int kMortonBuildFaces = 250000;
+// hierarchy): about 3% of the 16k-face mug's plan. The SAH build's own cost grows faster: on
+// 60k- and 100k-face ellipsoids the Morton build's plan takes 6% fewer instructions
+// (docs/profile.md, branch speedB).
+constexpr int kMortonBuildFaces = 50000;
 
 // Embree's intersection context, extended by the query (Embree passes the context pointer
 // through to the user callbacks unchanged; the standard way to carry per-query data).
