@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <tuple>
 #include <utility>
 
 namespace quadgrasp {
@@ -50,13 +51,6 @@ ExactKey exact_key(const Eigen::Vector3d& p) {
 // Corners of a closed triangle mesh per vertex, about: 2 faces a vertex (Euler's formula),
 // 3 corners a face. A triangle soup's corners over this are its distinct positions.
 constexpr std::size_t kCornersPerVertex = 6;
-
-struct TripleHash {
-  size_t operator()(const std::array<int, 3>& t) const {
-    return static_cast<size_t>(t[0]) * 1000003u ^ static_cast<size_t>(t[1]) * 998244353u ^
-           static_cast<size_t>(t[2]);
-  }
-};
 
 // An open-addressing hash map (linear probing, power-of-two capacity, grown at half full):
 // the weld's lookups, one or two per input vertex, without a heap node per key (an STL file
@@ -277,31 +271,65 @@ WeldResult weld_vertices(const std::vector<Eigen::Vector3d>& positions,
 CleanFacesResult drop_bad_faces(const TriangleMesh& mesh) {
   CleanFacesResult result;
   // First occurrence of each vertex set, and whether a copy with the opposite winding exists:
-  // a face and its reverse are a zero-volume fin (scans have them) and both go.
-  FlatMap<std::array<int, 3>, int, TripleHash> first_face(mesh.faces.size());
-  std::vector<char> keep(mesh.faces.size(), 0);
-  std::vector<char> fin(mesh.faces.size(), 0);
+  // a face and its reverse are a zero-volume fin (scans have them) and both go. The faces
+  // are grouped by their lowest vertex (a counting sort, in face order) and each group sorted
+  // by the other two and the face: copies of a vertex set are then adjacent, the first the
+  // earliest face, without a hash table over all faces (a cache miss a face at 1M).
   auto parity = [](const Eigen::Vector3i& t) {
     // Winding relative to sorted order: even (0) or odd (1) permutation.
     int inversions = (t[0] > t[1]) + (t[0] > t[2]) + (t[1] > t[2]);
     return inversions % 2;
   };
-  for (int f = 0; f < mesh.face_count(); ++f) {
-    const Eigen::Vector3i& t = mesh.faces[static_cast<size_t>(f)];
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+  auto sorted_of = [](const Eigen::Vector3i& t) {
+    std::array<int, 3> sorted = {t[0], t[1], t[2]};
+    std::sort(sorted.begin(), sorted.end());
+    return sorted;
+  };
+  auto degenerate = [](const Eigen::Vector3i& t) {
+    return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+  };
+  struct Entry {
+    int mid, hi, face;
+  };
+  std::vector<int> start(mesh.vertices.size() + 1, 0);
+  for (const Eigen::Vector3i& t : mesh.faces) {
+    if (degenerate(t)) {
       ++result.degenerate_faces;
       continue;
     }
-    std::array<int, 3> sorted = {t[0], t[1], t[2]};
-    std::sort(sorted.begin(), sorted.end());
-    const auto [first, inserted] = first_face.try_emplace(sorted, f);
-    if (inserted) {
-      keep[static_cast<size_t>(f)] = 1;
-      continue;
+    ++start[static_cast<size_t>(std::min({t[0], t[1], t[2]})) + 1];
+  }
+  for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  std::vector<Entry> entries(static_cast<size_t>(start.back()));
+  {
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (int f = 0; f < mesh.face_count(); ++f) {
+      const Eigen::Vector3i& t = mesh.faces[static_cast<size_t>(f)];
+      if (degenerate(t)) continue;
+      const std::array<int, 3> sorted = sorted_of(t);
+      entries[static_cast<size_t>(next[static_cast<size_t>(sorted[0])]++)] = {sorted[1], sorted[2],
+                                                                              f};
     }
-    ++result.duplicate_faces;
-    const int g = *first;
-    if (parity(t) != parity(mesh.faces[static_cast<size_t>(g)])) fin[static_cast<size_t>(g)] = 1;
+  }
+  std::vector<char> keep(mesh.faces.size(), 0);
+  std::vector<char> fin(mesh.faces.size(), 0);
+  for (size_t v = 0; v + 1 < start.size(); ++v) {
+    const auto begin = entries.begin() + start[v], end = entries.begin() + start[v + 1];
+    std::sort(begin, end, [](const Entry& a, const Entry& b) {
+      return std::tie(a.mid, a.hi, a.face) < std::tie(b.mid, b.hi, b.face);
+    });
+    for (auto first = begin; first != end;) {
+      auto copy = first + 1;
+      keep[static_cast<size_t>(first->face)] = 1;
+      const int g = first->face;
+      for (; copy != end && copy->mid == first->mid && copy->hi == first->hi; ++copy) {
+        ++result.duplicate_faces;
+        if (parity(mesh.faces[static_cast<size_t>(copy->face)]) !=
+            parity(mesh.faces[static_cast<size_t>(g)]))
+          fin[static_cast<size_t>(g)] = 1;
+      }
+      first = copy;
+    }
   }
   result.mesh.faces.reserve(mesh.faces.size());  // no copies as it grows
   for (int f = 0; f < mesh.face_count(); ++f) {

@@ -8,12 +8,15 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <map>
+#include <random>
 
 #include "quadgrasp/core/error.hpp"
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/report.hpp"
+#include "quadgrasp/mesh/weld.hpp"
 #include "quadgrasp/output/mesh_export.hpp"
 #include "test_support.hpp"
 
@@ -368,5 +371,64 @@ TEST(LoadMesh, TopologyFromTheLoaderIsTheMeshs) {
     EXPECT_EQ(t.inconsistent_edges, expected.inconsistent_edges);
     EXPECT_EQ(t.face_component, expected.face_component);
     EXPECT_EQ(t.component_count, expected.component_count);
+  }
+}
+
+// drop_bad_faces against the rule it implements, written plainly (a map from each vertex set
+// to its first face), on random faces over few vertices: many copies, reversed copies (fins)
+// and degenerate faces, in every order.
+TEST(LoadMesh, DropBadFacesKeepsTheFirstCopyAndDropsFins) {
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int vertices = 3 + trial % 6;
+    TriangleMesh mesh;
+    for (int v = 0; v < vertices; ++v)
+      mesh.vertices.emplace_back(std::cos(v), std::sin(2 * v), 0.1 * v * v);
+    std::uniform_int_distribution<int> pick(0, vertices - 1);
+    for (int f = 0; f < 40; ++f) mesh.faces.emplace_back(pick(random), pick(random), pick(random));
+
+    std::map<std::array<int, 3>, int> first;
+    std::vector<char> keep(mesh.faces.size(), 0), fin(mesh.faces.size(), 0);
+    int degenerate = 0, duplicate = 0;
+    auto parity = [](const Eigen::Vector3i& t) {
+      return ((t[0] > t[1]) + (t[0] > t[2]) + (t[1] > t[2])) % 2;
+    };
+    for (int f = 0; f < mesh.face_count(); ++f) {
+      const Eigen::Vector3i& t = mesh.faces[static_cast<size_t>(f)];
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+        ++degenerate;
+        continue;
+      }
+      std::array<int, 3> key = {t[0], t[1], t[2]};
+      std::sort(key.begin(), key.end());
+      const auto [it, inserted] = first.emplace(key, f);
+      if (inserted) {
+        keep[static_cast<size_t>(f)] = 1;
+        continue;
+      }
+      ++duplicate;
+      if (parity(t) != parity(mesh.faces[static_cast<size_t>(it->second)]))
+        fin[static_cast<size_t>(it->second)] = 1;
+    }
+    std::vector<Eigen::Vector3i> kept_faces;
+    for (int f = 0; f < mesh.face_count(); ++f) {
+      if (!keep[static_cast<size_t>(f)]) continue;
+      if (fin[static_cast<size_t>(f)]) {
+        ++duplicate;
+        continue;
+      }
+      kept_faces.push_back(mesh.faces[static_cast<size_t>(f)]);
+    }
+
+    const CleanFacesResult cleaned = drop_bad_faces(mesh);
+    EXPECT_EQ(cleaned.degenerate_faces, degenerate);
+    EXPECT_EQ(cleaned.duplicate_faces, duplicate);
+    ASSERT_EQ(cleaned.mesh.faces.size(), kept_faces.size());
+    for (size_t f = 0; f < kept_faces.size(); ++f) {
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(cleaned.mesh.vertices[static_cast<size_t>(cleaned.mesh.faces[f][k])],
+                  mesh.vertices[static_cast<size_t>(kept_faces[f][k])]);
+      }
+    }
   }
 }
