@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
-#include <queue>
+#include <span>
 #include <utility>
 
 namespace quadgrasp {
@@ -69,7 +69,7 @@ class UnionFind {
 
 // Signed volume of the faces in one component (divergence theorem, origin-independent when
 // the component is closed).
-double signed_volume(const TriangleMesh& mesh, const std::vector<int>& faces) {
+double signed_volume(const TriangleMesh& mesh, std::span<const int> faces) {
   double six_volume = 0.0;
   for (int f : faces) {
     const auto [a, b, c] = mesh.corners(f);
@@ -133,17 +133,19 @@ Orientation orient_outward(TriangleMesh mesh) {
   // direction as an already-fixed face gets flipped.
   std::vector<char> visited(static_cast<size_t>(face_count), 0);
   std::vector<char> flipped(static_cast<size_t>(face_count), 0);
-  std::vector<std::vector<int>> patches;  // edge-connected patches, each consistently wound
+  // Edge-connected patches, each consistently wound: the faces in the order the search
+  // reached them (the search's queue itself), patch p being order[patch_start[p],
+  // patch_start[p + 1]).
+  std::vector<int> order;
+  order.reserve(static_cast<size_t>(face_count));
+  std::vector<size_t> patch_start;
   for (int seed = 0; seed < face_count; ++seed) {
     if (visited[static_cast<size_t>(seed)]) continue;
-    patches.emplace_back();
-    std::queue<int> queue;
-    queue.push(seed);
+    patch_start.push_back(order.size());
+    order.push_back(seed);
     visited[static_cast<size_t>(seed)] = 1;
-    while (!queue.empty()) {
-      const int f = queue.front();
-      queue.pop();
-      patches.back().push_back(f);
+    for (size_t head = patch_start.back(); head < order.size(); ++head) {
+      const int f = order[head];
       const Eigen::Vector3i& t = out.faces[static_cast<size_t>(f)];
       for (int k = 0; k < 3; ++k) {
         const int g = topo.face_neighbors[static_cast<size_t>(f)][static_cast<size_t>(k)];
@@ -161,7 +163,7 @@ Orientation orient_outward(TriangleMesh mesh) {
           flipped[static_cast<size_t>(g)] = 1;
         }
         visited[static_cast<size_t>(g)] = 1;
-        queue.push(g);
+        order.push_back(g);
       }
     }
   }
@@ -174,7 +176,10 @@ Orientation orient_outward(TriangleMesh mesh) {
         on_boundary[static_cast<size_t>(f)] = 1;
     }
   }
-  for (const std::vector<int>& patch : patches) {
+  patch_start.push_back(order.size());
+  for (size_t p = 0; p + 1 < patch_start.size(); ++p) {
+    const std::span<const int> patch(order.data() + patch_start[p],
+                                     patch_start[p + 1] - patch_start[p]);
     const bool closed = std::none_of(patch.begin(), patch.end(),
                                      [&](int f) { return on_boundary[static_cast<size_t>(f)]; });
     if (!closed || signed_volume(out, patch) >= 0.0) continue;
