@@ -60,11 +60,9 @@ void check_face_limit(const aiScene& scene, const std::string& name, long limit)
   if (faces > limit) throw InputError(name, over_limit(faces, limit));
 }
 
-// A binary STL: an 80-byte header, the triangle count (uint32), then 50 bytes a triangle:
-// its normal and three corners (float x, y, z each), and a 16-bit attribute. All
-// little-endian, as the format defines (and as Assimp reads them: raw, on this host).
+// A binary STL: an 80-byte header, the triangle count (uint32), then 50 bytes a triangle.
 constexpr std::uintmax_t kStlHeaderBytes = 84, kStlTriangleBytes = 50;
-constexpr std::size_t kStlCountOffset = 80, kStlCornersOffset = 12;  // bytes
+constexpr std::size_t kStlCountOffset = 80;  // bytes
 
 // The triangle count of the binary STL at path: nullopt unless the file is one, i.e. its size
 // is exactly 84 + 50 n bytes for the count n at byte 80 (an ASCII STL starts with "solid";
@@ -86,37 +84,6 @@ void check_binary_stl_header(const std::string& path, std::optional<std::uint32_
                              long limit) {
   if (limit > 0 && count && static_cast<long>(*count) > limit)
     throw InputError(path, over_limit(static_cast<long>(*count), limit));
-}
-
-// The corners of a binary STL of `count` (> 0) triangles, read straight from the file: the
-// soup Assimp's STL reader makes (three corners a triangle, in the file's order, as floats;
-// Assimp 5.2's pre-transform copies them unchanged under its identity transforms), without
-// its scene, normals, per-face index arrays and the post-processing copy (about 400 bytes a
-// triangle more, and most of the load's time at 1M faces). tests/test_load.cpp checks the
-// result is bit for bit Assimp's.
-void read_binary_stl(const std::string& path, std::uint32_t count,
-                     std::vector<Eigen::Vector3d>& positions, std::vector<Eigen::Vector3i>& faces) {
-  constexpr std::size_t kChunkTriangles = 4096;  // read a few hundred KB at a time
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(static_cast<std::streamoff>(kStlHeaderBytes));
-  positions.reserve(3 * static_cast<std::size_t>(count));
-  faces.reserve(count);
-  std::vector<char> chunk(kChunkTriangles * kStlTriangleBytes);
-  for (std::size_t done = 0; done < count;) {
-    const std::size_t n = std::min<std::size_t>(kChunkTriangles, count - done);
-    if (!in.read(chunk.data(), static_cast<std::streamsize>(n * kStlTriangleBytes)))
-      throw InputError(path, "cannot read mesh (read error)");
-    for (std::size_t t = 0; t < n; ++t) {
-      float corners[9];
-      std::memcpy(corners, chunk.data() + t * kStlTriangleBytes + kStlCornersOffset,
-                  sizeof corners);
-      for (int c = 0; c < 3; ++c)
-        positions.emplace_back(corners[3 * c], corners[3 * c + 1], corners[3 * c + 2]);
-      const int first = static_cast<int>(3 * (done + t));
-      faces.emplace_back(first, first + 1, first + 2);
-    }
-    done += n;
-  }
 }
 
 // Collects every triangle of every mesh in the (pre-transformed) scene.
@@ -375,17 +342,7 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (const auto problem = detail::ply_problem(bytes)) throw InputError(path, *problem);
   }
-  if (ext == "stl") {
-    const std::optional<std::uint32_t> triangles = binary_stl_triangles(path);
-    check_binary_stl_header(path, triangles, options.max_faces);
-    if (triangles && *triangles > 0) {  // Assimp refuses an empty one: its message, below
-      LoadReport report = start_report(path, ext, options);
-      std::vector<Eigen::Vector3d> positions;
-      std::vector<Eigen::Vector3i> faces;
-      read_binary_stl(path, *triangles, positions, faces);
-      return finish_soup(std::move(positions), std::move(faces), std::move(report), path, options);
-    }
-  }
+  if (ext == "stl") check_binary_stl_header(path, binary_stl_triangles(path), options.max_faces);
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFile(path, kReadFlags);

@@ -2,12 +2,7 @@
 
 #include <array>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <fstream>
-#include <functional>
-#include <iterator>
-#include <limits>
 #include <map>
 #include <random>
 
@@ -254,98 +249,6 @@ TEST(LoadMesh, FaceLimitRefusesBigMeshesBeforeConverting) {
   // The mug OBJ is refused from the imported scene.
   const std::string mug = test_data("ycb/025_mug.obj");
   EXPECT_NE(limit_error(mug, 1000).find("more than the limit of 1000"), std::string::npos);
-}
-
-namespace {
-
-// A binary STL of the given triangles (9 floats each: three corners), normals zero.
-std::string binary_stl(const std::vector<std::array<float, 9>>& triangles) {
-  std::string bytes(80, ' ');
-  const auto count = static_cast<std::uint32_t>(triangles.size());
-  bytes.append(reinterpret_cast<const char*>(&count), sizeof count);
-  for (const std::array<float, 9>& t : triangles) {
-    bytes.append(12, '\0');  // the normal
-    bytes.append(reinterpret_cast<const char*>(t.data()), sizeof(float) * t.size());
-    bytes.append(2, '\0');  // the attribute
-  }
-  return bytes;
-}
-
-// What load_mesh gives, or the problem it reports.
-std::string outcome(const std::function<LoadedMesh()>& load, LoadedMesh& out) {
-  try {
-    out = load();
-  } catch (const InputError& e) {
-    return e.problem();
-  }
-  return "";
-}
-
-void expect_same_bits(const std::vector<Eigen::Vector3d>& a,
-                      const std::vector<Eigen::Vector3d>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i)
-    ASSERT_EQ(std::memcmp(a[i].data(), b[i].data(), sizeof(double) * 3), 0) << "vertex " << i;
-}
-
-}  // namespace
-
-// load_mesh reads a binary STL itself (not through Assimp); load_mesh_from_memory goes through
-// Assimp: the two must give the same mesh bit for bit (signed zeros and all) and the same report
-// or error, on real scans and on corner cases.
-TEST(LoadMesh, BinaryStlReadDirectlyIsBitForBitAssimps) {
-  const std::string dir = temp_dir("stl_direct");
-  const float inf = std::numeric_limits<float>::infinity();
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const float tiny = std::numeric_limits<float>::denorm_min();
-  // A tetrahedron with negative zeros at the origin's copies, a degenerate and a duplicate face.
-  const std::vector<std::array<float, 9>> tetrahedron = {
-      {-0.0f, -0.0f, -0.0f, 0, 1, 0, 1, 0, 0},
-      {0, 0, 0, 1, 0, 0, 0, 0, 1},
-      {-0.0f, 0, -0.0f, 0, 0, 1, 0, 1, 0},
-      {1, 0, 0, 0, 1, 0, 0, 0, 1},
-      {1, 0, 0, 0, 1, 0, 0, 0, 1},
-      {1, 0, 0, 1, 0, 0, 0, 1, 0},
-      {tiny, -tiny, 0.5f, 0.25f, -0.0f, 0, 0, 0.3f, 0.7f}};
-  std::vector<std::pair<std::string, std::string>> cases = {
-      {"tetrahedron.stl", binary_stl(tetrahedron)},
-      {"nan.stl", binary_stl({{0, 0, 0, 1, 0, 0, 0, nan, 0}})},
-      {"inf.stl", binary_stl({{0, 0, 0, 1, 0, 0, 0, -inf, 0}, {0, 0, 0, 1, 0, 0, 0, 1, 0}})},
-      {"degenerate.stl", binary_stl({{0, 0, 0, 0, 0, 0, 1, 1, 1}})}};
-  for (const std::string& scan :
-       {test_data("ycb/005_tomato_soup_can.stl"), shared_mesh("ycb/025_mug/nontextured.stl")}) {
-    std::ifstream in(scan, std::ios::binary);
-    cases.emplace_back(
-        scan, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
-  }
-  for (const auto& [name, bytes] : cases) {
-    SCOPED_TRACE(name);
-    const std::string path = name.find('/') == std::string::npos ? dir + "/" + name : name;
-    if (path != name) write_text(path, bytes);
-    for (bool orient : {true, false}) {
-      LoadOptions options;
-      options.orient = orient;
-      options.unit = LengthUnit::kMillimetre;
-      LoadedMesh direct, assimp;
-      const std::string direct_error = outcome([&] { return load_mesh(path, options); }, direct);
-      const std::string assimp_error = outcome(
-          [&] { return load_mesh_from_memory(bytes.data(), bytes.size(), "stl", options, path); },
-          assimp);
-      EXPECT_EQ(direct_error, assimp_error);
-      expect_same_bits(direct.mesh.vertices, assimp.mesh.vertices);
-      EXPECT_EQ(direct.mesh.faces, assimp.mesh.faces);
-      const MeshReport a = describe_mesh(direct, compute_topology(direct.mesh));
-      const MeshReport b = describe_mesh(assimp, compute_topology(assimp.mesh));
-      EXPECT_EQ(a.load.input_vertices, b.load.input_vertices);
-      EXPECT_EQ(a.load.input_faces, b.load.input_faces);
-      EXPECT_EQ(a.load.welded_vertices, b.load.welded_vertices);
-      EXPECT_EQ(a.load.degenerate_faces, b.load.degenerate_faces);
-      EXPECT_EQ(a.load.duplicate_faces, b.load.duplicate_faces);
-      EXPECT_EQ(a.load.flipped_faces, b.load.flipped_faces);
-      EXPECT_EQ(a.load.warnings, b.load.warnings);
-      EXPECT_EQ(a.load.format, b.load.format);
-    }
-  }
 }
 
 // The loader hands over the topology orienting computed only when no face was flipped, and
