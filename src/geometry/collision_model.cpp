@@ -36,48 +36,14 @@ bool separated_along_box_axes_or_normal(const std::array<Eigen::Vector3d, 3>& q,
   return std::abs(n.dot(q[0])) > reach + kCullMargin * n.norm();
 }
 
-/// m: rounding to spare in the pre-test below (coordinates taken from the box's centre rather
-/// than a cell's differ by ~1e-17 m), far below kCullMargin.
+/// m: rounding to spare in the tests below against the whole box (coordinates taken from the
+/// box's centre rather than a cell's differ by ~1e-17 m), far below kCullMargin.
 constexpr double kPreTestSlack = 1e-9;
-
-// Whether some face's corners, in the box frame (to_box, about centre), overlap the box
-// [-h, h] widened by kCullMargin on all three box axes: every face the cull below passes to
-// FCL does (it overlaps one of the box's cells so widened). Branch and bound over the face
-// tree: a node is skipped when its box misses the oriented box's axis-aligned bounds or, on
-// a box axis, the box.
-bool some_face_may_meet(const MeshBvh& surface, const Eigen::Vector3d& center,
-                        const Eigen::Matrix3d& to_box, const Eigen::Vector3d& half_extents) {
-  const Eigen::Vector3d h = half_extents.array() + kCullMargin + kPreTestSlack;
-  const Eigen::Matrix3d abs_to_box = to_box.cwiseAbs();
-  const Eigen::Vector3d world_reach = abs_to_box.transpose() * h;  // the box's bounds' half sides
-  const TriangleMesh& mesh = surface.mesh();
-  bool found = false;
-  surface.tree().search(
-      [&](const FaceTree::Node& node) {
-        const Eigen::Vector3d c = 0.5 * (node.lo + node.hi) - center;
-        const Eigen::Vector3d r = 0.5 * (node.hi - node.lo);
-        if ((c.cwiseAbs() - r - world_reach).maxCoeff() > 0.0) return kInfinity;
-        if (((to_box * c).cwiseAbs() - abs_to_box * r - h).maxCoeff() > 0.0) return kInfinity;
-        return 0.0;
-      },
-      [&](int f) {
-        Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
-        for (const Eigen::Vector3d& p : mesh.corners(f)) {
-          const Eigen::Vector3d q = to_box * (p - center);
-          lo = lo.cwiseMin(q);
-          hi = hi.cwiseMax(q);
-        }
-        found = found || ((lo.array() <= h.array()).all() && (hi.array() >= -h.array()).all());
-        return found ? -kInfinity : 0.0;  // one is enough
-      },
-      0.0);
-  return found;
-}
 
 }  // namespace
 
 struct CollisionModel::Impl {
-  MeshBvh surface;  // candidate faces by Embree, the inside test by parity
+  MeshBvh surface;  // candidate faces by its box tree, the inside test by parity
 };
 
 CollisionModel build_collision_model(const MeshBvh& surface) {
@@ -105,39 +71,85 @@ bool box_intersects_solid(const CollisionModel& model, const Eigen::Isometry3d& 
   // traversal, without FCL's hierarchy, whose OBB fitting cost more than all the queries.
   const fcl::detail::GJKSolver_libccd<double> solver;
   const Eigen::Matrix3d to_box = pose.linear().transpose();
-  // No face near the box: the cells' cull would pass none to FCL.
-  if (!some_face_may_meet(surface, pose.translation(), to_box, half_extents))
-    return point_in_mesh(surface, pose.translation());
-  // The box is tiled by near-cubic cells, each found faces by the sphere around it (a long
-  // box's own sphere would take in much more of the surface beside it). A face that meets
-  // the box meets some cell, whose sphere holds it and whose cull keeps it.
+  const Eigen::Vector3d& center = pose.translation();
+  // The box is tiled by near-cubic cells, each a cull of its own: a face goes to FCL when some
+  // cell's separating-axis test (box axes and the face's normal) does not drop it. Every face
+  // within kCullMargin of the box does (the box's point nearest it lies in some cell); the
+  // faces it adds to those are farther, and FCL does not count them as touching (libccd's
+  // tolerance is 1e-6 m). So the answer is FCL's over the faces near the box, as it was with
+  // Embree's ball query per cell (whose faces beyond the margin depended on its hierarchy).
   const double shortest = std::max(half_extents.minCoeff(), kCullMargin);
   Eigen::Vector3i cells;
   for (int k = 0; k < 3; ++k)
     cells[k] =
         std::clamp(static_cast<int>(std::lround(half_extents[k] / shortest)), 1, kMaxCellsPerAxis);
   const Eigen::Vector3d cell_half = half_extents.cwiseQuotient(cells.cast<double>());
+  // Each cell's centre in the box frame (per axis) and the object frame.
+  std::array<std::array<double, kMaxCellsPerAxis>, 3> cell_offset{};
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < cells[k]; ++i)
+      cell_offset[static_cast<size_t>(k)][static_cast<size_t>(i)] =
+          (2.0 * i + 1.0 - cells[k]) * cell_half[k];
+  std::array<Eigen::Vector3d, kMaxCellsPerAxis * kMaxCellsPerAxis * kMaxCellsPerAxis> cell_center;
+  for (int i = 0; i < cells.x(); ++i)
+    for (int j = 0; j < cells.y(); ++j)
+      for (int k = 0; k < cells.z(); ++k)
+        cell_center[static_cast<size_t>((i * kMaxCellsPerAxis + j) * kMaxCellsPerAxis + k)] =
+            pose * Eigen::Vector3d(cell_offset[0][static_cast<size_t>(i)],
+                                   cell_offset[1][static_cast<size_t>(j)],
+                                   cell_offset[2][static_cast<size_t>(k)]);
+  // Branch and bound over the face tree for the faces whose corners, in the box frame, overlap
+  // the box widened by kCullMargin on all three box axes (every face a cell's test keeps
+  // does): a node is skipped when its box misses the oriented box's axis-aligned bounds or,
+  // on a box axis, the box.
+  const Eigen::Vector3d h = half_extents.array() + kCullMargin + kPreTestSlack;
+  const Eigen::Matrix3d abs_to_box = to_box.cwiseAbs();
+  const Eigen::Vector3d world_reach = abs_to_box.transpose() * h;  // the box's bounds' half sides
+  const Eigen::Vector3d reach = cell_half.array() + kCullMargin + kPreTestSlack;
   bool hit = false;
-  for (int i = 0; i < cells.x() && !hit; ++i) {
-    for (int j = 0; j < cells.y() && !hit; ++j) {
-      for (int k = 0; k < cells.z() && !hit; ++k) {
-        const Eigen::Vector3d offset =  // the cell's centre, box frame
-            (2.0 * Eigen::Vector3d(i, j, k) + Eigen::Vector3d::Ones() - cells.cast<double>())
-                .cwiseProduct(cell_half);
-        const Eigen::Vector3d center = pose * offset;
-        surface.visit_near(center, cell_half.norm() + kCullMargin, [&](int f, double radius) {
-          if (hit) return 0.0;
-          const std::array<Eigen::Vector3d, 3> p = mesh.corners(f);
-          std::array<Eigen::Vector3d, 3> q;
-          for (size_t c = 0; c < 3; ++c) q[c] = to_box * (p[c] - center);
-          if (separated_along_box_axes_or_normal(q, cell_half)) return radius;
-          hit = solver.shapeTriangleIntersect(box, box_pose, p[0], p[1], p[2], mesh_pose, nullptr,
-                                              nullptr, nullptr);
-          return hit ? 0.0 : radius;
-        });
-      }
-    }
-  }
+  surface.tree().search(
+      [&](const FaceTree::Node& node) {
+        const Eigen::Vector3d c = 0.5 * (node.lo + node.hi) - center;
+        const Eigen::Vector3d r = 0.5 * (node.hi - node.lo);
+        if ((c.cwiseAbs() - r - world_reach).maxCoeff() > 0.0) return kInfinity;
+        if (((to_box * c).cwiseAbs() - abs_to_box * r - h).maxCoeff() > 0.0) return kInfinity;
+        return 0.0;
+      },
+      [&](int f) {
+        if (hit) return -kInfinity;  // the rest of a leaf after the hit
+        const std::array<Eigen::Vector3d, 3> p = mesh.corners(f);
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
+        for (const Eigen::Vector3d& x : p) {
+          const Eigen::Vector3d q = to_box * (x - center);
+          lo = lo.cwiseMin(q);
+          hi = hi.cwiseMax(q);
+        }
+        if (!((lo.array() <= h.array()).all() && (hi.array() >= -h.array()).all())) return 0.0;
+        // The cells a box axis does not already separate from the face (with the slack).
+        std::array<std::array<bool, kMaxCellsPerAxis>, 3> near{};
+        for (size_t k = 0; k < 3; ++k)
+          for (size_t i = 0; i < static_cast<size_t>(cells[static_cast<Eigen::Index>(k)]); ++i)
+            near[k][i] = lo[static_cast<Eigen::Index>(k)] <=
+                             cell_offset[k][i] + reach[static_cast<Eigen::Index>(k)] &&
+                         hi[static_cast<Eigen::Index>(k)] >=
+                             cell_offset[k][i] - reach[static_cast<Eigen::Index>(k)];
+        for (size_t i = 0; i < static_cast<size_t>(cells.x()); ++i)
+          for (size_t j = 0; j < static_cast<size_t>(cells.y()); ++j)
+            for (size_t k = 0; k < static_cast<size_t>(cells.z()); ++k) {
+              if (!near[0][i] || !near[1][j] || !near[2][k]) continue;
+              const Eigen::Vector3d& cell =
+                  cell_center[(i * kMaxCellsPerAxis + j) * kMaxCellsPerAxis + k];
+              std::array<Eigen::Vector3d, 3> q;
+              for (size_t c = 0; c < 3; ++c) q[c] = to_box * (p[c] - cell);
+              if (separated_along_box_axes_or_normal(q, cell_half)) continue;
+              // FCL tests the whole box: once per face is enough.
+              hit = solver.shapeTriangleIntersect(box, box_pose, p[0], p[1], p[2], mesh_pose,
+                                                  nullptr, nullptr, nullptr);
+              return hit ? -kInfinity : 0.0;  // one hit is enough
+            }
+        return 0.0;
+      },
+      0.0);
   if (hit) return true;
   return point_in_mesh(surface, pose.translation());
 }

@@ -1,5 +1,6 @@
-// Does a box meet a solid mesh? The faces near the box come from the mesh's Embree BVH
-// (mesh_bvh.hpp), a cheap separating-axis cull drops those clearly apart, and FCL's narrow
+// Does a box meet a solid mesh? The faces near the box come from the mesh's face tree
+// (face_tree.hpp, kept by the BVH of mesh_bvh.hpp), a cheap separating-axis cull drops those
+// clearly apart, and FCL's narrow
 // phase (Pan, Chitta, Manocha, "FCL: A general purpose library for collision and proximity
 // queries", ICRA 2012: libccd's GJK, the test fcl::collide runs at a mesh's leaves) decides
 // for the rest. FCL's own hierarchy (BVHModel<OBBRSS>) gave the same answers but its build was
