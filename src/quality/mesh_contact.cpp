@@ -232,7 +232,8 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
         face_n = face_normal(mesh, normal_face);
       }
       normal += w * face_n;
-      m.faces.push_back(g.face[k]);
+      // Sorted and made unique below: a repeat of the last face pushed changes nothing.
+      if (m.faces.empty() || m.faces.back() != g.face[k]) m.faces.push_back(g.face[k]);
     }
   m.center_of_pressure = cop / weight;
   const RegionSupportAccumulator support = touched_support(g, s.weights, s.pressure.center);
