@@ -49,17 +49,10 @@ double solve_delta(const std::vector<double>& sorted_h, double volume) {
   return 0.0;
 }
 
-// Slope of the gap at cell (i, j) along one grid axis (step di, dj): the one-sided
-// differences' minmod (the smaller when they agree in sign, else 0), so a step (a rim's edge)
-// reads as flat on its flat side; 0 where a neighbour has no hit.
-double slope(const GapField& g, int i, int j, int di, int dj, double step) {
-  const double c = g.gap[cell(g, i, j)];
-  auto at = [&](int k) {
-    const int a = i + k * di, b = j + k * dj;
-    return a < 0 || b < 0 || a >= g.nu || b >= g.nv ? std::numeric_limits<double>::infinity()
-                                                    : g.gap[cell(g, a, b)];
-  };
-  const double lo = at(-1), hi = at(1);
+// Slope of the gap at a cell of gap c between neighbours lo and hi (step apart) along one grid
+// axis: the one-sided differences' minmod (the smaller when they agree in sign, else 0), so a
+// step (a rim's edge) reads as flat on its flat side; 0 where a neighbour has no hit.
+double slope(double lo, double c, double hi, double step) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) return 0.0;
   const double back = (c - lo) / step, ahead = (hi - c) / step;
   if (back * ahead <= 0.0) return 0.0;
@@ -71,12 +64,18 @@ double slope(const GapField& g, int i, int j, int di, int dj, double step) {
 // is located within a cell rather than rounded to whole cells.
 double contact_area(const GapField& g, double g_min, double delta) {
   double cells = 0.0;
+  const size_t row = static_cast<size_t>(g.nv);  // the step of i in the cell index
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
-      const double h = g.gap[cell(g, i, j)] - g_min;
+      const size_t k = cell(g, i, j);
+      const double h = g.gap[k] - g_min;
       if (!std::isfinite(h)) continue;
-      const double spread =
-          std::abs(slope(g, i, j, 1, 0, g.du)) * g.du + std::abs(slope(g, i, j, 0, 1, g.dv)) * g.dv;
+      // A cell on the grid's border lacks a neighbour along that axis: no slope there.
+      const double su =
+          i > 0 && i + 1 < g.nu ? slope(g.gap[k - row], g.gap[k], g.gap[k + row], g.du) : 0.0;
+      const double sv =
+          j > 0 && j + 1 < g.nv ? slope(g.gap[k - 1], g.gap[k], g.gap[k + 1], g.dv) : 0.0;
+      const double spread = std::abs(su) * g.du + std::abs(sv) * g.dv;
       if (spread > 0.0)
         cells += std::clamp(0.5 + (delta - h) / spread, 0.0, 1.0);
       else
@@ -99,7 +98,7 @@ ContactPressure solve_gaps(const GapField& g, double stiffness, double force, do
   double delta = solve_delta(h, volume);
   const bool crushed = delta > rubber;
   if (crushed) delta = rubber;
-  weights.assign(g.gap.size(), 0.0);
+  weights.resize(g.gap.size());  // every entry is written below
   double carried = 0.0;
   int rigid = 0;
   for (size_t k = 0; k < g.gap.size(); ++k) {
