@@ -105,13 +105,19 @@ bool box_intersects_solid(const CollisionModel& model, const Eigen::Isometry3d& 
   const Eigen::Vector3d h = half_extents.array() + kCullMargin + kPreTestSlack;
   const Eigen::Matrix3d abs_to_box = to_box.cwiseAbs();
   const Eigen::Vector3d world_reach = abs_to_box.transpose() * h;  // the box's bounds' half sides
+  const Eigen::Vector3d world_lo = center - world_reach, world_hi = center + world_reach;
   const Eigen::Vector3d reach = cell_half.array() + kCullMargin + kPreTestSlack;
   bool hit = false;
   surface.tree().search(
       [&](const FaceTree::Node& node) {
+        // The node's box against the widened box's bounds. Its rounding (~1e-17 m) only
+        // decides for faces at the border of those bounds, beyond kCullMargin of the box:
+        // faces FCL does not count as touching (see below).
+        if ((node.lo.array() > world_hi.array()).any() ||
+            (node.hi.array() < world_lo.array()).any())
+          return kInfinity;
         const Eigen::Vector3d c = 0.5 * (node.lo + node.hi) - center;
         const Eigen::Vector3d r = 0.5 * (node.hi - node.lo);
-        if ((c.cwiseAbs() - r - world_reach).maxCoeff() > 0.0) return kInfinity;
         if (((to_box * c).cwiseAbs() - abs_to_box * r - h).maxCoeff() > 0.0) return kInfinity;
         return 0.0;
       },
