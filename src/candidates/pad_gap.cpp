@@ -88,15 +88,15 @@ struct Prism {
   }
 };
 
-// Projects face f onto the grid g (see the header) and calls hit(k, t) for every ray (cell
-// k = i nv + j) it meets at a depth t in [-behind, ahead]; nothing when the face is turned
+// Projects a face (its corners) onto the grid g (see the header) and calls hit(k, t) for every ray
+// (cell k = i nv + j) it meets at a depth t in [-behind, ahead]; nothing when the face is turned
 // away from the pad, its corners all lie deeper than cutoff (+ kBoundSlack), or the caller's
 // filter keep() (asked after the depth test) rejects it. The depths are tested first: most
 // faces a search meets lie deeper than its cutoff.
 template <class Keep, class Hit>
-void raster_face(const TriangleMesh& mesh, int f, const std::array<Eigen::Vector3d, 3>& corners,
-                 const PadPlane& pad, const GapField& g, double behind, double ahead, double cutoff,
-                 Keep&& keep, Hit&& hit) {
+void raster_face(const std::array<Eigen::Vector3d, 3>& corners, const PadPlane& pad,
+                 const GapField& g, double behind, double ahead, double cutoff, Keep&& keep,
+                 Hit&& hit) {
   std::array<Eigen::Vector3d, 3> d;  // corners about the pad's centre
   std::array<Eigen::Vector3d, 3> q;  // (u, v, t) in the pad's frame
   for (size_t k = 0; k < 3; ++k) {
@@ -106,7 +106,9 @@ void raster_face(const TriangleMesh& mesh, int f, const std::array<Eigen::Vector
   const double t_min = std::min({q[0].z(), q[1].z(), q[2].z()});
   const double t_max = std::max({q[0].z(), q[1].z(), q[2].z()});
   if (t_max < -behind || t_min > ahead || t_min - kBoundSlack > cutoff || !keep()) return;
-  if (face_area_vector(mesh, f).dot(pad.closing) >= 0.0) return;  // turned away
+  // Turned away: face_area_vector of the face, from its corners.
+  const Eigen::Vector3d area = (corners[1] - corners[0]).cross(corners[2] - corners[0]);
+  if (area.dot(pad.closing) >= 0.0) return;
   for (size_t k = 0; k < 3; ++k) {
     q[k].x() = d[k].dot(pad.axis_u);
     q[k].y() = d[k].dot(pad.axis_v);
@@ -177,7 +179,7 @@ GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, const Eigen::Vec
   std::sort(faces.begin(), faces.end());
   for (int f : faces)
     raster_face(
-        mesh, f, mesh.corners(f), pad, g, behind, ahead, kInfinity, [] { return true; },
+        mesh.corners(f), pad, g, behind, ahead, kInfinity, [] { return true; },
         [&](size_t k, double t) {
           if (t < g.gap[k]) {
             g.gap[k] = t;
@@ -213,14 +215,13 @@ std::optional<PadTouch> pad_first_touch(const MeshBvh& bvh, const PadPlane& pad,
         const auto meets_prism = [&] {
           return prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
         };
-        raster_face(
-            mesh, f, corners, pad, g, behind, ahead, best_t, meets_prism, [&](size_t k, double t) {
-              if (t < best_t || (t == best_t && (k < best_k || (k == best_k && f < best_f)))) {
-                best_t = t;
-                best_k = k;
-                best_f = f;
-              }
-            });
+        raster_face(corners, pad, g, behind, ahead, best_t, meets_prism, [&](size_t k, double t) {
+          if (t < best_t || (t == best_t && (k < best_k || (k == best_k && f < best_f)))) {
+            best_t = t;
+            best_k = k;
+            best_f = f;
+          }
+        });
         return best_t;
       },
       kInfinity);
