@@ -222,16 +222,18 @@ PressureModel pressure_model_from_curvatures(const Eigen::Vector2d& k) {
 
 void RegionSupportAccumulator::add(const Eigen::Vector2d& x, int id) {
   // +u, +v, -u, -v. Of the points that reach equally far (a side of a grid), the one nearest
-  // the direction's line through the origin.
-  constexpr std::array<std::array<double, 2>, kRegionSupportDirections> kDirections{
-      {{1.0, 0.0}, {0.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}}};
-  for (size_t i = 0; i < kDirections.size(); ++i) {
-    const double r = kDirections[i][0] * x(0) + kDirections[i][1] * x(1);
-    const Eigen::Vector2d y = x - origin;
-    const double off = std::abs(kDirections[i][0] * y(1) - kDirections[i][1] * y(0));
-    if (empty || r > reach[i] || (r == reach[i] && off < off_axis[i])) {
-      reach[i] = r;
-      off_axis[i] = off;
+  // the direction's line through the origin. The reach along a unit axis direction d is
+  // d . x, and the distance off its line |d x (x - origin)|: written out per direction (the
+  // same values for finite points; only their zeros' signs may differ from the products',
+  // which no comparison below sees).
+  const Eigen::Vector2d y = x - origin;
+  const std::array<double, kRegionSupportDirections> r{x(0), x(1), -x(0), -x(1)};
+  const double off_u = std::abs(y(1)), off_v = std::abs(y(0));
+  const std::array<double, kRegionSupportDirections> off{off_u, off_v, off_u, off_v};
+  for (size_t i = 0; i < r.size(); ++i) {
+    if (empty || r[i] > reach[i] || (r[i] == reach[i] && off[i] < off_axis[i])) {
+      reach[i] = r[i];
+      off_axis[i] = off[i];
       points[i] = x;
       index[i] = static_cast<int>(id);
     }
