@@ -90,14 +90,19 @@ bool box_intersects_solid(const CollisionModel& model, const Eigen::Isometry3d& 
     for (int i = 0; i < cells[k]; ++i)
       cell_offset[static_cast<size_t>(k)][static_cast<size_t>(i)] =
           (2.0 * i + 1.0 - cells[k]) * cell_half[k];
+  // The object-frame centres only once a face comes near the box (most boxes meet none).
   std::array<Eigen::Vector3d, kMaxCellsPerAxis * kMaxCellsPerAxis * kMaxCellsPerAxis> cell_center;
-  for (int i = 0; i < cells.x(); ++i)
-    for (int j = 0; j < cells.y(); ++j)
-      for (int k = 0; k < cells.z(); ++k)
-        cell_center[static_cast<size_t>((i * kMaxCellsPerAxis + j) * kMaxCellsPerAxis + k)] =
-            pose * Eigen::Vector3d(cell_offset[0][static_cast<size_t>(i)],
-                                   cell_offset[1][static_cast<size_t>(j)],
-                                   cell_offset[2][static_cast<size_t>(k)]);
+  bool centers_ready = false;
+  const auto prepare_centers = [&] {
+    for (int i = 0; i < cells.x(); ++i)
+      for (int j = 0; j < cells.y(); ++j)
+        for (int k = 0; k < cells.z(); ++k)
+          cell_center[static_cast<size_t>((i * kMaxCellsPerAxis + j) * kMaxCellsPerAxis + k)] =
+              pose * Eigen::Vector3d(cell_offset[0][static_cast<size_t>(i)],
+                                     cell_offset[1][static_cast<size_t>(j)],
+                                     cell_offset[2][static_cast<size_t>(k)]);
+    centers_ready = true;
+  };
   // Branch and bound over the face tree for the faces whose corners, in the box frame, overlap
   // the box widened by kCullMargin on all three box axes (every face a cell's test keeps
   // does): a node is skipped when its box misses the oriented box's axis-aligned bounds or,
@@ -131,6 +136,7 @@ bool box_intersects_solid(const CollisionModel& model, const Eigen::Isometry3d& 
           hi = hi.cwiseMax(q);
         }
         if (!((lo.array() <= h.array()).all() && (hi.array() >= -h.array()).all())) return 0.0;
+        if (!centers_ready) prepare_centers();
         // The cells a box axis does not already separate from the face (with the slack).
         std::array<std::array<bool, kMaxCellsPerAxis>, 3> near{};
         for (size_t k = 0; k < 3; ++k)
