@@ -135,10 +135,11 @@ BENCHMARK(BM_WinklerPressureClippedNumeric)->Unit(benchmark::kMicrosecond);
 // `quadgrasp plan` on a 16k-face scan, everything included: load (parse, weld, topology,
 // mass), segment, generate, screen, rate, rank (the franka preset). Arg: 0 contacts from the
 // mesh under the pads (the default), 1 the paper's fitted contacts.
-void plan_scan(benchmark::State& state, const std::string& file) {
+void plan_scan(benchmark::State& state, const std::string& file, int jobs = 1) {
   const std::string path = std::string(QUADGRASP_TEST_DATA_DIR) + "/ycb/" + file;
   const Gripper gripper = load_gripper("franka");
   PlanOptions options;
+  options.jobs = jobs;
   options.screening.contacts = state.range(0) == 0 ? ContactModel::kMesh : ContactModel::kFitted;
   int feasible = 0;
   for (auto _ : state) {
@@ -157,6 +158,10 @@ BENCHMARK(BM_PlanSoupCan16k)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_PlanMug16k(benchmark::State& state) { plan_scan(state, "025_mug.obj"); }
 BENCHMARK(BM_PlanMug16k)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The same with `plan --jobs 2` (the same plan; real time is what threads change).
+void BM_PlanMug16kTwoJobs(benchmark::State& state) { plan_scan(state, "025_mug.obj", 2); }
+BENCHMARK(BM_PlanMug16kTwoJobs)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One contact from the mesh under the pad: the gap raster (32 x 32 rays, refined around a
 // small region) and the Winkler solve, on a 16k-face sphere.
