@@ -1,8 +1,8 @@
 // The results of `quadgrasp segment` and `quadgrasp plan` on the demo model and the YCB soup
-// can (tests/data) against tests/data/golden/results.json: a refactor must leave them
-// unchanged, timing apart. Compared: every surface (type, faces, errors, fit parameters) and
-// every posture (rank, kind, surfaces, rejection, widths, pose, contacts, rating figures), to
-// kGoldenRelative. A deliberate change of results regenerates the file:
+// can, and of `plan` on the YCB mug (tests/data) against tests/data/golden/results.json: a refactor
+// must leave them unchanged, timing apart. Compared: every surface (type, faces, errors, fit
+// parameters) and every posture (rank, kind, surfaces, rejection, widths, pose, contacts, rating
+// figures), to kGoldenRelative. A deliberate change of results regenerates the file:
 //   scripts/regenerate-golden.sh
 // (QUADGRASP_REGENERATE_GOLDEN=1 makes this test write the file instead of comparing).
 #include <gtest/gtest.h>
@@ -37,10 +37,17 @@ json plan_summary(const json& plan) {
   out["grasps"] = json::array();
   for (const json& g : plan["grasps"]) {
     json s;
-    for (const char* key :
-         {"rank", "kind", "surfaces", "rejection", "feasible", "width", "closing_width", "score",
-          "epsilon", "force_closure", "holds_weight", "max_mass", "com_offset", "max_com_offset",
-          "hull_facets", "colliding_parts"}) {
+    for (const char* key : {"rank",          "kind",
+                            "surfaces",      "rejection",
+                            "feasible",      "width",
+                            "closing_width", "score",
+                            "epsilon",       "force_closure",
+                            "holds_weight",  "max_mass",
+                            "com_offset",    "max_com_offset",
+                            "hull_facets",   "colliding_parts",
+                            "hold_class",    "max_mass_approach_down",
+                            "weight_exact",  "placement",
+                            "alternatives",  "support_clearance"}) {
       if (g.contains(key)) s[key] = g[key];
     }
     s["tcp_position"] = g["tcp"]["position"];
@@ -81,6 +88,9 @@ json current_results() {
   results["demo"]["plan"] = plan_summary(run_json("plan " + demo + " --unit m"));
   results["soup_can"]["segment"] = segment_summary(run_json("segment " + can + " --unit m"));
   results["soup_can"]["plan"] = plan_summary(run_json("plan " + can + " --unit m"));
+  // The mug: rim postures, contacts on the mesh, the pads' weight figures (its YCB mass).
+  const std::string mug = test_data("ycb/025_mug.obj");
+  results["mug"]["plan"] = plan_summary(run_json("plan " + mug + " --mass 0.118"));
   return results;
 }
 
@@ -125,7 +135,7 @@ void compare(const json& expected, const json& actual, const std::string& path, 
 
 }  // namespace
 
-TEST(Golden, SegmentationAndPlansOfTheDemoAndTheSoupCanAreUnchanged) {
+TEST(Golden, SegmentationAndPlansOfTheDemoTheSoupCanAndTheMugAreUnchanged) {
   const json actual = current_results();
   const std::string path = test_data(kGoldenFile);
   const char* regenerate = std::getenv("QUADGRASP_REGENERATE_GOLDEN");
