@@ -157,6 +157,22 @@ void set_hold_classes(GraspRating& g, double mass) {
   g.hold_class_bound = g.weight_exact ? g.hold_class : hold_class_of(g, mass, 2.0);
 }
 
+// A pair's cache key: its two contacts' keys in ascending order; swapped says whether the
+// second contact's comes first.
+struct PairKey {
+  std::array<ContactKey, 2> contacts;
+  bool swapped = false;
+  std::pair<ContactKey, ContactKey> key;
+};
+PairKey pair_key(const std::array<GraspContact, 2>& contacts, const std::array<PadFrame, 2>& pads) {
+  PairKey p;
+  p.contacts = {contact_key(contacts[0], pads[0]), contact_key(contacts[1], pads[1])};
+  p.swapped = p.contacts[1] < p.contacts[0];
+  p.key =
+      p.swapped ? std::pair{p.contacts[1], p.contacts[0]} : std::pair{p.contacts[0], p.contacts[1]};
+  return p;
+}
+
 }  // namespace
 
 GraspRating with_reversed_approach(GraspRating g, double mass) {
@@ -318,12 +334,12 @@ GraspRater::GraspRater(const ObjectModel& object, const Gripper& gripper,
 const RatedContact& GraspRater::contact(const GraspContact& c, const PadFrame& pad,
                                         const ContactKey& key) {
   auto it = contacts_.find(key);
-  if (it == contacts_.end())
-    it = contacts_
-             .emplace(key, mesh_ ? rate_contact_on_mesh(c, pad, gripper_, *mesh_)
-                                 : rate_contact(c, pad, gripper_))
-             .first;
+  if (it == contacts_.end()) it = contacts_.emplace(key, make_contact(c, pad)).first;
   return it->second;
+}
+
+RatedContact GraspRater::make_contact(const GraspContact& c, const PadFrame& pad) const {
+  return mesh_ ? rate_contact_on_mesh(c, pad, gripper_, *mesh_) : rate_contact(c, pad, gripper_);
 }
 
 GraspRating GraspRater::rate(const std::array<GraspContact, 2>& contacts,
@@ -349,20 +365,22 @@ void GraspRater::rate_ahead(const std::vector<Request>& requests, int jobs) {
     const GraspContact* contact;
     const PadFrame* pad;
   };
+  std::vector<PairKey> keys;
+  keys.reserve(requests.size());
+  for (const Request& r : requests) keys.push_back(pair_key(r.contacts, r.pads));
   std::vector<ContactJob> contact_jobs;
   std::set<ContactKey> queued;
-  for (const Request& r : requests)
+  for (size_t q = 0; q < requests.size(); ++q)
     for (size_t i = 0; i < 2; ++i) {
-      const ContactKey k = contact_key(r.contacts[i], r.pads[i]);
+      const ContactKey& k = keys[q].contacts[i];
       if (!contacts_.contains(k) && queued.insert(k).second)
-        contact_jobs.push_back({k, &r.contacts[i], &r.pads[i]});
+        contact_jobs.push_back({k, &requests[q].contacts[i], &requests[q].pads[i]});
     }
   std::vector<std::optional<RatedContact>> rated(contact_jobs.size());
   parallel_for(contact_jobs.size(), jobs, [&](size_t j) {
     const ContactJob& job = contact_jobs[j];
     try {
-      rated[j] = mesh_ ? rate_contact_on_mesh(*job.contact, *job.pad, gripper_, *mesh_)
-                       : rate_contact(*job.contact, *job.pad, gripper_);
+      rated[j] = make_contact(*job.contact, *job.pad);
     } catch (const std::exception&) {
       // rate() meets it again, at the request that names it
     }
@@ -377,19 +395,16 @@ void GraspRater::rate_ahead(const std::vector<Request>& requests, int jobs) {
   };
   std::vector<PairJob> pair_jobs;
   std::set<std::pair<ContactKey, ContactKey>> pairs_queued;
-  for (const Request& r : requests) {
-    const ContactKey k0 = contact_key(r.contacts[0], r.pads[0]);
-    const ContactKey k1 = contact_key(r.contacts[1], r.pads[1]);
-    const bool swap = k1 < k0;
-    const std::pair<ContactKey, ContactKey> key = swap ? std::pair{k1, k0} : std::pair{k0, k1};
-    const auto c0 = contacts_.find(k0), c1 = contacts_.find(k1);
-    if (c0 == contacts_.end() || c1 == contacts_.end() || grasps_.contains(key) ||
-        !pairs_queued.insert(key).second)
+  for (size_t q = 0; q < requests.size(); ++q) {
+    const PairKey& p = keys[q];
+    const auto c0 = contacts_.find(p.contacts[0]), c1 = contacts_.find(p.contacts[1]);
+    if (c0 == contacts_.end() || c1 == contacts_.end() || grasps_.contains(p.key) ||
+        !pairs_queued.insert(p.key).second)
       continue;
     const RatedContact* first = &c0->second;
     const RatedContact* second = &c1->second;
-    if (swap) std::swap(first, second);
-    pair_jobs.push_back({key, {first, second}, r.pads[0].axis_v});
+    if (p.swapped) std::swap(first, second);
+    pair_jobs.push_back({p.key, {first, second}, requests[q].pads[0].axis_v});
   }
   std::vector<std::optional<GraspRating>> made(pair_jobs.size());
   parallel_for(pair_jobs.size(), jobs, [&](size_t j) {
@@ -409,13 +424,11 @@ void GraspRater::rate_ahead(const std::vector<Request>& requests, int jobs) {
 GraspRating GraspRater::rate_with(const std::array<GraspContact, 2>& contacts,
                                   const std::array<PadFrame, 2>& pads, Figures figures) {
   ++requests_;
-  const ContactKey k0 = contact_key(contacts[0], pads[0]);
-  const ContactKey k1 = contact_key(contacts[1], pads[1]);
-  const bool swap = k1 < k0;
-  const std::pair<ContactKey, ContactKey> pair_key = swap ? std::pair{k1, k0} : std::pair{k0, k1};
+  const PairKey p = pair_key(contacts, pads);
+  const bool swap = p.swapped;
   const bool exact = figures == Figures::kExact;
   auto& cache = exact ? exact_grasps_ : grasps_;
-  auto it = cache.find(pair_key);
+  auto it = cache.find(p.key);
   // A rating left with the soft contacts' figures is made again for the pads' from the same
   // contacts and approach, so it is the one made with them at first.
   const bool reversed = it != cache.end() && it->second.approach.dot(pads[0].axis_v) < 0.0;
@@ -423,8 +436,8 @@ GraspRating GraspRater::rate_with(const std::array<GraspContact, 2>& contacts,
       it != cache.end() && it->second.rating.weight_from_soft &&
       (figures == Figures::kPads || (reversed && it->second.rating.reversed_classes_open));
   if (it == cache.end() || remake) {
-    const RatedContact& c0 = contact(contacts[0], pads[0], k0);
-    const RatedContact& c1 = contact(contacts[1], pads[1], k1);
+    const RatedContact& c0 = contact(contacts[0], pads[0], p.contacts[0]);
+    const RatedContact& c1 = contact(contacts[1], pads[1], p.contacts[1]);
     const std::array<RatedContact, 2> ordered = swap ? std::array{c1, c0} : std::array{c0, c1};
     RatingOptions options = options_;
     options.exact_weight = exact;
@@ -436,7 +449,7 @@ GraspRating GraspRater::rate_with(const std::array<GraspContact, 2>& contacts,
     if (remake)
       it->second = std::move(made);
     else
-      it = cache.emplace(pair_key, std::move(made)).first;
+      it = cache.emplace(p.key, std::move(made)).first;
   }
   // The key takes the pad axes as lines: a posture approaching from the other side shares
   // the rating with its approach-down figures turned round.

@@ -260,6 +260,7 @@ class GraspRater {
 
  private:
   const RatedContact& contact(const GraspContact& c, const PadFrame& pad, const ContactKey& key);
+  RatedContact make_contact(const GraspContact& c, const PadFrame& pad) const;
 
   Gripper gripper_;
   Eigen::Vector3d center_of_mass_;
