@@ -17,6 +17,7 @@ option(QUADGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(QUADGRASP_WERROR "Treat warnings as errors" OFF)
 option(QUADGRASP_FUZZ "Build the libFuzzer targets in fuzz/ (requires clang)" OFF)
 option(QUADGRASP_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ON)
+option(QUADGRASP_JEMALLOC "Link the programs (quadgrasp, the benchmarks) with jemalloc on transparent huge pages" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -80,7 +81,7 @@ endif()
 
 # The library: one folder per pipeline stage under src/, public headers under include/quadgrasp/.
 file(GLOB_RECURSE QUADGRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER QUADGRASP_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER QUADGRASP_SOURCES EXCLUDE REGEX "/src/(cli|program_allocator)/")
 add_library(quadgrasp ${QUADGRASP_SOURCES})
 add_library(quadgrasp::quadgrasp ALIAS quadgrasp)
 target_include_directories(quadgrasp PUBLIC
@@ -130,12 +131,23 @@ endif()
 target_compile_definitions(quadgrasp PRIVATE QUADGRASP_THREE_JS_DIR="${QUADGRASP_THREE_JS_DIR}")
 set_target_properties(quadgrasp PROPERTIES VERSION ${PROJECT_VERSION} EXPORT_NAME quadgrasp)
 
+# The programs' allocator (src/program_allocator/): jemalloc on transparent huge pages, which
+# saves most of the page faults of a plan. Not under the sanitizers (they replace malloc).
+add_library(quadgrasp_program_allocator INTERFACE)
+if(QUADGRASP_JEMALLOC AND NOT QUADGRASP_SANITIZE AND NOT QUADGRASP_FUZZ)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+  target_sources(quadgrasp_program_allocator INTERFACE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/program_allocator/jemalloc_config.cpp)
+  target_link_libraries(quadgrasp_program_allocator INTERFACE PkgConfig::JEMALLOC)
+endif()
+
 # The command-line program: a thin layer over the library.
 file(GLOB QUADGRASP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(quadgrasp_cli ${QUADGRASP_CLI_SOURCES})
 set_target_properties(quadgrasp_cli PROPERTIES OUTPUT_NAME quadgrasp)
 target_compile_options(quadgrasp_cli PRIVATE ${QUADGRASP_WARNINGS})
-target_link_libraries(quadgrasp_cli PRIVATE quadgrasp CLI11::CLI11)
+target_link_libraries(quadgrasp_cli PRIVATE quadgrasp CLI11::CLI11 quadgrasp_program_allocator)
 
 # Data the program ships (gripper presets, the demo model): found next to the build tree or
 # in the install prefix.

@@ -7,7 +7,8 @@ target_compile_definitions(quadgrasp_bench PRIVATE
   QUADGRASP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 # The generated test objects (tests/support/revolved.hpp, header-only).
 target_include_directories(quadgrasp_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(quadgrasp_bench PRIVATE quadgrasp benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(quadgrasp_bench PRIVATE quadgrasp benchmark::benchmark benchmark::benchmark_main
+  quadgrasp_program_allocator)
 
 # The decomposition measurements of docs/validation.md (a report, not a benchmark).
 add_executable(quadgrasp_decomposition_report ${CMAKE_CURRENT_SOURCE_DIR}/decomposition_report.cpp)

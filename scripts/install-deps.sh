@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libassimp-dev libqhull-dev libfcl-dev libembree-dev libmujoco-dev
-  nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libboost-dev
+  nlohmann-json3-dev libcli11-dev libyaml-cpp-dev libboost-dev libjemalloc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
   libjs-three chromium
