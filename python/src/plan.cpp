@@ -112,20 +112,14 @@ struct PlanChoices {
 };
 
 PlanOptions plan_options_for(const PlanChoices& c, const TriangleMesh& mesh) {
-  auto one_of = [](const std::string& value, const char* name, const char* a, const char* b) {
-    if (value != a && value != b)
-      throw UsageError(std::string(name) + " must be '" + a + "' or '" + b + "', got '" + value +
-                       "'");
-  };
-  one_of(c.postures, "postures", "search", "paper");
-  one_of(c.contacts, "contacts", "mesh", "fitted");
-  one_of(c.weight_model, "weight_model", "patch", "point");
   if (!(c.support_clearance >= 0.0) || !std::isfinite(c.support_clearance))
     throw UsageError("support_clearance must be a non-negative number of metres");
   PlanOptions options;
-  options.screening.contacts = c.contacts == "fitted" ? ContactModel::kFitted : ContactModel::kMesh;
-  options.rating.patch_moments = c.weight_model == "patch";
-  if (c.postures == "paper") options = paper_method(options);
+  try {
+    options = with_method(options, PlanMethod{c.postures, c.contacts, c.weight_model});
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   options.screening.support_clearance = c.support_clearance;
   if (py::isinstance<py::str>(c.support)) {
     if (c.support.cast<std::string>() != "lowest")

@@ -257,10 +257,8 @@ void register_plan_command(CLI::App& app, std::vector<CommandRunner>& runners) {
     PlanOptions plan_options;
     plan_options.segmentation.tolerance = options->tolerance;
     plan_options.candidates = options->limits.candidate_options();
-    plan_options.screening.contacts =
-        options->contacts == "fitted" ? ContactModel::kFitted : ContactModel::kMesh;
-    plan_options.rating.patch_moments = options->weight_model == "patch";
-    if (options->postures == "paper") plan_options = paper_method(plan_options);
+    plan_options = with_method(
+        plan_options, PlanMethod{options->postures, options->contacts, options->weight_model});
     plan_options.exact_weight_top = options->all_postures ? -1 : options->top;
     plan_options.exact_weight_figures = options->exact_weight;
     plan_options.jobs = options->jobs;

@@ -37,6 +37,21 @@ PlanOptions paper_method(PlanOptions options) {
   return options;
 }
 
+PlanOptions with_method(PlanOptions options, const PlanMethod& method) {
+  auto one_of = [](const std::string& value, const char* name, const char* a, const char* b) {
+    if (value != a && value != b)
+      throw std::invalid_argument(std::string(name) + " must be '" + a + "' or '" + b + "', got '" +
+                                  value + "'");
+  };
+  one_of(method.postures, "postures", "search", "paper");
+  one_of(method.contacts, "contacts", "mesh", "fitted");
+  one_of(method.weight_model, "weight_model", "patch", "point");
+  options.screening.contacts =
+      method.contacts == "fitted" ? ContactModel::kFitted : ContactModel::kMesh;
+  options.rating.patch_moments = method.weight_model == "patch";
+  return method.postures == "paper" ? paper_method(options) : options;
+}
+
 int Plan::distinct_count() const {
   return static_cast<int>(std::count_if(grasps.begin(), grasps.end(),
                                         [](const PlannedGrasp& g) { return g.distinct(); }));

@@ -315,3 +315,27 @@ TEST(Plan, SoupCanIsGraspedAroundItsSideNotAcrossItsRecessedCaps) {
     EXPECT_LE(c.width, height + 1e-9);
   }
 }
+
+TEST(Plan, WithMethodMapsTheWordsOfTheCliAndPythonAndRefusesOthers) {
+  const PlanOptions defaults;
+  const PlanOptions searched = with_method(defaults, PlanMethod{});
+  EXPECT_TRUE(searched.search.enabled);
+  EXPECT_TRUE(searched.candidates.walls);
+  EXPECT_EQ(searched.screening.contacts, ContactModel::kMesh);
+  EXPECT_TRUE(searched.rating.patch_moments);
+  const PlanOptions paper = with_method(defaults, PlanMethod{"paper", "mesh", "patch"});
+  const PlanOptions expected = paper_method(defaults);
+  EXPECT_FALSE(paper.search.enabled);
+  EXPECT_EQ(paper.candidates.walls, expected.candidates.walls);
+  EXPECT_EQ(paper.candidates.antipodal, expected.candidates.antipodal);
+  EXPECT_EQ(paper.screening.contacts, ContactModel::kFitted);  // the paper's, whatever was asked
+  EXPECT_FALSE(paper.rating.patch_moments);
+  const PlanOptions fitted_point = with_method(defaults, PlanMethod{"search", "fitted", "point"});
+  EXPECT_TRUE(fitted_point.search.enabled);
+  EXPECT_EQ(fitted_point.screening.contacts, ContactModel::kFitted);
+  EXPECT_FALSE(fitted_point.rating.patch_moments);
+  for (const PlanMethod& bad : {PlanMethod{"searched", "mesh", "patch"},
+                                PlanMethod{"search", "meshes", "patch"},
+                                PlanMethod{"search", "mesh", "pads"}})
+    EXPECT_THROW(with_method(defaults, bad), std::invalid_argument);
+}

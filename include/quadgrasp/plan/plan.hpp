@@ -107,6 +107,19 @@ struct Plan {
 /// contacts on the fitted surfaces.
 PlanOptions paper_method(PlanOptions options);
 
+/// The method's choices as `quadgrasp plan` and the Python module name them: postures
+/// "search" | "paper" (paper_method), contacts "mesh" | "fitted" (ContactModel), weight model
+/// "patch" | "point" (RatingOptions::patch_moments).
+struct PlanMethod {
+  std::string postures = "search";
+  std::string contacts = "mesh";
+  std::string weight_model = "patch";
+};
+
+/// The options with those choices applied. Throws std::invalid_argument naming the choice and
+/// its words for any other word.
+PlanOptions with_method(PlanOptions options, const PlanMethod& method);
+
 /// What the rater is asked for a feasible two-contact posture: its contacts and the pads'
 /// frames (rate_posture). nullopt for a posture that is not feasible or lacks two contacts.
 std::optional<GraspRater::Request> rating_request(const std::vector<Surface>& surfaces,
