@@ -88,30 +88,47 @@ struct Prism {
   }
 };
 
-// Projects a face (its corners) onto the grid g (see the header) and calls hit(k, t) for every ray
-// (cell k = i nv + j) it meets at a depth t in [-behind, ahead]; nothing when the face is turned
-// away from the pad, its corners all lie deeper than cutoff (+ kBoundSlack), or the caller's
-// filter keep() (asked after the depth test) rejects it. The depths are tested first: most
-// faces a search meets lie deeper than its cutoff.
-template <class Keep, class Hit>
-void raster_face(const std::array<Eigen::Vector3d, 3>& corners, const PadPlane& pad,
-                 const GapField& g, double behind, double ahead, double cutoff, Keep&& keep,
-                 Hit&& hit) {
+// A face's corners about the pad's centre and their depths along the closing direction: the
+// same doubles for every pad of one prism (they read only its centre and closing direction).
+struct FaceDepths {
   std::array<Eigen::Vector3d, 3> d;  // corners about the pad's centre
+  std::array<double, 3> t{};         // their depths
+  double t_min = 0.0, t_max = 0.0;
+};
+
+FaceDepths face_depths(const std::array<Eigen::Vector3d, 3>& corners, const PadPlane& pad) {
+  FaceDepths f;
+  for (size_t k = 0; k < 3; ++k) {
+    f.d[k] = corners[k] - pad.center;
+    f.t[k] = f.d[k].dot(pad.closing);
+  }
+  f.t_min = std::min({f.t[0], f.t[1], f.t[2]});
+  f.t_max = std::max({f.t[0], f.t[1], f.t[2]});
+  return f;
+}
+
+// Whether the face lies wholly outside the depths [-behind, ahead] or deeper than cutoff
+// (+ kBoundSlack): then it writes no ray the caller keeps.
+bool out_of_depth(const FaceDepths& f, double behind, double ahead, double cutoff) {
+  return f.t_max < -behind || f.t_min > ahead || f.t_min - kBoundSlack > cutoff;
+}
+
+// Turned toward the pad: face_area_vector of the face, from its corners, against the closing.
+bool turned_toward(const std::array<Eigen::Vector3d, 3>& corners, const PadPlane& pad) {
+  const Eigen::Vector3d area = (corners[1] - corners[0]).cross(corners[2] - corners[0]);
+  return area.dot(pad.closing) < 0.0;
+}
+
+// Projects a face (its depths) onto the grid g (see the header) and calls hit(k, t) for every ray
+// (cell k = i nv + j) it meets at a depth t in [-behind, ahead].
+template <class Hit>
+void raster_cells(const FaceDepths& f, const PadPlane& pad, const GapField& g, double behind,
+                  double ahead, Hit&& hit) {
   std::array<Eigen::Vector3d, 3> q;  // (u, v, t) in the pad's frame
   for (size_t k = 0; k < 3; ++k) {
-    d[k] = corners[k] - pad.center;
-    q[k].z() = d[k].dot(pad.closing);
-  }
-  const double t_min = std::min({q[0].z(), q[1].z(), q[2].z()});
-  const double t_max = std::max({q[0].z(), q[1].z(), q[2].z()});
-  if (t_max < -behind || t_min > ahead || t_min - kBoundSlack > cutoff || !keep()) return;
-  // Turned away: face_area_vector of the face, from its corners.
-  const Eigen::Vector3d area = (corners[1] - corners[0]).cross(corners[2] - corners[0]);
-  if (area.dot(pad.closing) >= 0.0) return;
-  for (size_t k = 0; k < 3; ++k) {
-    q[k].x() = d[k].dot(pad.axis_u);
-    q[k].y() = d[k].dot(pad.axis_v);
+    q[k].x() = f.d[k].dot(pad.axis_u);
+    q[k].y() = f.d[k].dot(pad.axis_v);
+    q[k].z() = f.t[k];
   }
   const Eigen::Vector2d e1 = (q[1] - q[0]).head<2>(), e2 = (q[2] - q[0]).head<2>();
   const double det = e1.x() * e2.y() - e1.y() * e2.x();
@@ -135,6 +152,20 @@ void raster_face(const std::array<Eigen::Vector3d, 3>& corners, const PadPlane& 
       hit(static_cast<size_t>(i) * static_cast<size_t>(g.nv) + static_cast<size_t>(j), t);
     }
   }
+}
+
+// Projects a face (its corners) onto the grid g and calls hit(k, t) for every ray it meets at a
+// depth in [-behind, ahead] (raster_cells); nothing when the face is turned away from the pad,
+// its corners all lie deeper than cutoff (+ kBoundSlack), or the caller's filter keep() (asked
+// after the depth test) rejects it. The depths are tested first: most faces a search meets lie
+// deeper than its cutoff.
+template <class Keep, class Hit>
+void raster_face(const std::array<Eigen::Vector3d, 3>& corners, const PadPlane& pad,
+                 const GapField& g, double behind, double ahead, double cutoff, Keep&& keep,
+                 Hit&& hit) {
+  const FaceDepths f = face_depths(corners, pad);
+  if (out_of_depth(f, behind, ahead, cutoff) || !keep() || !turned_toward(corners, pad)) return;
+  raster_cells(f, pad, g, behind, ahead, hit);
 }
 
 }  // namespace
@@ -195,16 +226,41 @@ GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, double behind, d
                        ahead);
 }
 
-std::optional<PadTouch> pad_first_touch(const MeshBvh& bvh, const PadPlane& pad, double behind,
-                                        double ahead) {
-  const Eigen::Vector2d window_lo(-pad.half_u, -pad.half_v), window_hi(pad.half_u, pad.half_v);
+bool sweeps_the_same_prism(const PadPlane& a, const PadPlane& b) {
+  const auto same_or_reversed = [](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+    return x == y || x == -y;
+  };
+  return a.center == b.center && a.closing == b.closing && a.half_u == b.half_u &&
+         a.half_v == b.half_v && same_or_reversed(a.axis_u, b.axis_u) &&
+         same_or_reversed(a.axis_v, b.axis_v);
+}
+
+std::vector<std::optional<PadTouch>> pad_first_touches(const MeshBvh& bvh,
+                                                       const std::vector<PadPlane>& pads,
+                                                       double behind, double ahead) {
+  std::vector<std::optional<PadTouch>> out(pads.size());
+  if (pads.empty()) return out;
+  for (const PadPlane& pad : pads)
+    if (!sweeps_the_same_prism(pad, pads.front()))
+      throw std::invalid_argument("pad_first_touches: the pads sweep different prisms");
+  const PadPlane& first = pads.front();
+  const Eigen::Vector2d window_lo(-first.half_u, -first.half_v),
+      window_hi(first.half_u, first.half_v);
   const GapField g = empty_grid(window_lo, window_hi, kPadGapRays, kPadGapRays);
   const TriangleMesh& mesh = bvh.mesh();
-  const Prism prism(pad, window_lo, window_hi, behind, ahead);
-  // The field's least gap, its first cell, that cell's first face: the least (t, k, f).
-  double best_t = kInfinity;
-  size_t best_k = 0;
-  int best_f = -1;
+  // One prism for all: its box and its node bounds are the same doubles for every pad (an axis
+  // reversed turns each of its dot products into its exact negation, and the window is
+  // symmetric about the centre), so one search serves them all.
+  const Prism prism(first, window_lo, window_hi, behind, ahead);
+  // Per pad, the field's least gap, its first cell, that cell's first face: the least (t, k, f).
+  struct Best {
+    double t = kInfinity;
+    size_t k = 0;
+    int f = -1;
+  };
+  std::vector<Best> best(pads.size());
+  // A node or face is skipped only when it is deeper than every pad's least gap so far.
+  double cutoff = kInfinity;
   bvh.tree().search(
       [&](const FaceTree::Node& node) { return prism.depth_bound(node); },
       [&](int f) {
@@ -212,26 +268,48 @@ std::optional<PadTouch> pad_first_touch(const MeshBvh& bvh, const PadPlane& pad,
         const auto& [a, b, c] = corners;
         // pad_gap_field's filter (the face's box meets the prism's), asked after the cheaper
         // depth test, which drops most faces: a pure filter, so the order does not matter.
-        const auto meets_prism = [&] {
-          return prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
-        };
-        raster_face(corners, pad, g, behind, ahead, best_t, meets_prism, [&](size_t k, double t) {
-          if (t < best_t || (t == best_t && (k < best_k || (k == best_k && f < best_f)))) {
-            best_t = t;
-            best_k = k;
-            best_f = f;
+        // The depths, the prism filter and the turn are the same for every pad (one prism).
+        const FaceDepths depths = face_depths(corners, first);
+        int shown = -1;  // whether the face passes both filters; -1: not asked yet
+        cutoff = -kInfinity;
+        for (size_t p = 0; p < pads.size(); ++p) {
+          Best& m = best[p];
+          if (!out_of_depth(depths, behind, ahead, m.t)) {
+            if (shown < 0)
+              shown = prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)) &&
+                              turned_toward(corners, first)
+                          ? 1
+                          : 0;
+            if (shown == 1)
+              raster_cells(depths, pads[p], g, behind, ahead, [&](size_t k, double t) {
+                if (t < m.t || (t == m.t && (k < m.k || (k == m.k && f < m.f)))) {
+                  m.t = t;
+                  m.k = k;
+                  m.f = f;
+                }
+              });
           }
-        });
-        return best_t;
+          cutoff = std::max(cutoff, m.t);
+        }
+        return cutoff;
       },
       kInfinity);
-  if (best_f < 0) return std::nullopt;
-  PadTouch touch;
-  touch.gap = best_t;
-  touch.face = best_f;
-  touch.uv = g.cell_center(static_cast<int>(best_k / static_cast<size_t>(g.nv)),
-                           static_cast<int>(best_k % static_cast<size_t>(g.nv)));
-  return touch;
+  for (size_t p = 0; p < pads.size(); ++p) {
+    const Best& m = best[p];
+    if (m.f < 0) continue;
+    PadTouch touch;
+    touch.gap = m.t;
+    touch.face = m.f;
+    touch.uv = g.cell_center(static_cast<int>(m.k / static_cast<size_t>(g.nv)),
+                             static_cast<int>(m.k % static_cast<size_t>(g.nv)));
+    out[p] = touch;
+  }
+  return out;
+}
+
+std::optional<PadTouch> pad_first_touch(const MeshBvh& bvh, const PadPlane& pad, double behind,
+                                        double ahead) {
+  return pad_first_touches(bvh, {pad}, behind, ahead).front();
 }
 
 }  // namespace quadgrasp

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -12,7 +16,62 @@
 
 namespace quadgrasp {
 
-MeshUnderPads mesh_under_pads(const MeshBvh& bvh) { return MeshUnderPads{&bvh}; }
+class PadTouchCache {
+ public:
+  // pad_first_touch(bvh, pad, behind, ahead), bit for bit (see the header).
+  std::optional<PadTouch> touch(const MeshBvh& bvh, const PadPlane& pad, double behind,
+                                double ahead) {
+    // The prism's key: the axes signed so that their first non-zero component is positive (a
+    // reversed axis gets the same key: negation is exact); which signs the pad has, its variant.
+    const auto sign = [](const Eigen::Vector3d& axis) {
+      for (int k = 0; k < 3; ++k)
+        if (axis[k] != 0.0) return axis[k] < 0.0 ? -1.0 : 1.0;
+      return 1.0;
+    };
+    const double su = sign(pad.axis_u), sv = sign(pad.axis_v);
+    Key key{};
+    size_t n = 0;
+    const auto put = [&](double x) { key[n++] = std::bit_cast<std::uint64_t>(x); };
+    for (const Eigen::Vector3d& x : {pad.center, pad.closing, Eigen::Vector3d(su * pad.axis_u),
+                                     Eigen::Vector3d(sv * pad.axis_v)})
+      for (int k = 0; k < 3; ++k) put(x[k]);
+    for (double x : {pad.half_u, pad.half_v, behind, ahead}) put(x);
+    const size_t variant = (su < 0.0 ? 1u : 0u) | (sv < 0.0 ? 2u : 0u);
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = entries_.find(key);
+      if (it != entries_.end() && it->second.known[variant]) return it->second.touch[variant];
+    }
+    // The pad and its mirror across the approach plane (the other closing sense's pad), in one
+    // search; outside the lock, so that threads search at once (the same pad gives the same
+    // touches, whichever thread stores them).
+    PadPlane mirror = pad;
+    mirror.axis_u = -pad.axis_u;
+    const std::vector<std::optional<PadTouch>> found =
+        pad_first_touches(bvh, {pad, mirror}, behind, ahead);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    Entry& e = entries_[key];
+    for (const size_t v : {variant, variant ^ 1u}) {
+      e.touch[v] = found[v == variant ? 0 : 1];
+      e.known[v] = true;
+    }
+    return e.touch[variant];
+  }
+
+ private:
+  // center, closing, the two signed axes, half_u, half_v, behind, ahead: their bits.
+  using Key = std::array<std::uint64_t, 16>;
+  struct Entry {
+    std::array<std::optional<PadTouch>, 4> touch;  // per variant (bit 0: axis_u reversed,
+    std::array<bool, 4> known{};                   // bit 1: axis_v reversed)
+  };
+  std::mutex mutex_;
+  std::map<Key, Entry> entries_;
+};
+
+MeshUnderPads mesh_under_pads(const MeshBvh& bvh) {
+  return MeshUnderPads{&bvh, std::make_shared<PadTouchCache>()};
+}
 
 SupportPlane lowest_support(const TriangleMesh& mesh) {
   SupportPlane plane;
@@ -142,7 +201,8 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
     pad.half_u = 0.5 * gripper.pad_width;
     pad.half_v = 0.5 * gripper.pad_height;
     const std::optional<PadTouch> g =
-        pad_first_touch(*under.bvh, pad, behind, gripper.pad_thickness);
+        under.touches ? under.touches->touch(*under.bvh, pad, behind, gripper.pad_thickness)
+                      : pad_first_touch(*under.bvh, pad, behind, gripper.pad_thickness);
     if (!g) return false;
     touch[static_cast<size_t>(i)] = g->gap;
     point[static_cast<size_t>(i)] =

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 #include "quadgrasp/candidates/pad_gap.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
@@ -257,4 +259,57 @@ TEST(PadGap, FirstTouchIsTheFieldsLeastGap) {
   EXPECT_EQ(compared, 400);
   EXPECT_GT(touched, 100);  // most pads meet the object: the comparison is not vacuous
   EXPECT_LT(touched, 400);  // and some miss it
+}
+
+// One search for the pads that sweep one prism (a posture's two closing senses reverse axis_u,
+// its approach reversed both axes): each pad's first touch bit for bit its own search's, on
+// the noisy ellipsoid and the box (ties along flat faces, where the first cell decides and the
+// mirrored grid orders the cells the other way).
+TEST(PadGap, MirroredPadsShareOneSearch) {
+  const double r = 0.03;  // m
+  const std::array<TriangleMesh, 2> meshes = {
+      with_vertex_noise(make_ellipsoid(Eigen::Vector3d(r, 0.8 * r, 1.2 * r), 96, 48), 2e-4),
+      make_box(Eigen::Vector3d(0.05, 0.04, 0.06), 6)};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int touched = 0;
+  for (const TriangleMesh& mesh : meshes) {
+    const MeshBvh bvh = build_mesh_bvh(mesh);
+    for (int n = 0; n < 100; ++n) {
+      // Every third pad along a box axis: its faces then lie at one depth across the pad.
+      const Eigen::Vector3d closing =
+          n % 3 == 0 ? Eigen::Vector3d::Unit(n % 2 == 0 ? 0 : 2)
+                     : Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+      PadPlane pad;
+      pad.center = -0.04 * closing + 0.02 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      pad.closing = closing;
+      pad.axis_u = closing.unitOrthogonal();
+      pad.axis_v = closing.cross(pad.axis_u);
+      pad.half_u = 0.01;
+      pad.half_v = 0.009;
+      std::vector<PadPlane> pads(4, pad);
+      pads[1].axis_u = -pad.axis_u;
+      pads[2].axis_v = -pad.axis_v;
+      pads[3].axis_u = -pad.axis_u;
+      pads[3].axis_v = -pad.axis_v;
+      const double behind = 0.02 * (1.0 + unit(rng)), ahead = 0.006 + 0.03 * (1.0 + unit(rng));
+      const std::vector<std::optional<PadTouch>> together =
+          pad_first_touches(bvh, pads, behind, ahead);
+      ASSERT_EQ(together.size(), pads.size());
+      for (size_t p = 0; p < pads.size(); ++p) {
+        const std::optional<PadTouch> alone = pad_first_touch(bvh, pads[p], behind, ahead);
+        ASSERT_EQ(together[p].has_value(), alone.has_value());
+        if (!alone) continue;
+        ++touched;
+        EXPECT_EQ(together[p]->gap, alone->gap);
+        EXPECT_EQ(together[p]->face, alone->face);
+        EXPECT_EQ(together[p]->uv, alone->uv);
+      }
+    }
+  }
+  EXPECT_GT(touched, 200);  // not vacuous
+  PadPlane other;
+  other.center = Eigen::Vector3d(0.001, 0.0, 0.0);
+  EXPECT_THROW(pad_first_touches(build_mesh_bvh(meshes[1]), {PadPlane{}, other}, 0.01, 0.01),
+               std::invalid_argument);
 }

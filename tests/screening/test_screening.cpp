@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <map>
 
@@ -137,6 +138,44 @@ TEST(Screening, PadsClosedOnlyHalfwayIntoTheGrippedFaceCollide) {
   EXPECT_NEAR(closed.width, 0.03, 1e-12);
   EXPECT_NEAR(closed.closing_width, 0.03, 1e-12);
   EXPECT_NEAR((closed.tcp.translation() - tcp.translation()).norm(), 0.0, 1e-12);
+}
+
+// The pads' first touches kept per prism (MeshUnderPads::touches) give the screening the same
+// numbers as searching every pad on its own: postures about a box in both closing senses and
+// with the approach reversed (their pads sweep the same prisms), screened with and without it.
+TEST(Screening, SharedFirstTouchesChangeNoScreening) {
+  const Gripper franka = load_gripper("franka");
+  const TriangleMesh box = make_box(kBoxSize, 4);
+  const CollisionModel object = build_collision_model(box);
+  const MeshBvh bvh = build_mesh_bvh(box);
+  const MeshUnderPads shared = mesh_under_pads(bvh);
+  const MeshUnderPads alone{&bvh, nullptr};
+  ASSERT_NE(shared.touches, nullptr);
+  int closed = 0;
+  for (int n = 0; n < 12; ++n) {
+    Eigen::Isometry3d tcp = across_the_30_mm_side();
+    tcp.translation() = Eigen::Vector3d(0.001 * n, -0.0005 * n, 0.003 * (n - 6));
+    tcp.linear() =
+        Eigen::AngleAxisd(0.05 * n, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()) * tcp.linear();
+    for (int sense : {1, -1})
+      for (int approach : {1, -1}) {
+        // Closing sense: x and y reversed; approach reversed: y and z.
+        Eigen::Isometry3d pose = tcp;
+        pose.linear().col(0) *= sense;
+        pose.linear().col(1) *= sense * approach;
+        pose.linear().col(2) *= approach;
+        const Candidate a =
+            screen_candidate(manual_candidate(pose, 0.026), object, franka, {}, 0.0, &shared);
+        const Candidate b =
+            screen_candidate(manual_candidate(pose, 0.026), object, franka, {}, 0.0, &alone);
+        EXPECT_EQ(a.rejection, b.rejection);
+        EXPECT_EQ(a.width, b.width);
+        EXPECT_EQ(a.closing_width, b.closing_width);
+        EXPECT_TRUE(a.tcp.matrix() == b.tcp.matrix());
+        closed += a.width != 0.026 ? 1 : 0;
+      }
+  }
+  EXPECT_GT(closed, 24);  // the pads did close onto the box: not vacuous
 }
 
 TEST(Screening, PadsCloseUntilTheyTouchWithinTheSurfaceDeviation) {

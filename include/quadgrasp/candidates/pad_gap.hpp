@@ -84,4 +84,16 @@ struct PadTouch {
 std::optional<PadTouch> pad_first_touch(const MeshBvh& bvh, const PadPlane& pad, double behind,
                                         double ahead);
 
+/// Whether two pads sweep the same prism: the same centre, closing direction and half sides,
+/// each in-plane axis the same or reversed (exactly: a posture's two closing senses put a pad
+/// there with axis_u reversed, its approach reversed with both reversed).
+bool sweeps_the_same_prism(const PadPlane& a, const PadPlane& b);
+
+/// pad_first_touch for pads that all sweep the same prism (sweeps_the_same_prism; else throws
+/// std::invalid_argument), each bit for bit its own pad_first_touch, from one search: the
+/// boxes and faces are tested once and each face rastered for each pad.
+std::vector<std::optional<PadTouch>> pad_first_touches(const MeshBvh& bvh,
+                                                       const std::vector<PadPlane>& pads,
+                                                       double behind, double ahead);
+
 }  // namespace quadgrasp

@@ -94,11 +94,17 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
 /// 0 tests the width only.
 /// The mesh under the pads, for contacts = mesh: the object's BVH (not owned; the object
 /// model's, ObjectModel::surface).
+/// touches: the pads' first touches found so far (candidates/pad_gap.hpp), kept per prism the
+/// pads sweep: a posture's other closing sense, or its approach reversed, puts a pad on the
+/// same prism with its in-plane axes reversed, and one search finds both first touches
+/// (pad_first_touches), each bit for bit its own search's. Copies share it; thread-safe.
+class PadTouchCache;
 struct MeshUnderPads {
   const MeshBvh* bvh = nullptr;
+  std::shared_ptr<PadTouchCache> touches;  ///< null: each pad searched on its own
 };
 
-/// The mesh under the pads from the BVH (which must outlive the result).
+/// The mesh under the pads from the BVH (which must outlive the result), with an empty cache.
 MeshUnderPads mesh_under_pads(const MeshBvh& bvh);
 
 /// under: the mesh under the pads; without it the pads are not closed onto the mesh (as with
