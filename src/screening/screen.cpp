@@ -18,9 +18,14 @@ namespace quadgrasp {
 
 class PadTouchCache {
  public:
-  // pad_first_touch(bvh, pad, behind, ahead), bit for bit (see the header).
+  // Which of a pad's in-plane axes its mirror reverses (bit 0: axis_u, bit 1: axis_v).
+  static constexpr size_t kSenseReversed = 1;     // the other closing sense: y = z x (-x)
+  static constexpr size_t kApproachReversed = 3;  // the approach reversed: y and z
+
+  // pad_first_touch(bvh, pad, behind, ahead), bit for bit (see the header); on a miss, the
+  // pad's mirror (`mirror`: the axes it reverses) is searched with it and kept for later.
   std::optional<PadTouch> touch(const MeshBvh& bvh, const PadPlane& pad, double behind,
-                                double ahead) {
+                                double ahead, size_t mirror) {
     // The prism's key: the axes signed so that their first non-zero component is positive (a
     // reversed axis gets the same key: negation is exact); which signs the pad has, its variant.
     const auto sign = [](const Eigen::Vector3d& axis) {
@@ -42,16 +47,16 @@ class PadTouchCache {
       const auto it = entries_.find(key);
       if (it != entries_.end() && it->second.known[variant]) return it->second.touch[variant];
     }
-    // The pad and its mirror across the approach plane (the other closing sense's pad), in one
-    // search; outside the lock, so that threads search at once (the same pad gives the same
-    // touches, whichever thread stores them).
-    PadPlane mirror = pad;
-    mirror.axis_u = -pad.axis_u;
+    // The pad and its mirror in one search; outside the lock, so that threads search at once
+    // (the same pad gives the same touches, whichever thread stores them).
+    PadPlane mirrored = pad;
+    if ((mirror & 1u) != 0) mirrored.axis_u = -pad.axis_u;
+    if ((mirror & 2u) != 0) mirrored.axis_v = -pad.axis_v;
     const std::vector<std::optional<PadTouch>> found =
-        pad_first_touches(bvh, {pad, mirror}, behind, ahead);
+        pad_first_touches(bvh, {pad, mirrored}, behind, ahead);
     const std::lock_guard<std::mutex> lock(mutex_);
     Entry& e = entries_[key];
-    for (const size_t v : {variant, variant ^ 1u}) {
+    for (const size_t v : {variant, variant ^ mirror}) {
       e.touch[v] = found[v == variant ? 0 : 1];
       e.known[v] = true;
     }
@@ -189,6 +194,11 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
                    const ScreeningOptions& options, double surface_deviation) {
   const Eigen::Matrix3d axes = c.tcp.linear();
   const double behind = std::max(0.0, 0.5 * (gripper.max_width - options.width_margin - c.width));
+  // The mirror another posture likely asks for (only the work depends on it): postures across
+  // two patches are made in both closing senses, across one patch with the approach reversed
+  // (candidates/generate.cpp, wall.cpp).
+  const size_t mirror =
+      c.surfaces.size() == 1 ? PadTouchCache::kApproachReversed : PadTouchCache::kSenseReversed;
   std::array<double, 2> touch{};
   std::array<Eigen::Vector3d, 2> point, normal;
   for (int i = 0; i < 2; ++i) {
@@ -201,7 +211,7 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
     pad.half_u = 0.5 * gripper.pad_width;
     pad.half_v = 0.5 * gripper.pad_height;
     const std::optional<PadTouch> g =
-        under.touches ? under.touches->touch(*under.bvh, pad, behind, gripper.pad_thickness)
+        under.touches ? under.touches->touch(*under.bvh, pad, behind, gripper.pad_thickness, mirror)
                       : pad_first_touch(*under.bvh, pad, behind, gripper.pad_thickness);
     if (!g) return false;
     touch[static_cast<size_t>(i)] = g->gap;
