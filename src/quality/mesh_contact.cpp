@@ -84,9 +84,18 @@ double contact_area(const GapField& g, double g_min, double delta) {
   return cells * g.cell_area();
 }
 
-// The pressure over the field, p_k = stiffness * weights[k] (weights: m, the compression).
-ContactPressure solve_gaps(const GapField& g, double stiffness, double force, double rubber,
-                           Region& region, std::vector<double>& weights) {
+// The pressure over a field before its extent (torsion radius, area) is measured: what a
+// refinement reads to choose the next window, which is then solved instead.
+struct Pressed {
+  ContactPressure p;
+  double g_min = 0.0;   // m, the field's least gap
+  double weight = 0.0;  // m, the compressions' sum
+};
+
+// The pressure over the field, p_k = stiffness * weights[k] (weights: m, the compression),
+// without torsion_radius and area (measure_extent).
+Pressed press_gaps(const GapField& g, double stiffness, double force, double rubber, Region& region,
+                   std::vector<double>& weights) {
   const double g_min = g.min_gap();
   if (!std::isfinite(g_min)) throw std::invalid_argument("no mesh under the pad");
   std::vector<double> h;
@@ -135,19 +144,32 @@ ContactPressure solve_gaps(const GapField& g, double stiffness, double force, do
     }
   p.peak_pressure = stiffness * peak;
   p.center = first / weight;
+  p.semi_axes = Eigen::Vector2d(0.5 * (region.i_hi - region.i_lo + 1) * g.du,
+                                0.5 * (region.j_hi - region.j_lo + 1) * g.dv);
+  p.clipped = crushed || region.i_lo == 0 || region.j_lo == 0 || region.i_hi == g.nu - 1 ||
+              region.j_hi == g.nv - 1;
+  return Pressed{p, g_min, weight};
+}
+
+// press_gaps's pressure with its torsion radius and contact area.
+ContactPressure measure_extent(const GapField& g, const Pressed& pressed, const Region& region,
+                               const std::vector<double>& weights) {
+  ContactPressure p = pressed.p;
   double distance = 0.0;
   for (int i = region.i_lo; i <= region.i_hi; ++i)
     for (int j = region.j_lo; j <= region.j_hi; ++j) {
       const double w = weights[cell(g, i, j)];
       if (w > 0.0) distance += w * (g.cell_center(i, j) - p.center).norm();
     }
-  p.torsion_radius = distance / weight;
-  p.area = contact_area(g, g_min, delta);
-  p.semi_axes = Eigen::Vector2d(0.5 * (region.i_hi - region.i_lo + 1) * g.du,
-                                0.5 * (region.j_hi - region.j_lo + 1) * g.dv);
-  p.clipped = crushed || region.i_lo == 0 || region.j_lo == 0 || region.i_hi == g.nu - 1 ||
-              region.j_hi == g.nv - 1;
+  p.torsion_radius = distance / pressed.weight;
+  p.area = contact_area(g, pressed.g_min, p.delta);
   return p;
+}
+
+ContactPressure solve_gaps(const GapField& g, double stiffness, double force, double rubber,
+                           Region& region, std::vector<double>& weights) {
+  const Pressed pressed = press_gaps(g, stiffness, force, rubber, region, weights);
+  return measure_extent(g, pressed, region, weights);
 }
 
 struct Sampled {
@@ -166,7 +188,9 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
   if (s.full.hits() == 0) return std::nullopt;
   s.field = s.full;
   Region region;
-  s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
+  // A field refined on a finer window is solved again there: its extent is measured only for
+  // the field kept.
+  Pressed pressed = press_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
   for (int step = 0; step < kMaxRefinements; ++step) {
     const GapField& g = s.field;
     const double width = (region.i_hi - region.i_lo + 3) * g.du;
@@ -180,8 +204,9 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
     GapField finer = pad_gap_field(bvh, pad, lo, hi, kPadGapRays, kPadGapRays, behind, ahead);
     if (finer.hits() == 0) break;
     s.field = std::move(finer);
-    s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
+    pressed = press_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
   }
+  s.pressure = measure_extent(s.field, pressed, region, s.weights);
   return s;
 }
 
