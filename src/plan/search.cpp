@@ -212,12 +212,12 @@ const PostureSearch::Footprint& PostureSearch::prepared_footprint(
   return *it->second;
 }
 
-Candidate PostureSearch::screened(Candidate c) const {
+Candidate PostureSearch::screened(Candidate c, const ScreeningOptions& options) const {
   double deviation = 0.0;
   for (int id : c.surfaces)
     if (id >= 0 && static_cast<size_t>(id) < surfaces_.size())
       deviation = std::max(deviation, surfaces_[static_cast<size_t>(id)].max_error);
-  return screen_candidate(std::move(c), object_, gripper_, screening_, deviation, under_);
+  return screen_candidate(std::move(c), object_, gripper_, options, deviation, under_);
 }
 
 SearchResult PostureSearch::search(const Candidate& paper_seed, const PostureRating& rate) {
@@ -236,7 +236,7 @@ SearchTrial PostureSearch::screen_seed(const Candidate& paper_seed) const {
   SearchTrial trial;
   trial.seed = aligned ? std::move(*aligned) : paper_seed;
   const Candidate& seed = trial.seed;
-  trial.screened_seed = screened(seed);
+  trial.screened_seed = screened(seed, screening_);
   trial.screened = 1;
   const Rejection r = trial.screened_seed.rejection;
   // Only a posture the gripper cannot take at the paper's placement is searched (the cost:
@@ -411,6 +411,9 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
     return c;
   };
 
+  // A placement that does not pass is dropped: which parts collide is not kept.
+  ScreeningOptions placement_screening = screening_;
+  placement_screening.all_colliding_parts = false;
   int to_rate = 0;
   for (const PlacementKey& k : keys) {
     if (trial.screened >= options_.max_screened || to_rate >= options_.max_rated) break;
@@ -420,7 +423,7 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
     } else {
       std::optional<Candidate> placed = place(k);
       if (!placed) continue;
-      c = screened(std::move(*placed));
+      c = screened(std::move(*placed), placement_screening);
       ++trial.screened;
     }
     if (!c.feasible()) continue;

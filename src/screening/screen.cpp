@@ -150,6 +150,24 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
 
 namespace {
 
+// colliding_parts, except that when a part other than a pad collides, that part alone: those
+// parts are tested first (in gripper_boxes' order), then the pads (in theirs).
+std::vector<std::string> colliding_parts_or_one(const CollisionModel& object,
+                                                const Gripper& gripper,
+                                                const Eigen::Isometry3d& tcp, double opening,
+                                                double contact_allowance) {
+  std::vector<std::string> parts;
+  std::vector<GripperBox> boxes = gripper_boxes(gripper, opening);
+  for (const bool pads : {false, true})
+    for (GripperBox& box : boxes)
+      if (is_pad(box.part) == pads && collision_box(box, gripper, opening, contact_allowance) &&
+          box_intersects_solid(object, tcp * box.pose, box.half_extents)) {
+        parts.push_back(box.part);
+        if (!pads) return parts;
+      }
+  return parts;
+}
+
 bool only_pads(const std::vector<std::string>& parts) {
   return std::all_of(parts.begin(), parts.end(), is_pad);
 }
@@ -257,7 +275,10 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
     c.rejection = Rejection::kBelowSupport;
     return c;
   }
-  c.colliding_parts = colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance);
+  c.colliding_parts =
+      options.all_colliding_parts
+          ? colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance)
+          : colliding_parts_or_one(object, gripper, c.tcp, c.width, options.contact_allowance);
   if (!c.colliding_parts.empty() && only_pads(c.colliding_parts)) {
     const double per_side = std::min(surface_deviation, gripper.pad_thickness);
     const double widest =

@@ -111,6 +111,34 @@ TEST(Screening, FingersThroughTheObjectAreACollision) {
   }
 }
 
+// Without all_colliding_parts a collision of a part other than a pad stops the test at that
+// part: the same rejection, one part listed; pads alone are listed as before.
+TEST(Screening, OneCollidingPartIsEnoughWhenNotAllAreListed) {
+  const Gripper franka = load_gripper("franka");
+  ScreeningOptions one;
+  one.all_colliding_parts = false;
+  const CollisionModel cube = build_collision_model(make_box(Eigen::Vector3d::Constant(0.2), 2));
+  const Candidate all =
+      screen_candidate(manual_candidate(Eigen::Isometry3d::Identity(), 0.02), cube, franka);
+  const Candidate first =
+      screen_candidate(manual_candidate(Eigen::Isometry3d::Identity(), 0.02), cube, franka, one);
+  EXPECT_EQ(first.rejection, all.rejection);
+  ASSERT_EQ(first.colliding_parts.size(), 1u);
+  EXPECT_EQ(first.colliding_parts[0].rfind("pad", 0), std::string::npos);
+  EXPECT_TRUE(has_part(all, first.colliding_parts[0]));
+  // The 30 mm side gripped at 27 mm: only the pads collide, both listed either way.
+  ScreeningOptions fitted = one;
+  fitted.contacts = ContactModel::kFitted;
+  const CollisionModel box = build_collision_model(make_box(kBoxSize, 4));
+  const Candidate pads =
+      screen_candidate(manual_candidate(across_the_30_mm_side(), 0.027), box, franka, fitted);
+  fitted.all_colliding_parts = true;
+  EXPECT_EQ(pads.colliding_parts,
+            screen_candidate(manual_candidate(across_the_30_mm_side(), 0.027), box, franka, fitted)
+                .colliding_parts);
+  EXPECT_EQ(pads.colliding_parts, (std::vector<std::string>{"pad_left", "pad_right"}));
+}
+
 TEST(Screening, PadsClosedOnlyHalfwayIntoTheGrippedFaceCollide) {
   // The 30 mm box side gripped as if it were 24 mm: the pads sink 3 mm into each face, far
   // beyond the soft-pad allowance.

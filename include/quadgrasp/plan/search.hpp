@@ -113,7 +113,7 @@ class PostureSearch {
   static FootprintKey footprint_key(int surface, const Eigen::Vector3d& closing);
   const Footprint& footprint(int surface, const Eigen::Vector3d& closing);
   const Footprint& prepared_footprint(int surface, const Eigen::Vector3d& closing) const;
-  Candidate screened(Candidate c) const;
+  Candidate screened(Candidate c, const ScreeningOptions& options) const;
 
   const TriangleMesh& mesh_;
   const std::vector<Surface>& surfaces_;

@@ -81,6 +81,11 @@ struct ScreeningOptions {
   std::optional<SupportPlane> support;
   /// m: how far every gripper part must stay above the support plane.
   double support_clearance = 0.002;
+  /// false: a candidate that collides with a part other than a pad lists that part alone in
+  /// colliding_parts (its rejection is the same: the parts other than the pads are tested
+  /// first, and one is enough); for callers that drop rejected candidates (the posture
+  /// search's placements).
+  bool all_colliding_parts = true;
 };
 
 /// Names of the gripper boxes that intersect the object at this TCP pose (object frame) and
