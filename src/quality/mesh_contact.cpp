@@ -210,14 +210,40 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
   return s;
 }
 
+// Whether the grid's cell centres increase strictly along each axis (they do for any grid a
+// pad samples: the steps are far above the coordinates' rounding).
+bool strictly_increasing_centers(const GapField& g) {
+  for (int i = 1; i < g.nu; ++i)
+    if (!(g.cell_center(i, 0).x() > g.cell_center(i - 1, 0).x())) return false;
+  for (int j = 1; j < g.nv; ++j)
+    if (!(g.cell_center(0, j).y() > g.cell_center(0, j - 1).y())) return false;
+  return true;
+}
+
 // The support of the cells that carry pressure, in the field's (u, v), ties broken about the
 // centre of pressure `center` (same coordinates); each point's index is its cell.
 RegionSupportAccumulator touched_support(const GapField& g, const std::vector<double>& weights,
                                          const Eigen::Vector2d& center) {
   RegionSupportAccumulator support;
   support.origin = center;
+  // The accumulator keeps, per direction, the first cell of those reaching farthest (the
+  // nearest its line among them): with the centres increasing along each axis, those cells lie
+  // on the pressed cells' first or last row or column, so only the cells there are offered, in
+  // the same order (the others change no choice).
+  Region r{g.nu, -1, g.nv, -1};
+  const bool border_only = strictly_increasing_centers(g);
+  if (border_only)
+    for (int i = 0; i < g.nu; ++i)
+      for (int j = 0; j < g.nv; ++j)
+        if (weights[cell(g, i, j)] > 0.0) {
+          r.i_lo = std::min(r.i_lo, i);
+          r.i_hi = std::max(r.i_hi, i);
+          r.j_lo = std::min(r.j_lo, j);
+          r.j_hi = std::max(r.j_hi, j);
+        }
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
+      if (border_only && i != r.i_lo && i != r.i_hi && j != r.j_lo && j != r.j_hi) continue;
       const size_t k = cell(g, i, j);
       if (weights[k] > 0.0) support.add(g.cell_center(i, j), static_cast<int>(k));
     }
