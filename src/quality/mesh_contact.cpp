@@ -254,10 +254,11 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
   const GapField& g = s.field;
   MeshPressure m;
   m.pressure = s.pressure;
-  m.touch_gap = g.min_gap();
+  // The first cell of the least gap; its gap is min_gap()'s value (the first of the least too).
   size_t touch = 0;
   for (size_t k = 0; k < g.gap.size(); ++k)
     if (g.gap[k] < g.gap[touch]) touch = k;
+  m.touch_gap = g.gap[touch];
   const int ti = static_cast<int>(touch / static_cast<size_t>(g.nv));
   const int tj = static_cast<int>(touch % static_cast<size_t>(g.nv));
   m.first_touch_uv = g.cell_center(ti, tj);
