@@ -18,14 +18,17 @@ namespace quadgrasp {
 
 class PadTouchCache {
  public:
-  // Which of a pad's in-plane axes its mirror reverses (bit 0: axis_u, bit 1: axis_v).
-  static constexpr size_t kSenseReversed = 1;     // the other closing sense: y = z x (-x)
-  static constexpr size_t kApproachReversed = 3;  // the approach reversed: y and z
+  // A pad's mirrors are named by the in-plane axes they reverse (bit 0: axis_u, bit 1: axis_v):
+  // 1 the other closing sense's pad (y = z x (-x)), 3 the approach reversed's (y and z), 2 both.
+  // A set of mirrors has bit m set for mirror m.
+  static constexpr unsigned kSenseReversed = 1u << 1;
+  static constexpr unsigned kApproachReversed = 1u << 3;
+  static constexpr unsigned kAllMirrors = (1u << 1) | (1u << 2) | (1u << 3);
 
   // pad_first_touch(bvh, pad, behind, ahead), bit for bit (see the header); on a miss, the
-  // pad's mirror (`mirror`: the axes it reverses) is searched with it and kept for later.
+  // pad's mirrors in `mirrors` (a set, above) are searched with it and kept for later.
   std::optional<PadTouch> touch(const MeshBvh& bvh, const PadPlane& pad, double behind,
-                                double ahead, size_t mirror) {
+                                double ahead, unsigned mirrors) {
     // The prism's key: the axes signed so that their first non-zero component is positive (a
     // reversed axis gets the same key: negation is exact); which signs the pad has, its variant.
     const auto sign = [](const Eigen::Vector3d& axis) {
@@ -47,18 +50,24 @@ class PadTouchCache {
       const auto it = entries_.find(key);
       if (it != entries_.end() && it->second.known[variant]) return it->second.touch[variant];
     }
-    // The pad and its mirror in one search; outside the lock, so that threads search at once
+    // The pad and its mirrors in one search; outside the lock, so that threads search at once
     // (the same pad gives the same touches, whichever thread stores them).
-    PadPlane mirrored = pad;
-    if ((mirror & 1u) != 0) mirrored.axis_u = -pad.axis_u;
-    if ((mirror & 2u) != 0) mirrored.axis_v = -pad.axis_v;
-    const std::vector<std::optional<PadTouch>> found =
-        pad_first_touches(bvh, {pad, mirrored}, behind, ahead);
+    std::vector<size_t> masks = {0};
+    std::vector<PadPlane> pads = {pad};
+    for (size_t m = 1; m < kVariants; ++m)
+      if (((mirrors >> m) & 1u) != 0) {
+        PadPlane mirrored = pad;
+        if ((m & 1u) != 0) mirrored.axis_u = -pad.axis_u;
+        if ((m & 2u) != 0) mirrored.axis_v = -pad.axis_v;
+        masks.push_back(m);
+        pads.push_back(mirrored);
+      }
+    const std::vector<std::optional<PadTouch>> found = pad_first_touches(bvh, pads, behind, ahead);
     const std::lock_guard<std::mutex> lock(mutex_);
     Entry& e = entries_[key];
-    for (const size_t v : {variant, variant ^ mirror}) {
-      e.touch[v] = found[v == variant ? 0 : 1];
-      e.known[v] = true;
+    for (size_t q = 0; q < masks.size(); ++q) {
+      e.touch[variant ^ masks[q]] = found[q];
+      e.known[variant ^ masks[q]] = true;
     }
     return e.touch[variant];
   }
@@ -66,9 +75,10 @@ class PadTouchCache {
  private:
   // center, closing, the two signed axes, half_u, half_v, behind, ahead: their bits.
   using Key = std::array<std::uint64_t, 16>;
+  static constexpr size_t kVariants = 4;  // each axis as keyed or reversed
   struct Entry {
-    std::array<std::optional<PadTouch>, 4> touch;  // per variant (bit 0: axis_u reversed,
-    std::array<bool, 4> known{};                   // bit 1: axis_v reversed)
+    std::array<std::optional<PadTouch>, kVariants> touch;  // per variant (bit 0: axis_u
+    std::array<bool, kVariants> known{};                   // reversed, bit 1: axis_v reversed)
   };
   std::mutex mutex_;
   std::map<Key, Entry> entries_;
@@ -212,11 +222,13 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
                    const ScreeningOptions& options, double surface_deviation) {
   const Eigen::Matrix3d axes = c.tcp.linear();
   const double behind = std::max(0.0, 0.5 * (gripper.max_width - options.width_margin - c.width));
-  // The mirror another posture likely asks for (only the work depends on it): postures across
-  // two patches are made in both closing senses, across one patch with the approach reversed
-  // (candidates/generate.cpp, wall.cpp).
-  const size_t mirror =
-      c.surfaces.size() == 1 ? PadTouchCache::kApproachReversed : PadTouchCache::kSenseReversed;
+  // The mirrors other postures likely ask for (only the work depends on it): a posture across
+  // one patch is made with its approach reversed, across two in both closing senses and both
+  // approach senses, a wall's mostly in both senses only (its approaches into the wall's end
+  // are not reversed) (candidates/generate.cpp, wall.cpp).
+  const unsigned mirrors = c.surfaces.size() == 1           ? PadTouchCache::kApproachReversed
+                           : c.kind == CandidateKind::kWall ? PadTouchCache::kSenseReversed
+                                                            : PadTouchCache::kAllMirrors;
   std::array<double, 2> touch{};
   std::array<Eigen::Vector3d, 2> point, normal;
   for (int i = 0; i < 2; ++i) {
@@ -229,8 +241,9 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
     pad.half_u = 0.5 * gripper.pad_width;
     pad.half_v = 0.5 * gripper.pad_height;
     const std::optional<PadTouch> g =
-        under.touches ? under.touches->touch(*under.bvh, pad, behind, gripper.pad_thickness, mirror)
-                      : pad_first_touch(*under.bvh, pad, behind, gripper.pad_thickness);
+        under.touches
+            ? under.touches->touch(*under.bvh, pad, behind, gripper.pad_thickness, mirrors)
+            : pad_first_touch(*under.bvh, pad, behind, gripper.pad_thickness);
     if (!g) return false;
     touch[static_cast<size_t>(i)] = g->gap;
     point[static_cast<size_t>(i)] =
