@@ -84,9 +84,18 @@ double contact_area(const GapField& g, double g_min, double delta) {
   return cells * g.cell_area();
 }
 
-// The pressure over the field, p_k = stiffness * weights[k] (weights: m, the compression).
-ContactPressure solve_gaps(const GapField& g, double stiffness, double force, double rubber,
-                           Region& region, std::vector<double>& weights) {
+// The pressure over a field before its extent (torsion radius, area) is measured: what a
+// refinement reads to choose the next window, which is then solved instead.
+struct Pressed {
+  ContactPressure p;
+  double g_min = 0.0;   // m, the field's least gap
+  double weight = 0.0;  // m, the compressions' sum
+};
+
+// The pressure over the field, p_k = stiffness * weights[k] (weights: m, the compression),
+// without torsion_radius and area (measure_extent).
+Pressed press_gaps(const GapField& g, double stiffness, double force, double rubber, Region& region,
+                   std::vector<double>& weights) {
   const double g_min = g.min_gap();
   if (!std::isfinite(g_min)) throw std::invalid_argument("no mesh under the pad");
   std::vector<double> h;
@@ -135,19 +144,32 @@ ContactPressure solve_gaps(const GapField& g, double stiffness, double force, do
     }
   p.peak_pressure = stiffness * peak;
   p.center = first / weight;
+  p.semi_axes = Eigen::Vector2d(0.5 * (region.i_hi - region.i_lo + 1) * g.du,
+                                0.5 * (region.j_hi - region.j_lo + 1) * g.dv);
+  p.clipped = crushed || region.i_lo == 0 || region.j_lo == 0 || region.i_hi == g.nu - 1 ||
+              region.j_hi == g.nv - 1;
+  return Pressed{p, g_min, weight};
+}
+
+// press_gaps's pressure with its torsion radius and contact area.
+ContactPressure measure_extent(const GapField& g, const Pressed& pressed, const Region& region,
+                               const std::vector<double>& weights) {
+  ContactPressure p = pressed.p;
   double distance = 0.0;
   for (int i = region.i_lo; i <= region.i_hi; ++i)
     for (int j = region.j_lo; j <= region.j_hi; ++j) {
       const double w = weights[cell(g, i, j)];
       if (w > 0.0) distance += w * (g.cell_center(i, j) - p.center).norm();
     }
-  p.torsion_radius = distance / weight;
-  p.area = contact_area(g, g_min, delta);
-  p.semi_axes = Eigen::Vector2d(0.5 * (region.i_hi - region.i_lo + 1) * g.du,
-                                0.5 * (region.j_hi - region.j_lo + 1) * g.dv);
-  p.clipped = crushed || region.i_lo == 0 || region.j_lo == 0 || region.i_hi == g.nu - 1 ||
-              region.j_hi == g.nv - 1;
+  p.torsion_radius = distance / pressed.weight;
+  p.area = contact_area(g, pressed.g_min, p.delta);
   return p;
+}
+
+ContactPressure solve_gaps(const GapField& g, double stiffness, double force, double rubber,
+                           Region& region, std::vector<double>& weights) {
+  const Pressed pressed = press_gaps(g, stiffness, force, rubber, region, weights);
+  return measure_extent(g, pressed, region, weights);
 }
 
 struct Sampled {
@@ -166,7 +188,9 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
   if (s.full.hits() == 0) return std::nullopt;
   s.field = s.full;
   Region region;
-  s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
+  // A field refined on a finer window is solved again there: its extent is measured only for
+  // the field kept.
+  Pressed pressed = press_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
   for (int step = 0; step < kMaxRefinements; ++step) {
     const GapField& g = s.field;
     const double width = (region.i_hi - region.i_lo + 3) * g.du;
@@ -180,9 +204,20 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
     GapField finer = pad_gap_field(bvh, pad, lo, hi, kPadGapRays, kPadGapRays, behind, ahead);
     if (finer.hits() == 0) break;
     s.field = std::move(finer);
-    s.pressure = solve_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
+    pressed = press_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
   }
+  s.pressure = measure_extent(s.field, pressed, region, s.weights);
   return s;
+}
+
+// Whether the grid's cell centres increase strictly along each axis (they do for any grid a
+// pad samples: the steps are far above the coordinates' rounding).
+bool strictly_increasing_centers(const GapField& g) {
+  for (int i = 1; i < g.nu; ++i)
+    if (!(g.cell_center(i, 0).x() > g.cell_center(i - 1, 0).x())) return false;
+  for (int j = 1; j < g.nv; ++j)
+    if (!(g.cell_center(0, j).y() > g.cell_center(0, j - 1).y())) return false;
+  return true;
 }
 
 // The support of the cells that carry pressure, in the field's (u, v), ties broken about the
@@ -191,8 +226,24 @@ RegionSupportAccumulator touched_support(const GapField& g, const std::vector<do
                                          const Eigen::Vector2d& center) {
   RegionSupportAccumulator support;
   support.origin = center;
+  // The accumulator keeps, per direction, the first cell of those reaching farthest (the
+  // nearest its line among them): with the centres increasing along each axis, those cells lie
+  // on the pressed cells' first or last row or column, so only the cells there are offered, in
+  // the same order (the others change no choice).
+  Region r{g.nu, -1, g.nv, -1};
+  const bool border_only = strictly_increasing_centers(g);
+  if (border_only)
+    for (int i = 0; i < g.nu; ++i)
+      for (int j = 0; j < g.nv; ++j)
+        if (weights[cell(g, i, j)] > 0.0) {
+          r.i_lo = std::min(r.i_lo, i);
+          r.i_hi = std::max(r.i_hi, i);
+          r.j_lo = std::min(r.j_lo, j);
+          r.j_hi = std::max(r.j_hi, j);
+        }
   for (int i = 0; i < g.nu; ++i)
     for (int j = 0; j < g.nv; ++j) {
+      if (border_only && i != r.i_lo && i != r.i_hi && j != r.j_lo && j != r.j_hi) continue;
       const size_t k = cell(g, i, j);
       if (weights[k] > 0.0) support.add(g.cell_center(i, j), static_cast<int>(k));
     }
@@ -203,10 +254,11 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
   const GapField& g = s.field;
   MeshPressure m;
   m.pressure = s.pressure;
-  m.touch_gap = g.min_gap();
+  // The first cell of the least gap; its gap is min_gap()'s value (the first of the least too).
   size_t touch = 0;
   for (size_t k = 0; k < g.gap.size(); ++k)
     if (g.gap[k] < g.gap[touch]) touch = k;
+  m.touch_gap = g.gap[touch];
   const int ti = static_cast<int>(touch / static_cast<size_t>(g.nv));
   const int tj = static_cast<int>(touch % static_cast<size_t>(g.nv));
   m.first_touch_uv = g.cell_center(ti, tj);

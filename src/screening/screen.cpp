@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -12,7 +16,77 @@
 
 namespace quadgrasp {
 
-MeshUnderPads mesh_under_pads(const MeshBvh& bvh) { return MeshUnderPads{&bvh}; }
+class PadTouchCache {
+ public:
+  // A pad's mirrors are named by the in-plane axes they reverse (bit 0: axis_u, bit 1: axis_v):
+  // 1 the other closing sense's pad (y = z x (-x)), 3 the approach reversed's (y and z), 2 both.
+  // A set of mirrors has bit m set for mirror m.
+  static constexpr unsigned kSenseReversed = 1u << 1;
+  static constexpr unsigned kApproachReversed = 1u << 3;
+  static constexpr unsigned kAllMirrors = (1u << 1) | (1u << 2) | (1u << 3);
+
+  // pad_first_touch(bvh, pad, behind, ahead), bit for bit (see the header); on a miss, the
+  // pad's mirrors in `mirrors` (a set, above) are searched with it and kept for later.
+  std::optional<PadTouch> touch(const MeshBvh& bvh, const PadPlane& pad, double behind,
+                                double ahead, unsigned mirrors) {
+    // The prism's key: the axes signed so that their first non-zero component is positive (a
+    // reversed axis gets the same key: negation is exact); which signs the pad has, its variant.
+    const auto sign = [](const Eigen::Vector3d& axis) {
+      for (int k = 0; k < 3; ++k)
+        if (axis[k] != 0.0) return axis[k] < 0.0 ? -1.0 : 1.0;
+      return 1.0;
+    };
+    const double su = sign(pad.axis_u), sv = sign(pad.axis_v);
+    Key key{};
+    size_t n = 0;
+    const auto put = [&](double x) { key[n++] = std::bit_cast<std::uint64_t>(x); };
+    for (const Eigen::Vector3d& x : {pad.center, pad.closing, Eigen::Vector3d(su * pad.axis_u),
+                                     Eigen::Vector3d(sv * pad.axis_v)})
+      for (int k = 0; k < 3; ++k) put(x[k]);
+    for (double x : {pad.half_u, pad.half_v, behind, ahead}) put(x);
+    const size_t variant = (su < 0.0 ? 1u : 0u) | (sv < 0.0 ? 2u : 0u);
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = entries_.find(key);
+      if (it != entries_.end() && it->second.known[variant]) return it->second.touch[variant];
+    }
+    // The pad and its mirrors in one search; outside the lock, so that threads search at once
+    // (the same pad gives the same touches, whichever thread stores them).
+    std::vector<size_t> masks = {0};
+    std::vector<PadPlane> pads = {pad};
+    for (size_t m = 1; m < kVariants; ++m)
+      if (((mirrors >> m) & 1u) != 0) {
+        PadPlane mirrored = pad;
+        if ((m & 1u) != 0) mirrored.axis_u = -pad.axis_u;
+        if ((m & 2u) != 0) mirrored.axis_v = -pad.axis_v;
+        masks.push_back(m);
+        pads.push_back(mirrored);
+      }
+    const std::vector<std::optional<PadTouch>> found = pad_first_touches(bvh, pads, behind, ahead);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    Entry& e = entries_[key];
+    for (size_t q = 0; q < masks.size(); ++q) {
+      e.touch[variant ^ masks[q]] = found[q];
+      e.known[variant ^ masks[q]] = true;
+    }
+    return e.touch[variant];
+  }
+
+ private:
+  // center, closing, the two signed axes, half_u, half_v, behind, ahead: their bits.
+  using Key = std::array<std::uint64_t, 16>;
+  static constexpr size_t kVariants = 4;  // each axis as keyed or reversed
+  struct Entry {
+    std::array<std::optional<PadTouch>, kVariants> touch;  // per variant (bit 0: axis_u
+    std::array<bool, kVariants> known{};                   // reversed, bit 1: axis_v reversed)
+  };
+  std::mutex mutex_;
+  std::map<Key, Entry> entries_;
+};
+
+MeshUnderPads mesh_under_pads(const MeshBvh& bvh) {
+  return MeshUnderPads{&bvh, std::make_shared<PadTouchCache>()};
+}
 
 SupportPlane lowest_support(const TriangleMesh& mesh) {
   SupportPlane plane;
@@ -86,6 +160,24 @@ std::vector<std::string> colliding_parts(const CollisionModel& object, const Gri
 
 namespace {
 
+// colliding_parts, except that when a part other than a pad collides, that part alone: those
+// parts are tested first (in gripper_boxes' order), then the pads (in theirs).
+std::vector<std::string> colliding_parts_or_one(const CollisionModel& object,
+                                                const Gripper& gripper,
+                                                const Eigen::Isometry3d& tcp, double opening,
+                                                double contact_allowance) {
+  std::vector<std::string> parts;
+  std::vector<GripperBox> boxes = gripper_boxes(gripper, opening);
+  for (const bool pads : {false, true})
+    for (GripperBox& box : boxes)
+      if (is_pad(box.part) == pads && collision_box(box, gripper, opening, contact_allowance) &&
+          box_intersects_solid(object, tcp * box.pose, box.half_extents)) {
+        parts.push_back(box.part);
+        if (!pads) return parts;
+      }
+  return parts;
+}
+
 bool only_pads(const std::vector<std::string>& parts) {
   return std::all_of(parts.begin(), parts.end(), is_pad);
 }
@@ -130,6 +222,13 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
                    const ScreeningOptions& options, double surface_deviation) {
   const Eigen::Matrix3d axes = c.tcp.linear();
   const double behind = std::max(0.0, 0.5 * (gripper.max_width - options.width_margin - c.width));
+  // The mirrors other postures likely ask for (only the work depends on it): a posture across
+  // one patch is made with its approach reversed, across two in both closing senses and both
+  // approach senses, a wall's mostly in both senses only (its approaches into the wall's end
+  // are not reversed) (candidates/generate.cpp, wall.cpp).
+  const unsigned mirrors = c.surfaces.size() == 1           ? PadTouchCache::kApproachReversed
+                           : c.kind == CandidateKind::kWall ? PadTouchCache::kSenseReversed
+                                                            : PadTouchCache::kAllMirrors;
   std::array<double, 2> touch{};
   std::array<Eigen::Vector3d, 2> point, normal;
   for (int i = 0; i < 2; ++i) {
@@ -142,7 +241,9 @@ bool close_on_mesh(Candidate& c, const MeshUnderPads& under, const Gripper& grip
     pad.half_u = 0.5 * gripper.pad_width;
     pad.half_v = 0.5 * gripper.pad_height;
     const std::optional<PadTouch> g =
-        pad_first_touch(*under.bvh, pad, behind, gripper.pad_thickness);
+        under.touches
+            ? under.touches->touch(*under.bvh, pad, behind, gripper.pad_thickness, mirrors)
+            : pad_first_touch(*under.bvh, pad, behind, gripper.pad_thickness);
     if (!g) return false;
     touch[static_cast<size_t>(i)] = g->gap;
     point[static_cast<size_t>(i)] =
@@ -187,7 +288,10 @@ Candidate screen_candidate(Candidate c, const CollisionModel& object, const Grip
     c.rejection = Rejection::kBelowSupport;
     return c;
   }
-  c.colliding_parts = colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance);
+  c.colliding_parts =
+      options.all_colliding_parts
+          ? colliding_parts(object, gripper, c.tcp, c.width, options.contact_allowance)
+          : colliding_parts_or_one(object, gripper, c.tcp, c.width, options.contact_allowance);
   if (!c.colliding_parts.empty() && only_pads(c.colliding_parts)) {
     const double per_side = std::min(surface_deviation, gripper.pad_thickness);
     const double widest =
