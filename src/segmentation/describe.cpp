@@ -21,12 +21,36 @@ struct Cluster {
   QuadricMoments moments;
 };
 
+// Adds face f's moments to a cluster's: all of them where the cluster merged as a quadric
+// (its quadric is fitted again); else only what a plane's description reads (fit_plane and
+// the plane test: the degree <= 2 moments and the area vector), a quarter of the work. The
+// numbers are face_moment()'s (triangle_plane_moments() is its first ten, the area vector
+// its n * area); the other sums stay 0, unread. A zero-area face adds nothing either way.
+void add_face_moments(const TriangleMesh& mesh, const FitFrame& frame, int f, bool quadric,
+                      QuadricMoments& sum) {
+  if (quadric) {
+    sum += face_moment(mesh, frame, f);
+    return;
+  }
+  const auto [a, b, c] = mesh.corners(f);
+  const Eigen::Vector3d na = frame.to_normalised(a), nb = frame.to_normalised(b),
+                        nc = frame.to_normalised(c);
+  const double area = 0.5 * (nb - na).cross(nc - na).norm();
+  if (!(area > 0.0)) return;
+  const PlaneMoments plane = triangle_plane_moments(na, nb, nc);
+  for (int k = 0; k < kPlaneMomentCount; ++k) sum.monomial[k] += plane[k];
+  const Eigen::Vector3d n = face_normal(mesh, f);
+  for (int i = 0; i < 3; ++i) sum.normal[i] += n[i] * area;
+}
+
 // RMS (area-weighted, by the degree-4 rule) and max (rule points and corners) of the
 // distance over the faces: Taubin's second-order bound for quadrics (fit.hpp; the
 // first-order |f| / |grad f| blows up where |grad f| is small), exact for planes.
-// Returns the area (m^2, by the same rule) where the distance exceeds misfit_limit.
+// Returns the area (m^2, by the same rule) where the distance exceeds misfit_limit. A vertex
+// shared by several of the faces is measured once (the max is the same): slot_of_vertex is
+// the all -1 scratch of vertex_samples(), marked here and restored.
 double measure_errors(const TriangleMesh& mesh, const std::vector<int>& faces, const Quadric& q,
-                      double misfit_limit, Surface& s) {
+                      double misfit_limit, std::vector<int>& slot_of_vertex, Surface& s) {
   const TriangleRule& rule = dunavant_degree4();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(q.A, Eigen::EigenvaluesOnly);
   const double a_norm = eigen.eigenvalues().cwiseAbs().maxCoeff();
@@ -34,10 +58,18 @@ double measure_errors(const TriangleMesh& mesh, const std::vector<int>& faces, c
     return quadric_distance(q.value(x), q.gradient(x).norm(), a_norm);
   };
   double sum = 0.0, area = 0.0, worst = 0.0, misfit_area = 0.0;
+  std::vector<int> measured;  // the vertices marked
   for (int f : faces) {
     const auto corners = mesh.corners(f);
     const double a = face_area(mesh, f);
-    for (const Eigen::Vector3d& c : corners) worst = std::max(worst, distance(c));
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.faces[static_cast<size_t>(f)][k];
+      int& mark = slot_of_vertex[static_cast<size_t>(v)];
+      if (mark >= 0) continue;
+      mark = 0;
+      measured.push_back(v);
+      worst = std::max(worst, distance(corners[static_cast<size_t>(k)]));
+    }
     for (int p = 0; p < TriangleRule::kPoints; ++p) {
       const Eigen::Vector3d x = rule.barycentric[p][0] * corners[0] +
                                 rule.barycentric[p][1] * corners[1] +
@@ -49,6 +81,7 @@ double measure_errors(const TriangleMesh& mesh, const std::vector<int>& faces, c
     }
     area += a;
   }
+  for (int v : measured) slot_of_vertex[static_cast<size_t>(v)] = -1;
   s.rms_error = area > 0.0 ? std::sqrt(sum / area) : 0.0;
   s.max_error = worst;
   return misfit_area;
@@ -140,10 +173,10 @@ bool describe_cluster(const TriangleMesh& mesh, const FitFrame& frame, const Clu
   if (!kind.plane) {
     apply_form(kind.form, kind.quadric, s);
     refine_surface(mesh, options, slot_of_vertex, s);
-    if (measure_errors(mesh, s.faces, s.quadric, limit, s) <= allowed) return true;
+    if (measure_errors(mesh, s.faces, s.quadric, limit, slot_of_vertex, s) <= allowed) return true;
   }
   describe_plane(cluster, frame, s);
-  return measure_errors(mesh, s.faces, s.quadric, limit, s) <= allowed;
+  return measure_errors(mesh, s.faces, s.quadric, limit, slot_of_vertex, s) <= allowed;
 }
 
 // The two clusters the merge that made `cluster` joined, from the tree.
@@ -176,7 +209,7 @@ std::array<Cluster, 2> split_cluster(const TriangleMesh& mesh, const FitFrame& f
   for (int f : cluster.faces) {
     Cluster& part = parts[static_cast<size_t>(side_of_face[static_cast<size_t>(f)])];
     part.faces.push_back(f);
-    part.moments += face_moment(mesh, frame, f);
+    add_face_moments(mesh, frame, f, part.quadric, part.moments);
   }
   return parts;
 }
@@ -203,8 +236,9 @@ Segmentation describe_clusters(const TriangleMesh& mesh, const Topology& topolog
            {},
            {}});
     }
-    pending[static_cast<size_t>(c)].faces.push_back(f);
-    pending[static_cast<size_t>(c)].moments += face_moment(mesh, frame, f);
+    Cluster& cluster = pending[static_cast<size_t>(c)];
+    cluster.faces.push_back(f);
+    add_face_moments(mesh, frame, f, cluster.quadric, cluster.moments);
   }
 
   // Each cluster described; one that does not fit where the pads go is replaced by the two
