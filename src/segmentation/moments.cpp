@@ -33,60 +33,19 @@ struct MonomialRecurrence {
 constexpr MonomialRecurrence kRecurrence;
 static_assert(monomial_index(0, 0, 4) == kMonomialCount - 1);
 
-// The recurrence degree by degree: the monomials of degree d with i > 0 are x times those of
-// degree d - 1 (in their order), those with i = 0 < j are y times the degree d - 1 ones with
-// i = 0 (the last d of them), and z^d is z z^(d - 1): contiguous blocks, whose products go
-// two at a time in vector registers. Checked against the recurrence's table here.
-constexpr int degree_start(int d) { return d * (d + 1) * (d + 2) / 6; }
-constexpr int degree_size(int d) { return (d + 1) * (d + 2) / 2; }
-constexpr bool blocks_are_the_recurrence() {
-  for (int d = 1; d <= 4; ++d) {
-    const int prev = degree_start(d - 1), cur = degree_start(d), n = degree_size(d - 1);
-    for (int t = 0; t < n; ++t)
-      if (kRecurrence.parent[cur + t] != prev + t || kRecurrence.axis[cur + t] != 0) return false;
-    for (int t = 0; t < d; ++t)
-      if (kRecurrence.parent[cur + n + t] != prev + n - d + t || kRecurrence.axis[cur + n + t] != 1)
-        return false;
-    if (kRecurrence.parent[cur + n + d] != prev + n - 1 || kRecurrence.axis[cur + n + d] != 2)
-      return false;
-  }
-  return true;
-}
-static_assert(blocks_are_the_recurrence());
-
-// Monomial values and sums with a padding entry, so that whole packets cover them.
-template <int kCount>
-using MonomialArray = Eigen::Array<double, (kCount + 1) / 2 * 2, 1>;
-
-template <int D, int kCount>
-void degree_values(const Eigen::Vector3d& x, MonomialArray<kCount>& value) {
-  constexpr int prev = degree_start(D - 1), cur = degree_start(D), n = degree_size(D - 1);
-  value.template segment<n>(cur) = value.template segment<n>(prev) * x[0];
-  value.template segment<D>(cur + n) = value.template segment<D>(prev + n - D) * x[1];
-  value[cur + n + D] = value[prev + n - 1] * x[2];
-}
-
-// sum[k] = the rule's sum over the points p of w[p] x_p^(i,j,k) from +0, in point order, for
-// the monomials of degree <= sizeof...(D) (value[parent[k]] * x[axis[k]]; w[p] * 1 is w[p]):
-// the same products and sums, in the same order, as monomial by monomial, in whole packets
-// (face moments are a sixth of the segmentation).
-template <std::size_t kSize, int... D>
-void integrate_monomials(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                         const Eigen::Vector3d& c, double area, std::array<double, kSize>& out,
-                         std::integer_sequence<int, D...> /*degrees - 1*/) {
-  constexpr int kCount = static_cast<int>(kSize);
-  static_assert(kCount == degree_start(sizeof...(D) + 1));
-  const TriangleRule& rule = dunavant_degree4();
-  MonomialArray<kCount> sum = MonomialArray<kCount>::Zero();
-  MonomialArray<kCount> value = MonomialArray<kCount>::Zero();
+// sum[k] += w x^(i,j,k) for every monomial, through the recurrence unrolled at compile time
+// (K = k - 1 for k = 1 .. 34): the same products and sums, in the same order, as a loop over
+// k, without its table look-ups (face moments are a sixth of the segmentation).
+template <int... K>
+void accumulate_monomials(const Eigen::Vector3d& x, double w,
+                          std::array<double, kMonomialCount>& sum,
+                          std::integer_sequence<int, K...> /*unused*/) {
+  std::array<double, kMonomialCount> value;
   value[0] = 1.0;
-  for (int p = 0; p < TriangleRule::kPoints; ++p) {
-    const Eigen::Vector3d x =
-        rule.barycentric[p][0] * a + rule.barycentric[p][1] * b + rule.barycentric[p][2] * c;
-    (degree_values<D + 1, kCount>(x, value), ...);
-    sum += (rule.weight[p] * area) * value;
-  }
-  for (int k = 0; k < kCount; ++k) out[static_cast<size_t>(k)] = sum[k];
+  sum[0] += w;
+  ((value[K + 1] = value[kRecurrence.parent[K + 1]] * x[kRecurrence.axis[K + 1]],
+    sum[K + 1] += w * value[K + 1]),
+   ...);
 }
 
 }  // namespace
@@ -148,7 +107,13 @@ QuadricMoments triangle_moments(const Eigen::Vector3d& a, const Eigen::Vector3d&
   QuadricMoments m;
   const double area = 0.5 * (b - a).cross(c - a).norm();
   if (!(area > 0.0)) return m;  // zero-area faces contribute nothing
-  integrate_monomials(a, b, c, area, m.monomial, std::make_integer_sequence<int, 4>{});
+  const TriangleRule& rule = dunavant_degree4();
+  for (int p = 0; p < TriangleRule::kPoints; ++p) {
+    const Eigen::Vector3d x =
+        rule.barycentric[p][0] * a + rule.barycentric[p][1] * b + rule.barycentric[p][2] * c;
+    accumulate_monomials(x, rule.weight[p] * area, m.monomial,
+                         std::make_integer_sequence<int, kMonomialCount - 1>{});
+  }
   const Eigen::Vector3d centroid_integral(m.monomial[1], m.monomial[2], m.monomial[3]);
   for (int i = 0; i < 3; ++i) {
     m.normal[i] = n[i] * area;
@@ -159,10 +124,19 @@ QuadricMoments triangle_moments(const Eigen::Vector3d& a, const Eigen::Vector3d&
 
 PlaneMoments triangle_plane_moments(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                     const Eigen::Vector3d& c) {
+  std::array<double, kMonomialCount> sum{};
   PlaneMoments plane{};
   const double area = 0.5 * (b - a).cross(c - a).norm();
   if (!(area > 0.0)) return plane;
-  integrate_monomials(a, b, c, area, plane, std::make_integer_sequence<int, 2>{});
+  const TriangleRule& rule = dunavant_degree4();
+  for (int p = 0; p < TriangleRule::kPoints; ++p) {
+    const Eigen::Vector3d x =
+        rule.barycentric[p][0] * a + rule.barycentric[p][1] * b + rule.barycentric[p][2] * c;
+    // The degree <= 2 monomials' parents are of degree <= 1: the recurrence's first terms.
+    accumulate_monomials(x, rule.weight[p] * area, sum,
+                         std::make_integer_sequence<int, kPlaneMomentCount - 1>{});
+  }
+  std::copy(sum.begin(), sum.begin() + kPlaneMomentCount, plane.begin());
   return plane;
 }
 
