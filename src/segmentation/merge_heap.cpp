@@ -25,34 +25,16 @@ bool earlier(const MergeCandidate& x, const MergeCandidate& y) {
 // same order, the order being total on them.
 constexpr std::size_t kArity = 4;
 
-// The index of whichever of heap[i] and heap[j] comes out first: the keys alone almost
-// always decide, by a select rather than a branch (which the keys' order would mispredict).
-std::size_t earlier_of(const std::vector<MergeCandidate>& heap, std::size_t i, std::size_t j) {
-  const MergeCandidate& x = heap[i];
-  const MergeCandidate& y = heap[j];
-  if (x.key != y.key) [[likely]]
-    return x.key < y.key ? i : j;
-  return earlier(x, y) ? i : j;
-}
-
-// Moves c down from the hole at `hole` to its place among the first `size` entries. A node's
-// first child is found as a tournament of two pairs: the order is strict on the current
-// entries, so the winner is the scan's (two stale entries may tie; either pops first and
-// both are discarded).
+// Moves c down from the hole at `hole` to its place among the first `size` entries.
 void sift_down(std::vector<MergeCandidate>& heap, std::size_t hole, const MergeCandidate& c) {
   const std::size_t size = heap.size();
   for (;;) {
     const std::size_t first = kArity * hole + 1;
     if (first >= size) break;
+    const std::size_t last = std::min(first + kArity, size);
     std::size_t best = first;
-    if (first + kArity <= size) {
-      static_assert(kArity == 4);
-      best = earlier_of(heap, earlier_of(heap, first, first + 1),
-                        earlier_of(heap, first + 2, first + 3));
-    } else {
-      for (std::size_t child = first + 1; child < size; ++child)
-        if (earlier(heap[child], heap[best])) best = child;
-    }
+    for (std::size_t child = first + 1; child < last; ++child)
+      if (earlier(heap[child], heap[best])) best = child;
     if (!earlier(heap[best], c)) break;
     heap[hole] = heap[best];
     hole = best;
