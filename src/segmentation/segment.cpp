@@ -30,12 +30,12 @@ constexpr long kHeapCompactionFloor = 4096;
 constexpr int kSingleFace = -1;
 constexpr int kPairFirst = -2;
 
-// The small per-slot fields together: a candidate's validity check reads one cache line.
+// The per-slot fields a merge reads (the versions, which every popped entry's validity check
+// and every compaction's reads, are an array of their own: 4 bytes a slot, mostly cached).
 struct Slot {
   double error = 0.0;  // normalised RMS error of the cluster's own fit (0 for a face)
   int size = 1;        // faces
-  std::uint32_t version = 0;
-  int node = 0;  // merge tree node
+  int node = 0;        // merge tree node
   // Where the cluster's higher moments are: kSingleFace; kPairFirst - g for the pair of this
   // slot's face and face g; otherwise the entry in the pool.
   int higher = kSingleFace;
@@ -60,10 +60,11 @@ struct ClusterState {
   std::vector<HigherMoments, LargeBufferAllocator<HigherMoments>> higher_pool;
   std::vector<int> free_entries;  // of higher_pool
   std::vector<Slot> slots;
+  std::vector<std::uint32_t> versions;  // of the slots: a merge changes both of its slots'
 
   bool current(const MergeCandidate& c) const {
-    return slots[static_cast<size_t>(c.a)].version == c.version_a &&
-           slots[static_cast<size_t>(c.b)].version == c.version_b;
+    return versions[static_cast<size_t>(c.a)] == c.version_a &&
+           versions[static_cast<size_t>(c.b)] == c.version_b;
   }
   HigherMoments face_higher(int f) const { return higher_part(face_moment(mesh, frame, f)); }
   // The higher moments of slot s, stored or not.
@@ -126,8 +127,8 @@ MergeCandidate candidate(ClusterState& state, const MergePolicy& policy, double 
   MergeCandidate c;
   c.a = std::min(a, b);
   c.b = std::max(a, b);
-  c.version_a = state.slots[static_cast<size_t>(c.a)].version;
-  c.version_b = state.slots[static_cast<size_t>(c.b)].version;
+  c.version_a = state.versions[static_cast<size_t>(c.a)];
+  c.version_b = state.versions[static_cast<size_t>(c.b)];
   const auto ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
   const PlaneMoments& pa = state.plane[ia];
   const PlaneMoments& pb = state.plane[ib];
@@ -198,11 +199,12 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
                         const Topology& topology, const FitFrame& frame,
                         const SegmentationOptions& options) {
   const int face_count = static_cast<int>(face_planes.size());
-  ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}};
+  ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}, {}};
   // One entry a live cluster at most (reserved address space; only the entries used are
   // touched), so the pool never moves while the policy holds two of them.
   state.higher_pool.reserve(static_cast<size_t>(face_count) + 1);
   state.slots.resize(static_cast<size_t>(face_count));
+  state.versions.resize(static_cast<size_t>(face_count));
   for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 
   ClusterGraph graph(topology);
@@ -231,8 +233,8 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
     state.absorb(c.a, c.b);
     a.error = c.cost() / frame.scale;
     a.size += b.size;
-    ++a.version;
-    ++b.version;  // b is absorbed: every entry naming it is stale
+    ++state.versions[static_cast<size_t>(c.a)];
+    ++state.versions[static_cast<size_t>(c.b)];  // b is absorbed: every entry naming it is stale
     graph.contract(c.a, c.b);
     if (static_cast<long>(heap.size()) >
         kHeapCompactionFactor * graph.edge_count() + kHeapCompactionFloor) {
