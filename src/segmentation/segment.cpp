@@ -30,11 +30,11 @@ constexpr long kHeapCompactionFloor = 4096;
 constexpr int kSingleFace = -1;
 constexpr int kPairFirst = -2;
 
-// The per-slot fields a merge reads (the versions, which every popped entry's validity check
-// and every compaction's reads, are an array of their own: 4 bytes a slot, mostly cached).
+// The per-slot fields a merge reads. The versions (which every popped entry's validity check
+// and every compaction reads) and the sizes (every pushed candidate's tie-break) are arrays
+// of their own, 4 bytes a slot, mostly cached.
 struct Slot {
   double error = 0.0;  // normalised RMS error of the cluster's own fit (0 for a face)
-  int size = 1;        // faces
   int node = 0;        // merge tree node
   // Where the cluster's higher moments are: kSingleFace; kPairFirst - g for the pair of this
   // slot's face and face g; otherwise the entry in the pool.
@@ -61,6 +61,7 @@ struct ClusterState {
   std::vector<int> free_entries;  // of higher_pool
   std::vector<Slot> slots;
   std::vector<std::uint32_t> versions;  // of the slots: a merge changes both of its slots'
+  std::vector<int> sizes;               // of the slots' clusters, faces
 
   bool current(const MergeCandidate& c) const {
     return versions[static_cast<size_t>(c.a)] == c.version_a &&
@@ -199,12 +200,13 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
                         const Topology& topology, const FitFrame& frame,
                         const SegmentationOptions& options) {
   const int face_count = static_cast<int>(face_planes.size());
-  ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}, {}};
+  ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}, {}, {}};
   // One entry a live cluster at most (reserved address space; only the entries used are
   // touched), so the pool never moves while the policy holds two of them.
   state.higher_pool.reserve(static_cast<size_t>(face_count) + 1);
   state.slots.resize(static_cast<size_t>(face_count));
   state.versions.resize(static_cast<size_t>(face_count));
+  state.sizes.assign(static_cast<size_t>(face_count), 1);
   for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 
   ClusterGraph graph(topology);
@@ -232,7 +234,7 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
     a.node = face_count + static_cast<int>(tree.merges.size()) - 1;
     state.absorb(c.a, c.b);
     a.error = c.cost() / frame.scale;
-    a.size += b.size;
+    state.sizes[static_cast<size_t>(c.a)] += state.sizes[static_cast<size_t>(c.b)];
     ++state.versions[static_cast<size_t>(c.a)];
     ++state.versions[static_cast<size_t>(c.b)];  // b is absorbed: every entry naming it is stale
     graph.contract(c.a, c.b);
@@ -243,7 +245,10 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
     const ClusterGraph::NeighborList& n = graph.neighbors(c.a);
     push_candidates(
         state, policy, frame.scale, c.a, std::span<const int>(n.data(), n.size()),
-        [&](int other) { return a.size + state.slots[static_cast<size_t>(other)].size; }, heap);
+        [&](int other) {
+          return state.sizes[static_cast<size_t>(c.a)] + state.sizes[static_cast<size_t>(other)];
+        },
+        heap);
   }
   return tree;
 }
