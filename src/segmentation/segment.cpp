@@ -104,10 +104,15 @@ struct ClusterState {
       kept.higher = kPairFirst - from;
       return;
     }
-    const HigherMoments g = higher_value(from);
     if (kept.higher < 0) kept.higher = new_entry(higher_value(into));
-    add_to(higher_pool[static_cast<size_t>(kept.higher)], g);
-    if (absorbed.higher >= 0) free_entries.push_back(absorbed.higher);
+    HigherMoments& sum = higher_pool[static_cast<size_t>(kept.higher)];
+    if (absorbed.higher >= 0) {
+      // Added where it is stored, not copied (the pool never moves; the entry is freed after).
+      add_to(sum, higher_pool[static_cast<size_t>(absorbed.higher)]);
+      free_entries.push_back(absorbed.higher);
+    } else {
+      add_to(sum, higher_value(from));
+    }
     absorbed.higher = kSingleFace;
   }
 };
