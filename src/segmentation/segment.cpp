@@ -76,21 +76,35 @@ struct ClusterState {
     if (at != kSingleFace) add_to(h, face_higher(kPairFirst - at));
     return h;
   }
-  // A pool entry holding h. The pool never moves: it is reserved for one entry a slot.
-  int new_entry(const HigherMoments& h) {
+  // A pool entry holding the higher moments of slot s, not stored yet: a face's, or a pair's
+  // (the first face's plus the second's), written in the entry rather than copied there. The
+  // pool never moves: it is reserved for one entry a slot.
+  int store(int s) {
+    int entry = 0;
     if (free_entries.empty()) {
-      higher_pool.push_back(h);
-      return static_cast<int>(higher_pool.size()) - 1;
+      entry = static_cast<int>(higher_pool.size());
+      higher_pool.emplace_back();
+    } else {
+      entry = free_entries.back();
+      free_entries.pop_back();
     }
-    const int entry = free_entries.back();
-    free_entries.pop_back();
-    higher_pool[static_cast<size_t>(entry)] = h;
+    HigherMoments& h = higher_pool[static_cast<size_t>(entry)];
+    const QuadricMoments m = face_moment(mesh, frame, s);
+    std::copy(m.monomial.begin() + kPlaneMomentCount, m.monomial.end(), h.monomial.begin());
+    h.normal = m.normal;
+    const int at = slots[static_cast<size_t>(s)].higher;
+    if (at != kSingleFace) {
+      const QuadricMoments g = face_moment(mesh, frame, kPairFirst - at);
+      for (size_t k = 0; k < h.monomial.size(); ++k)
+        h.monomial[k] += g.monomial[k + kPlaneMomentCount];
+      for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
+    }
     return entry;
   }
   // The higher moments of slot s, stored from now on (the policy may ask again).
   const HigherMoments& higher(int s) {
     Slot& slot = slots[static_cast<size_t>(s)];
-    if (slot.higher < 0) slot.higher = new_entry(higher_value(s));
+    if (slot.higher < 0) slot.higher = store(s);
     return higher_pool[static_cast<size_t>(slot.higher)];
   }
   // Slot `into` takes the sum of both (a merge is `a += b`); `from` is absorbed.
@@ -104,7 +118,7 @@ struct ClusterState {
       kept.higher = kPairFirst - from;
       return;
     }
-    if (kept.higher < 0) kept.higher = new_entry(higher_value(into));
+    if (kept.higher < 0) kept.higher = store(into);
     HigherMoments& sum = higher_pool[static_cast<size_t>(kept.higher)];
     if (absorbed.higher >= 0) {
       // Added where it is stored, not copied (the pool never moves; the entry is freed after).
