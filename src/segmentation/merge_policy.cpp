@@ -15,6 +15,21 @@ MergePolicy::MergePolicy(const SegmentationOptions& options, const FitFrame& fra
       growth_floor_(options.part_growth_floor * tolerance_),
       lambda_(std::pow(options.normal_weight_length / frame.scale, 2)) {}
 
+namespace {
+
+// join_moments(a) + join_moments(b), entry by entry the same sums, written once.
+QuadricMoments joined_sum(const ClusterView& a, const ClusterView& b) {
+  QuadricMoments m;
+  for (int k = 0; k < kPlaneMomentCount; ++k) m.monomial[k] = a.plane[k] + b.plane[k];
+  for (size_t k = 0; k < a.higher.monomial.size(); ++k)
+    m.monomial[k + kPlaneMomentCount] = a.higher.monomial[k] + b.higher.monomial[k];
+  for (size_t k = 0; k < m.normal.size(); ++k)
+    m.normal[k] = a.higher.normal[k] + b.higher.normal[k];
+  return m;
+}
+
+}  // namespace
+
 MergeCost MergePolicy::evaluate(const ClusterView& a, const ClusterView& b) const {
   return evaluate(a, b, plane_mean_squared_distance(a.plane, b.plane));
 }
@@ -28,9 +43,7 @@ MergeCost MergePolicy::evaluate(const ClusterView& a, const ClusterView& b,
   const bool folded = may_fold(a.plane, b.plane) && facing_away(a, b);
   MergeCost plane{folded ? tolerance_ + plane_rms : plane_rms, false};
   if (!folded && plane_rms <= plane_first_) return plane;  // Occam: the plane wins, no solve
-  const QuadricMoments ma = join_moments(a.plane, a.higher);
-  const QuadricMoments mb = join_moments(b.plane, b.higher);
-  const QuadricFit quadric = fit_quadric(assemble_system(ma + mb), lambda_);
+  const QuadricFit quadric = fit_quadric(assemble_system(joined_sum(a, b)), lambda_);
   const double rival = folded ? std::numeric_limits<double>::infinity() : plane_rms;
   if (!acceptable(quadric, rival, a, b)) return plane;
   return {quadric.rms(), true};
