@@ -46,6 +46,12 @@ void add_to(HigherMoments& h, const HigherMoments& g) {
   for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
 }
 
+// add_to(h, higher_part(m)) without the copy.
+void add_higher_part(HigherMoments& h, const QuadricMoments& m) {
+  for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += m.monomial[k + kPlaneMomentCount];
+  for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += m.normal[k];
+}
+
 // The clusters' moments: the degree <= 2 part of every slot; the rest, in a pool whose
 // entries are reused as clusters are absorbed, only of the clusters whose higher moments were
 // asked for (the policy asks when the plane test does not decide) or that have three faces or
@@ -93,12 +99,7 @@ struct ClusterState {
     std::copy(m.monomial.begin() + kPlaneMomentCount, m.monomial.end(), h.monomial.begin());
     h.normal = m.normal;
     const int at = slots[static_cast<size_t>(s)].higher;
-    if (at != kSingleFace) {
-      const QuadricMoments g = face_moment(mesh, frame, kPairFirst - at);
-      for (size_t k = 0; k < h.monomial.size(); ++k)
-        h.monomial[k] += g.monomial[k + kPlaneMomentCount];
-      for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
-    }
+    if (at != kSingleFace) add_higher_part(h, face_moment(mesh, frame, kPairFirst - at));
     return entry;
   }
   // The higher moments of slot s, stored from now on (the policy may ask again).
@@ -124,8 +125,10 @@ struct ClusterState {
       // Added where it is stored, not copied (the pool never moves; the entry is freed after).
       add_to(sum, higher_pool[static_cast<size_t>(absorbed.higher)]);
       free_entries.push_back(absorbed.higher);
+    } else if (absorbed.higher == kSingleFace) {
+      add_higher_part(sum, face_moment(mesh, frame, from));
     } else {
-      add_to(sum, higher_value(from));
+      add_to(sum, higher_value(from));  // a pair: its own sum first
     }
     absorbed.higher = kSingleFace;
   }
