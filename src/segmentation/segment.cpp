@@ -30,12 +30,12 @@ constexpr long kHeapCompactionFloor = 4096;
 constexpr int kSingleFace = -1;
 constexpr int kPairFirst = -2;
 
-// The small per-slot fields together: a candidate's validity check reads one cache line.
+// The per-slot fields a merge reads. The versions (which every popped entry's validity check
+// and every compaction reads) and the sizes (every pushed candidate's tie-break) are arrays
+// of their own, 4 bytes a slot, mostly cached.
 struct Slot {
   double error = 0.0;  // normalised RMS error of the cluster's own fit (0 for a face)
-  int size = 1;        // faces
-  std::uint32_t version = 0;
-  int node = 0;  // merge tree node
+  int node = 0;        // merge tree node
   // Where the cluster's higher moments are: kSingleFace; kPairFirst - g for the pair of this
   // slot's face and face g; otherwise the entry in the pool.
   int higher = kSingleFace;
@@ -44,6 +44,12 @@ struct Slot {
 void add_to(HigherMoments& h, const HigherMoments& g) {
   for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += g.monomial[k];
   for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += g.normal[k];
+}
+
+// add_to(h, higher_part(m)) without the copy.
+void add_higher_part(HigherMoments& h, const QuadricMoments& m) {
+  for (size_t k = 0; k < h.monomial.size(); ++k) h.monomial[k] += m.monomial[k + kPlaneMomentCount];
+  for (size_t k = 0; k < h.normal.size(); ++k) h.normal[k] += m.normal[k];
 }
 
 // The clusters' moments: the degree <= 2 part of every slot; the rest, in a pool whose
@@ -60,10 +66,12 @@ struct ClusterState {
   std::vector<HigherMoments, LargeBufferAllocator<HigherMoments>> higher_pool;
   std::vector<int> free_entries;  // of higher_pool
   std::vector<Slot> slots;
+  std::vector<std::uint32_t> versions;  // of the slots: a merge changes both of its slots'
+  std::vector<int> sizes;               // of the slots' clusters, faces
 
   bool current(const MergeCandidate& c) const {
-    return slots[static_cast<size_t>(c.a)].version == c.version_a &&
-           slots[static_cast<size_t>(c.b)].version == c.version_b;
+    return versions[static_cast<size_t>(c.a)] == c.version_a &&
+           versions[static_cast<size_t>(c.b)] == c.version_b;
   }
   HigherMoments face_higher(int f) const { return higher_part(face_moment(mesh, frame, f)); }
   // The higher moments of slot s, stored or not.
@@ -74,21 +82,30 @@ struct ClusterState {
     if (at != kSingleFace) add_to(h, face_higher(kPairFirst - at));
     return h;
   }
-  // A pool entry holding h. The pool never moves: it is reserved for one entry a slot.
-  int new_entry(const HigherMoments& h) {
+  // A pool entry holding the higher moments of slot s, not stored yet: a face's, or a pair's
+  // (the first face's plus the second's), written in the entry rather than copied there. The
+  // pool never moves: it is reserved for one entry a slot.
+  int store(int s) {
+    int entry = 0;
     if (free_entries.empty()) {
-      higher_pool.push_back(h);
-      return static_cast<int>(higher_pool.size()) - 1;
+      entry = static_cast<int>(higher_pool.size());
+      higher_pool.emplace_back();
+    } else {
+      entry = free_entries.back();
+      free_entries.pop_back();
     }
-    const int entry = free_entries.back();
-    free_entries.pop_back();
-    higher_pool[static_cast<size_t>(entry)] = h;
+    HigherMoments& h = higher_pool[static_cast<size_t>(entry)];
+    const QuadricMoments m = face_moment(mesh, frame, s);
+    std::copy(m.monomial.begin() + kPlaneMomentCount, m.monomial.end(), h.monomial.begin());
+    h.normal = m.normal;
+    const int at = slots[static_cast<size_t>(s)].higher;
+    if (at != kSingleFace) add_higher_part(h, face_moment(mesh, frame, kPairFirst - at));
     return entry;
   }
   // The higher moments of slot s, stored from now on (the policy may ask again).
   const HigherMoments& higher(int s) {
     Slot& slot = slots[static_cast<size_t>(s)];
-    if (slot.higher < 0) slot.higher = new_entry(higher_value(s));
+    if (slot.higher < 0) slot.higher = store(s);
     return higher_pool[static_cast<size_t>(slot.higher)];
   }
   // Slot `into` takes the sum of both (a merge is `a += b`); `from` is absorbed.
@@ -102,10 +119,17 @@ struct ClusterState {
       kept.higher = kPairFirst - from;
       return;
     }
-    const HigherMoments g = higher_value(from);
-    if (kept.higher < 0) kept.higher = new_entry(higher_value(into));
-    add_to(higher_pool[static_cast<size_t>(kept.higher)], g);
-    if (absorbed.higher >= 0) free_entries.push_back(absorbed.higher);
+    if (kept.higher < 0) kept.higher = store(into);
+    HigherMoments& sum = higher_pool[static_cast<size_t>(kept.higher)];
+    if (absorbed.higher >= 0) {
+      // Added where it is stored, not copied (the pool never moves; the entry is freed after).
+      add_to(sum, higher_pool[static_cast<size_t>(absorbed.higher)]);
+      free_entries.push_back(absorbed.higher);
+    } else if (absorbed.higher == kSingleFace) {
+      add_higher_part(sum, face_moment(mesh, frame, from));
+    } else {
+      add_to(sum, higher_value(from));  // a pair: its own sum first
+    }
     absorbed.higher = kSingleFace;
   }
 };
@@ -126,8 +150,8 @@ MergeCandidate candidate(ClusterState& state, const MergePolicy& policy, double 
   MergeCandidate c;
   c.a = std::min(a, b);
   c.b = std::max(a, b);
-  c.version_a = state.slots[static_cast<size_t>(c.a)].version;
-  c.version_b = state.slots[static_cast<size_t>(c.b)].version;
+  c.version_a = state.versions[static_cast<size_t>(c.a)];
+  c.version_b = state.versions[static_cast<size_t>(c.b)];
   const auto ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
   const PlaneMoments& pa = state.plane[ia];
   const PlaneMoments& pb = state.plane[ib];
@@ -198,11 +222,13 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
                         const Topology& topology, const FitFrame& frame,
                         const SegmentationOptions& options) {
   const int face_count = static_cast<int>(face_planes.size());
-  ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}};
+  ClusterState state{mesh, frame, std::move(face_planes), {}, {}, {}, {}, {}};
   // One entry a live cluster at most (reserved address space; only the entries used are
   // touched), so the pool never moves while the policy holds two of them.
   state.higher_pool.reserve(static_cast<size_t>(face_count) + 1);
   state.slots.resize(static_cast<size_t>(face_count));
+  state.versions.resize(static_cast<size_t>(face_count));
+  state.sizes.assign(static_cast<size_t>(face_count), 1);
   for (int f = 0; f < face_count; ++f) state.slots[static_cast<size_t>(f)].node = f;
 
   ClusterGraph graph(topology);
@@ -230,9 +256,9 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
     a.node = face_count + static_cast<int>(tree.merges.size()) - 1;
     state.absorb(c.a, c.b);
     a.error = c.cost() / frame.scale;
-    a.size += b.size;
-    ++a.version;
-    ++b.version;  // b is absorbed: every entry naming it is stale
+    state.sizes[static_cast<size_t>(c.a)] += state.sizes[static_cast<size_t>(c.b)];
+    ++state.versions[static_cast<size_t>(c.a)];
+    ++state.versions[static_cast<size_t>(c.b)];  // b is absorbed: every entry naming it is stale
     graph.contract(c.a, c.b);
     if (static_cast<long>(heap.size()) >
         kHeapCompactionFactor * graph.edge_count() + kHeapCompactionFloor) {
@@ -241,7 +267,10 @@ MergeTree cluster_faces(const TriangleMesh& mesh, PlaneMomentArray face_planes,
     const ClusterGraph::NeighborList& n = graph.neighbors(c.a);
     push_candidates(
         state, policy, frame.scale, c.a, std::span<const int>(n.data(), n.size()),
-        [&](int other) { return a.size + state.slots[static_cast<size_t>(other)].size; }, heap);
+        [&](int other) {
+          return state.sizes[static_cast<size_t>(c.a)] + state.sizes[static_cast<size_t>(other)];
+        },
+        heap);
   }
   return tree;
 }
