@@ -213,177 +213,10 @@ std::array<double, 2> plane_mean_squared_distances(const PlaneMoments& a, const 
   return smallest_covariance_eigenvalues<2>({summed(a, b0), summed(a, b1)});
 }
 
-namespace {
-// The kernels below repeat Eigen 3.4's operations for SSE2 (packets of two doubles, no fused
-// multiply-add: the project's flags, no -march). Built for other packets the fits call Eigen.
-#ifdef EIGEN_VECTORIZE_FMA
-constexpr bool kFusedMultiplyAdd = true;
-#else
-constexpr bool kFusedMultiplyAdd = false;
-#endif
-constexpr bool kEigensOrderRepeated = EIGEN_WORLD_VERSION == 3 && EIGEN_MAJOR_VERSION == 4 &&
-                                      Eigen::internal::packet_traits<double>::size == 2 &&
-                                      EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH == 8 && !kFusedMultiplyAdd;
-}  // namespace
-
-Vector10d product(const Matrix10d& m, const Vector10d& a) {
-  if constexpr (!kEigensOrderRepeated) return m * a;
-  // Column by column (each row's sum still in column order), so that rows go two at a time.
-  std::array<double, 10> sum{};
-  for (int j = 0; j < 10; ++j)
-    for (int i = 0; i < 10; ++i) sum[i] = m(i, j) * a[j] + sum[i];
-  Vector10d r;
-  for (int i = 0; i < 10; ++i) r[i] = sum[i] + 0.0;  // the kernel adds to the zeroed result
-  return r;
-}
-
-namespace {
-
-// Column K of Eigen's llt_inplace<double, Lower>::unblocked on the lower triangle of m, the
-// loops' bounds known at compile time: the pivot is m(K, K) less the squared norm of row K's
-// left part (summed from its first square); below it, m(i, K) less the dot product of rows i
-// and K's left parts (Eigen's matrix-vector kernel, from +0; the inner product, from the
-// first term, when one row is left), divided by the pivot. False: a pivot <= 0.
-template <int K>
-bool cholesky_column(Matrix10d& m) {
-  constexpr int kN = 10;
-  double pivot = m(K, K);
-  if constexpr (K > 0) {
-    double squares = m(K, 0) * m(K, 0);
-    for (int j = 1; j < K; ++j) squares = squares + m(K, j) * m(K, j);
-    pivot -= squares;
-  }
-  if (pivot <= 0.0) return false;
-  pivot = std::sqrt(pivot);
-  m(K, K) = pivot;
-  if constexpr (K > 0 && K + 2 == kN) {
-    double dot = m(K + 1, 0) * m(K, 0);
-    for (int j = 1; j < K; ++j) dot = dot + m(K + 1, j) * m(K, j);
-    m(K + 1, K) -= dot;
-  } else if constexpr (K > 0) {
-    std::array<double, kN> dot{};
-    for (int j = 0; j < K; ++j)
-      for (int i = K + 1; i < kN; ++i) dot[i] = m(i, j) * m(K, j) + dot[i];
-    for (int i = K + 1; i < kN; ++i) m(i, K) -= dot[i];
-  }
-  for (int i = K + 1; i < kN; ++i) m(i, K) /= pivot;
-  return true;
-}
-
-// Eigen's triangular solvers, as LLT::solve runs them for the size 10 (triangular_solve_vector,
-// panels of EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH = 8 columns, the rest by its matrix-vector
-// kernels), with SSE2's packets of two doubles (the project's flags: no -march). A zero
-// entry is not divided (Eigen skips it), which keeps the sign of a zero.
-constexpr int kPanel = 8;
-constexpr int kPacket = 2;
-
-// Eigen's dynamic-size sum of v[0..k) in packets of two (Redux.h, LinearVectorizedTraversal):
-// two packet accumulators over blocks of four, the second added to the first, then one more
-// packet, the two lanes, and the odd entry last.
-double packet_sum(const std::array<double, kPanel>& v, int k) {
-  if (k < kPacket) return v[0];
-  const int end = k / kPacket * kPacket, end2 = k / (2 * kPacket) * (2 * kPacket);
-  double lane0 = v[0], lane1 = v[1];
-  if (end > kPacket) {
-    double next0 = v[2], next1 = v[3];
-    for (int t = 2 * kPacket; t < end2; t += 2 * kPacket) {
-      lane0 = lane0 + v[t];
-      lane1 = lane1 + v[t + 1];
-      next0 = next0 + v[t + 2];
-      next1 = next1 + v[t + 3];
-    }
-    lane0 = lane0 + next0;
-    lane1 = lane1 + next1;
-    if (end > end2) {
-      lane0 = lane0 + v[end2];
-      lane1 = lane1 + v[end2 + 1];
-    }
-  }
-  double sum = lane0 + lane1;
-  for (int t = end; t < k; ++t) sum = sum + v[t];
-  return sum;
-}
-
-// L y = x in place (L the lower triangle of l): the column-major forward solver, then
-// the last rows' update by the column-major kernel (each row's sum from +0 in column order).
-void solve_lower(const Matrix10d& l, Vector10d& x) {
-  constexpr int kN = 10;
-  for (int i = 0; i < kPanel; ++i) {
-    if (x[i] == 0.0) continue;
-    x[i] /= l(i, i);
-    for (int t = i + 1; t < kPanel; ++t) x[t] -= x[i] * l(t, i);
-  }
-  for (int row = kPanel; row < kN; ++row) {
-    double sum = 0.0;
-    for (int j = 0; j < kPanel; ++j) sum = l(row, j) * x[j] + sum;
-    x[row] -= sum;
-  }
-  for (int i = kPanel; i < kN; ++i) {
-    if (x[i] == 0.0) continue;
-    x[i] /= l(i, i);
-    for (int t = i + 1; t < kN; ++t) x[t] -= x[i] * l(t, i);
-  }
-}
-
-// L^T x' = x in place: the row-major backward solver on the transposed view (each row's
-// products summed by packet_sum), then the first rows' update by the row-major kernel (two
-// lanes from +0 over the columns' pairs, added).
-void solve_lower_transposed(const Matrix10d& l, Vector10d& x) {
-  constexpr int kN = 10;
-  constexpr int kRest = kN - kPanel;
-  for (int k = 0; k < kPanel; ++k) {
-    const int i = kN - 1 - k;
-    if (k > 0) {
-      std::array<double, kPanel> v{};
-      for (int t = 0; t < k; ++t) v[t] = l(i + 1 + t, i) * x[i + 1 + t];
-      x[i] -= packet_sum(v, k);
-    }
-    if (x[i] != 0.0) x[i] /= l(i, i);
-  }
-  for (int row = 0; row < kRest; ++row) {
-    double lane0 = 0.0, lane1 = 0.0;
-    for (int j = kRest; j < kN; j += kPacket) {
-      lane0 = l(j, row) * x[j] + lane0;
-      lane1 = l(j + 1, row) * x[j + 1] + lane1;
-    }
-    x[row] -= lane0 + lane1;
-  }
-  for (int k = 0; k < kRest; ++k) {
-    const int i = kRest - 1 - k;
-    if (k > 0) {
-      std::array<double, kPanel> v{};
-      for (int t = 0; t < k; ++t) v[t] = l(i + 1 + t, i) * x[i + 1 + t];
-      x[i] -= packet_sum(v, k);
-    }
-    if (x[i] != 0.0) x[i] /= l(i, i);
-  }
-}
-
-template <int... K>
-bool cholesky_in_place(Matrix10d& m, std::integer_sequence<int, K...> /*unused*/) {
-  return (cholesky_column<K>(m) && ...);
-}
-
-}  // namespace
-
-bool cholesky_solve(Matrix10d lhs, const Vector10d& rhs, Vector10d& x) {
-  if constexpr (!kEigensOrderRepeated) {
-    const Eigen::LLT<Matrix10d> llt(lhs);
-    if (llt.info() != Eigen::Success) return false;
-    x = llt.solve(rhs);
-    return true;
-  }
-  if (!cholesky_in_place(lhs, std::make_integer_sequence<int, 10>{})) return false;
-  x = rhs;
-  solve_lower(lhs, x);
-  solve_lower_transposed(lhs, x);
-  return true;
-}
-
 QuadricFit evaluate_quadric(const QuadricSystem& s, const Vector10d& a) {
   QuadricFit fit;
-  const double residual = a.dot(product(s.M, a));
-  const double gradient = a.dot(product(s.G, a));
+  const double residual = a.dot(s.M * a);
+  const double gradient = a.dot(s.G * a);
   fit.coefficients = a;
   fit.solved = gradient > 0.0 && std::isfinite(residual);
   fit.mean_squared_distance = fit.solved ? std::max(residual, 0.0) / gradient : 0.0;
@@ -403,16 +236,10 @@ Eigen::Matrix<double, N, 1> solve_normal_equations(const Eigen::Matrix<double, N
                                                    double lambda, bool& ok) {
   Eigen::Matrix<double, N, N> lhs = M + lambda * G;
   lhs.diagonal().array() += kRidge * lhs.trace() / N;
-  const Eigen::Matrix<double, N, 1> rhs = lambda * g;
-  if constexpr (N == 10) {
-    Eigen::Matrix<double, N, 1> x;
-    ok = cholesky_solve(lhs, rhs, x);
-    return ok ? x : Eigen::Matrix<double, N, 1>::Zero();
-  } else {
-    const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(lhs);
-    ok = llt.info() == Eigen::Success;
-    return ok ? Eigen::Matrix<double, N, 1>(llt.solve(rhs)) : Eigen::Matrix<double, N, 1>::Zero();
-  }
+  const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(lhs);
+  ok = llt.info() == Eigen::Success;
+  return ok ? Eigen::Matrix<double, N, 1>(llt.solve(lambda * g))
+            : Eigen::Matrix<double, N, 1>::Zero();
 }
 
 }  // namespace

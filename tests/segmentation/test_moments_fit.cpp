@@ -1,13 +1,9 @@
 // Unit tests of the moment accumulator, the fits and the quadric geometry.
 #include <gtest/gtest.h>
 
-#include <Eigen/Cholesky>
 #include <array>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <numbers>
-#include <random>
 #include <vector>
 
 #include "quadgrasp/mesh/primitives.hpp"
@@ -215,44 +211,4 @@ TEST(Fit, PairedPlaneTestsAreTheScalarOnesBitForBit) {
       EXPECT_EQ(paired[0], plane_mean_squared_distance(a, faces[f]));
       EXPECT_EQ(paired[1], plane_mean_squared_distance(a, faces[f + 1]));
     }
-}
-
-// The fits' fixed-size kernels are Eigen's operations to the bit (the merge order rests on
-// them): product() against `m * a` and cholesky_solve() against Eigen::LLT on random
-// symmetric positive definite systems of the fits' kind (a Gram matrix plus a multiple of a
-// second one, the ridge on the diagonal), spanning twelve orders of magnitude of scale, with
-// zero and negative zero right-hand sides, and on indefinite ones (both fail). Tolerance 0.
-TEST(Fit, FixedSizeKernelsAreEigensBitForBit) {
-  std::mt19937_64 random(7);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  auto random_matrix = [&](double scale) {
-    Matrix10d m;
-    for (int i = 0; i < 10; ++i)
-      for (int j = 0; j < 10; ++j) m(i, j) = scale * unit(random);
-    return m;
-  };
-  for (int trial = 0; trial < 2000; ++trial) {
-    const double scale = std::pow(10.0, -6.0 + 12.0 * (trial % 13) / 12.0);
-    const Matrix10d a = random_matrix(scale), b = random_matrix(1.0);
-    Matrix10d lhs = a * a.transpose() + (trial % 3) * 1e-3 * (b * b.transpose());
-    lhs.diagonal().array() += 1e-12 * lhs.trace() / 10;
-    if (trial % 17 == 0) lhs(4, 4) = -lhs(4, 4);  // indefinite
-    Vector10d rhs = Vector10d::Random();
-    if (trial % 5 == 0) rhs.head<3>().setZero();
-    if (trial % 7 == 0) rhs.tail<4>() = -Vector10d::Zero().tail<4>();
-    const Vector10d v = Vector10d::Random() * scale;
-    const Vector10d expected_product = lhs * v;
-    const Vector10d got_product = product(lhs, v);
-    for (int i = 0; i < 10; ++i)
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(got_product[i]),
-                std::bit_cast<std::uint64_t>(expected_product[i]));
-    const Eigen::LLT<Matrix10d> llt(lhs);
-    Vector10d x;
-    const bool solved = cholesky_solve(lhs, rhs, x);
-    ASSERT_EQ(solved, llt.info() == Eigen::Success);
-    if (!solved) continue;
-    const Vector10d expected = llt.solve(rhs);
-    for (int i = 0; i < 10; ++i)
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(x[i]), std::bit_cast<std::uint64_t>(expected[i]));
-  }
 }

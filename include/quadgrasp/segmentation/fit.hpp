@@ -67,18 +67,6 @@ double plane_mean_squared_distance(const PlaneMoments& a, const PlaneMoments& b)
 std::array<double, 2> plane_mean_squared_distances(const PlaneMoments& a, const PlaneMoments& b0,
                                                    const PlaneMoments& b1);
 
-/// m a with the operations, in their order, of Eigen 3.4's matrix-vector kernel, which
-/// `m * a` calls for this size: each entry the sum of its row's products in column order from
-/// +0, then added to +0. The same bits without the kernel's dynamic-size dispatch (the fits
-/// evaluate ~10^5 such products per segmentation).
-Vector10d product(const Matrix10d& m, const Vector10d& a);
-/// The solution of lhs x = rhs (lhs symmetric positive definite, its lower triangle read) as
-/// `Eigen::LLT<Matrix10d>(lhs).solve(rhs)` computes it: the same factorisation steps in the
-/// same order, written for the fixed size (Eigen's factorisation runs dynamic-size kernels on
-/// each column's blocks), then Eigen's own triangular solves. False where LLT reports a
-/// numerical issue (a pivot <= 0), x then unspecified.
-bool cholesky_solve(Matrix10d lhs, const Vector10d& rhs, Vector10d& x);
-
 struct QuadricFit {
   Vector10d coefficients = Vector10d::Zero();
   /// int f^2 / int |grad f|^2: the mean squared first-order distance |f| / |grad f|.
