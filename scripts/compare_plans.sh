@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Are two builds' plans the same? Plans the demo and every YCB scan of the shared corpus (with
+# its mass, and with --mass 1.5 --support lowest) with both programs and compares the JSONs
+# byte for byte without their `timing` lines; with `big`, also /tmp/ell_100k.stl and
+# /tmp/ell_1m.stl (tests/reliability/make_ellipsoid_stl.py). Prints DIFF lines and exits 1 on
+# any difference.
+#   scripts/compare_plans.sh OLD/quadgrasp NEW/quadgrasp [big]
+set -uo pipefail
+old=$1 new=$2
+root="$(cd "$(dirname "$0")/.." && pwd)"
+ycb="${QUADGRASP_SHARED_MESH_DIR:-$root/../shared/data/meshes}/ycb"
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+status=0
+compare() {  # NAME PLAN_ARGS...
+  local name=$1
+  shift
+  "$old" plan "$@" -o "$out/old_$name.json" >/dev/null 2>&1
+  local old_status=$?
+  "$new" plan "$@" -o "$out/new_$name.json" >/dev/null 2>&1
+  local new_status=$?
+  if [ "$old_status" != "$new_status" ] ||
+    ! cmp -s <(grep -v '_s"' "$out/old_$name.json") <(grep -v '_s"' "$out/new_$name.json"); then
+    echo "DIFF $name (exit $old_status, $new_status)"
+    status=1
+  fi
+}
+compare demo
+for dir in "$ycb"/*/; do
+  name=$(basename "$dir")
+  [ -f "$dir/nontextured.stl" ] || continue
+  mass=$(grep "^$name," "$ycb/masses.csv" | cut -d, -f2)
+  compare "$name" "$dir/nontextured.stl" --mass "${mass:-0.3}"
+  compare "${name}_lowest" "$dir/nontextured.stl" --mass 1.5 --support lowest
+done
+if [ "${3:-}" = big ]; then
+  compare ell_100k /tmp/ell_100k.stl --unit m
+  compare ell_1m /tmp/ell_1m.stl --unit m
+fi
+[ "$status" = 0 ] && echo "all plans identical"
+exit "$status"
