@@ -220,25 +220,40 @@ TEST(MeshContact, PadWhollyOnItsPlaneKeepsTheClosedForm) {
 // bit for bit: the same gap, cell and face, over pads placed and turned at random about a
 // noisy ellipsoid (many faces at near-equal depth under each pad) and a box (exact ties
 // along its flat faces, where the first cell and face decide), from inside and outside.
-TEST(PadGap, FirstTouchIsTheFieldsLeastGap) {
+namespace {
+
+// The first-touch tests' objects: a noisy ellipsoid (many faces at near-equal depth under a
+// pad) and a box (exact ties along its flat faces).
+std::array<TriangleMesh, 2> first_touch_meshes() {
   const double r = 0.03;  // m
-  const std::array<TriangleMesh, 2> meshes = {
-      with_vertex_noise(make_ellipsoid(Eigen::Vector3d(r, 0.8 * r, 1.2 * r), 96, 48), 2e-4),
-      make_box(Eigen::Vector3d(0.05, 0.04, 0.06), 6)};
+  return {with_vertex_noise(make_ellipsoid(Eigen::Vector3d(r, 0.8 * r, 1.2 * r), 96, 48), 2e-4),
+          make_box(Eigen::Vector3d(0.05, 0.04, 0.06), 6)};
+}
+
+// A 20 x 18 mm pad closing along `closing`, its centre 4 cm back along it and moved at random.
+PadPlane random_pad(const Eigen::Vector3d& closing, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  PadPlane pad;
+  pad.center = -0.04 * closing + 0.02 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+  pad.closing = closing;
+  pad.axis_u = closing.unitOrthogonal();
+  pad.axis_v = closing.cross(pad.axis_u);
+  pad.half_u = 0.01;
+  pad.half_v = 0.009;
+  return pad;
+}
+
+}  // namespace
+
+TEST(PadGap, FirstTouchIsTheFieldsLeastGap) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   int touched = 0, compared = 0;
-  for (const TriangleMesh& mesh : meshes) {
+  for (const TriangleMesh& mesh : first_touch_meshes()) {
     const MeshBvh bvh = build_mesh_bvh(mesh);
     for (int n = 0; n < 200; ++n) {
       const Eigen::Vector3d closing = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
-      PadPlane pad;
-      pad.center = -0.04 * closing + 0.02 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
-      pad.closing = closing;
-      pad.axis_u = closing.unitOrthogonal();
-      pad.axis_v = closing.cross(pad.axis_u);
-      pad.half_u = 0.01;
-      pad.half_v = 0.009;
+      const PadPlane pad = random_pad(closing, rng);
       const double behind = 0.02 * (1.0 + unit(rng)), ahead = 0.006 + 0.03 * (1.0 + unit(rng));
       const GapField g = pad_gap_field(bvh, pad, behind, ahead);
       const std::optional<PadTouch> t = pad_first_touch(bvh, pad, behind, ahead);
@@ -266,27 +281,17 @@ TEST(PadGap, FirstTouchIsTheFieldsLeastGap) {
 // the noisy ellipsoid and the box (ties along flat faces, where the first cell decides and the
 // mirrored grid orders the cells the other way).
 TEST(PadGap, MirroredPadsShareOneSearch) {
-  const double r = 0.03;  // m
-  const std::array<TriangleMesh, 2> meshes = {
-      with_vertex_noise(make_ellipsoid(Eigen::Vector3d(r, 0.8 * r, 1.2 * r), 96, 48), 2e-4),
-      make_box(Eigen::Vector3d(0.05, 0.04, 0.06), 6)};
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   int touched = 0;
-  for (const TriangleMesh& mesh : meshes) {
+  for (const TriangleMesh& mesh : first_touch_meshes()) {
     const MeshBvh bvh = build_mesh_bvh(mesh);
     for (int n = 0; n < 100; ++n) {
       // Every third pad along a box axis: its faces then lie at one depth across the pad.
       const Eigen::Vector3d closing =
           n % 3 == 0 ? Eigen::Vector3d::Unit(n % 2 == 0 ? 0 : 2)
                      : Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
-      PadPlane pad;
-      pad.center = -0.04 * closing + 0.02 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
-      pad.closing = closing;
-      pad.axis_u = closing.unitOrthogonal();
-      pad.axis_v = closing.cross(pad.axis_u);
-      pad.half_u = 0.01;
-      pad.half_v = 0.009;
+      const PadPlane pad = random_pad(closing, rng);
       std::vector<PadPlane> pads(4, pad);
       pads[1].axis_u = -pad.axis_u;
       pads[2].axis_v = -pad.axis_v;
@@ -310,6 +315,7 @@ TEST(PadGap, MirroredPadsShareOneSearch) {
   EXPECT_GT(touched, 200);  // not vacuous
   PadPlane other;
   other.center = Eigen::Vector3d(0.001, 0.0, 0.0);
-  EXPECT_THROW(pad_first_touches(build_mesh_bvh(meshes[1]), {PadPlane{}, other}, 0.01, 0.01),
-               std::invalid_argument);
+  EXPECT_THROW(
+      pad_first_touches(build_mesh_bvh(first_touch_meshes()[1]), {PadPlane{}, other}, 0.01, 0.01),
+      std::invalid_argument);
 }
