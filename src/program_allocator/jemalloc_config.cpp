@@ -1,6 +1,6 @@
 // The programs' allocator settings: jemalloc, linked into `quadgrasp` and the benchmarks when
 // the CMake option QUADGRASP_JEMALLOC is on (the default; not under the sanitizers, which
-// bring their own malloc). The library itself allocates through std::allocator and does not
+// bring their own malloc). The library calls the standard allocation functions and does not
 // depend on it.
 //
 // Why: on the virtual machines this is developed and tested on, the first touch of a fresh
@@ -14,8 +14,9 @@
 // thp:always: madvise(MADV_HUGEPAGE) on every arena extent, so the kernel backs them with
 // huge pages where transparent huge pages are in "madvise" mode (Debian's default).
 // metadata_thp:always: jemalloc's own metadata too.
-// dirty_decay_ms / muzzy_decay_ms: how long freed pages stay mapped for reuse before they are
-// returned to the kernel (see the measurements for the choice).
+// The decay of freed pages stays jemalloc's default (kept about 10 s for reuse): returning
+// them at once (dirty_decay_ms:0) saved 15-25 MB at 1M faces and cost half again the time at
+// 16k and 100k faces, the pages being faulted in again.
 extern "C" {
 extern const char* malloc_conf;
 const char* malloc_conf = "thp:always,metadata_thp:always";
