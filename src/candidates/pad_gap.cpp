@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace quadgrasp {
@@ -270,17 +271,15 @@ std::vector<std::optional<PadTouch>> pad_first_touches(const MeshBvh& bvh,
         // depth test, which drops most faces: a pure filter, so the order does not matter.
         // The depths, the prism filter and the turn are the same for every pad (one prism).
         const FaceDepths depths = face_depths(corners, first);
-        int shown = -1;  // whether the face passes both filters; -1: not asked yet
+        std::optional<bool> passes;  // whether the face passes both filters, once asked
         cutoff = -kInfinity;
         for (size_t p = 0; p < pads.size(); ++p) {
           Best& m = best[p];
           if (!out_of_depth(depths, behind, ahead, m.t)) {
-            if (shown < 0)
-              shown = prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)) &&
-                              turned_toward(corners, first)
-                          ? 1
-                          : 0;
-            if (shown == 1)
+            if (!passes)
+              passes = prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)) &&
+                       turned_toward(corners, first);
+            if (*passes)
               raster_cells(depths, pads[p], g, behind, ahead, [&](size_t k, double t) {
                 if (t < m.t || (t == m.t && (k < m.k || (k == m.k && f < m.f)))) {
                   m.t = t;

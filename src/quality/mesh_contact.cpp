@@ -226,7 +226,7 @@ RegionSupportAccumulator touched_support(const GapField& g, const std::vector<do
                                          const Eigen::Vector2d& center) {
   RegionSupportAccumulator support;
   support.origin = center;
-  // The accumulator keeps, per direction, the first cell of those reaching farthest (the
+  // The accumulator keeps, per direction (+-u, +-v), the first cell of those reaching farthest (the
   // nearest its line among them): with the centres increasing along each axis, those cells lie
   // on the pressed cells' first or last row or column, so only the cells there are offered, in
   // the same order (the others change no choice).

@@ -132,16 +132,32 @@ bool collision_box(GripperBox& box, const Gripper& gripper, double opening,
   return true;
 }
 
+// Tests one group of `boxes` (gripper_boxes' at this opening), the pads or the other parts,
+// in the boxes' order: whether any collides, each colliding part appended to `parts` when
+// given; with first_only, stops at the first. Each box is turned into its collision box in
+// place, so a group is tested once.
+bool test_group(std::vector<GripperBox>& boxes, bool pads, bool first_only,
+                const CollisionModel& object, const Gripper& gripper, const Eigen::Isometry3d& tcp,
+                double opening, double contact_allowance, std::vector<std::string>* parts) {
+  bool any = false;
+  for (GripperBox& box : boxes)
+    if (is_pad(box.part) == pads && collision_box(box, gripper, opening, contact_allowance) &&
+        box_intersects_solid(object, tcp * box.pose, box.half_extents)) {
+      any = true;
+      if (parts) parts->push_back(box.part);
+      if (first_only) break;
+    }
+  return any;
+}
+
 // Whether colliding_parts would be non-empty, stopping at the first part that collides; the
 // pads first, the parts the touching opening's bisection mostly finds colliding.
 bool any_part_collides(const CollisionModel& object, const Gripper& gripper,
                        const Eigen::Isometry3d& tcp, double opening, double contact_allowance) {
   std::vector<GripperBox> boxes = gripper_boxes(gripper, opening);
   for (const bool pads : {true, false})
-    for (GripperBox& box : boxes)
-      if (is_pad(box.part) == pads && collision_box(box, gripper, opening, contact_allowance) &&
-          box_intersects_solid(object, tcp * box.pose, box.half_extents))
-        return true;
+    if (test_group(boxes, pads, true, object, gripper, tcp, opening, contact_allowance, nullptr))
+      return true;
   return false;
 }
 
@@ -168,13 +184,8 @@ std::vector<std::string> colliding_parts_or_one(const CollisionModel& object,
                                                 double contact_allowance) {
   std::vector<std::string> parts;
   std::vector<GripperBox> boxes = gripper_boxes(gripper, opening);
-  for (const bool pads : {false, true})
-    for (GripperBox& box : boxes)
-      if (is_pad(box.part) == pads && collision_box(box, gripper, opening, contact_allowance) &&
-          box_intersects_solid(object, tcp * box.pose, box.half_extents)) {
-        parts.push_back(box.part);
-        if (!pads) return parts;
-      }
+  if (!test_group(boxes, false, true, object, gripper, tcp, opening, contact_allowance, &parts))
+    test_group(boxes, true, false, object, gripper, tcp, opening, contact_allowance, &parts);
   return parts;
 }
 
