@@ -130,9 +130,10 @@ void warn_if_larger_than_gripper(const ObjectModel& object, const Gripper& gripp
     print_warnings(
         {"the object is " +
          std::to_string(static_cast<long long>(narrowest * kMillimetresPerMetre)) +
-         " mm across even where it is narrowest, far more than the gripper opens (" +
+         " mm across along its shortest principal axis, far more than the gripper opens (" +
          std::to_string(static_cast<long long>(gripper.max_width * kMillimetresPerMetre)) +
-         " mm): no grasp can fit (is --unit right?)"});
+         " mm): only a thinner part of it (a handle, leg, rim or edge) can fit between the "
+         "pads (is --unit right?)"});
   }
 }
 

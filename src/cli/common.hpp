@@ -65,7 +65,7 @@ struct WorkLimits {
 void add_work_limit_options(CLI::App& command, WorkLimits& limits);
 
 /// Prints a warning when even the object's narrowest principal extent is more than
-/// kFarLargerThanOpening times the gripper's largest opening: no grasp can fit.
+/// kFarLargerThanOpening times the gripper's largest opening: at most a thinner part fits.
 inline constexpr double kFarLargerThanOpening = 2.0;
 void warn_if_larger_than_gripper(const ObjectModel& object, const Gripper& gripper);
 

@@ -63,6 +63,10 @@ TEST(PlanCli, TooNarrowAGripperFindsNoGrasp) {
   std::fclose(f);
   const auto r = run_cli("plan --gripper " + yaml + " --out " + dir + "/q.json");
   EXPECT_EQ(r.exit_status, kExitNoGrasp) << r.err;
+  // The demo is more than twice the 5 mm opening along every principal axis (not so for the
+  // Franka's 80 mm): warned, and only of a thinner part fitting.
+  EXPECT_NE(r.err.find("only a thinner part of it"), std::string::npos) << r.err;
+  EXPECT_EQ(base.err.find("thinner part"), std::string::npos) << base.err;
 }
 
 TEST(PlanCli, DefaultJsonListsTheTopDistinctGraspsAndStaysSmall) {
