@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Are two builds' plans the same? Plans the demo and every YCB scan of the shared corpus (with
-# its mass, and with --mass 1.5 --support lowest) with both programs and compares the JSONs
+# Are two builds' plans the same? Plans the demo, every YCB scan of the shared corpus (with
+# its mass, and with --mass 1.5 --support lowest) and the corpus's other meshes (in the unit
+# each needs, at the default density) with both programs and compares the JSONs
 # byte for byte without their `timing` lines; with `big`, also /tmp/ell_100k.stl and
 # /tmp/ell_1m.stl (tests/reliability/make_ellipsoid_stl.py). Prints DIFF lines and exits 1 on
 # any difference.
@@ -8,7 +9,8 @@
 set -uo pipefail
 old=$1 new=$2
 root="$(cd "$(dirname "$0")/.." && pwd)"
-ycb="${QUADGRASP_SHARED_MESH_DIR:-$root/../shared/data/meshes}/ycb"
+corpus="$(cd "${QUADGRASP_SHARED_MESH_DIR:-$root/../shared/data/meshes}" && pwd)"
+ycb="$corpus/ycb"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 status=0
@@ -33,6 +35,22 @@ for dir in "$ycb"/*/; do
   compare "$name" "$dir/nontextured.stl" --mass "${mass:-0.3}"
   compare "${name}_lowest" "$dir/nontextured.stl" --mass 1.5 --support lowest
 done
+# The other folders' meshes: path and unit (the corpus README: several are not in metres).
+while read -r path unit; do
+  [ -f "$corpus/$path" ] || continue
+  compare "$(echo "$path" | tr / _)" "$corpus/$path" --unit "$unit"
+done <<'LIST'
+bullet3/banana.obj m
+bullet3/bunny.obj m
+bullet3/mug.obj m
+bullet3/teddy.obj cm
+bullet3/torus.obj in
+cgal/elephant.off m
+cgal/fandisk.off m
+mujoco/mug.obj cm
+mujoco/stanford_bunny.obj m
+npm_bunny/bunny.obj cm
+LIST
 if [ "${3:-}" = big ]; then
   compare ell_100k /tmp/ell_100k.stl --unit m
   compare ell_1m /tmp/ell_1m.stl --unit m

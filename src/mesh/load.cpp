@@ -343,9 +343,15 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
     if (const auto problem = detail::ply_problem(bytes)) throw InputError(path, *problem);
   }
   if (ext == "stl") check_binary_stl_header(path, binary_stl_triangles(path), options.max_faces);
+  // Assimp gets the path with its ".." and "." resolved (the file the system opens): when an
+  // OBJ's material library is missing, Assimp's file-system filter retries it under parts of
+  // the path, and with a ".." inside those retries can open a directory and fail ("File read
+  // error"). Messages keep the user's path.
+  const std::filesystem::path resolved = std::filesystem::canonical(path, ec);
+  const std::string read_path = ec ? path : resolved.string();
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFile(path, kReadFlags);
+    scene = importer.ReadFile(read_path, kReadFlags);
   } catch (const std::exception& e) {
     throw InputError(path, std::string("cannot read mesh (") + e.what() + ")");
   }

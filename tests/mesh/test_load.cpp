@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <random>
@@ -128,6 +129,25 @@ TEST(LoadMesh, InsideOutMeshIsTurnedOutward) {
   EXPECT_EQ(loaded.report.flipped_faces, 12);
   const MeshReport r = describe_mesh(loaded, compute_topology(loaded.mesh));
   EXPECT_NEAR(r.mass.volume, 1e-3, 1e-9);  // Assimp reads coordinates as float
+}
+
+TEST(LoadMesh, ObjWithMissingMtlReadsThroughAPathWithDotDot) {
+  // The shared corpus's layout that failed: Assimp retries the missing banana.mtl under
+  // pieces of the path as long as its name plus one, here "../bullet3/", and opened the
+  // directory "dir/ycb/../bullet3//../bullet3/" (the names matter).
+  const std::string dir = temp_dir("dotdot");
+  std::filesystem::create_directories(dir + "/ycb");
+  std::filesystem::create_directories(dir + "/bullet3");
+  write_text(dir + "/bullet3/banana.obj",
+             "mtllib banana.mtl\nv 0 0 0\nv 0.1 0 0\nv 0.1 0.1 0\nv 0 0.1 0\nv 0 0 0.1\n"
+             "v 0.1 0 0.1\nv 0.1 0.1 0.1\nv 0 0.1 0.1\nusemtl skin\nf 4 3 2 1\nf 5 6 7 8\n"
+             "f 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  const std::string dotted = dir + "/ycb/../bullet3/banana.obj";
+  const LoadedMesh direct = load_mesh(dir + "/bullet3/banana.obj");
+  const LoadedMesh through = load_mesh(dotted);
+  EXPECT_EQ(through.mesh.face_count(), 12);
+  EXPECT_EQ(through.mesh.vertices, direct.mesh.vertices);
+  EXPECT_EQ(through.mesh.faces, direct.mesh.faces);
 }
 
 TEST(LoadMesh, OpenMeshGivesApproximateMassWithWarning) {
