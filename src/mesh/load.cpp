@@ -355,6 +355,13 @@ LoadedMesh load_mesh(const std::string& path, const LoadOptions& options) {
   } catch (const std::exception& e) {
     throw InputError(path, std::string("cannot read mesh (") + e.what() + ")");
   }
+  // Without an extension Assimp can only guess the format from the content, which a binary
+  // STL, for one, does not say.
+  if (scene == nullptr && ext.empty())
+    throw InputError(path,
+                     "cannot read mesh: the file name has no extension to say its format; name "
+                     "it after the format (.stl, .obj, .ply, ...: `quadgrasp formats`). Assimp: " +
+                         std::string(importer.GetErrorString()));
   return finish(scene, importer, path, ext, options);
 }
 

@@ -221,6 +221,10 @@ TEST(LoadMesh, BadInputsThrowInputErrorNamingTheProblem) {
   expect_error(dir + "/empty.stl", "empty");
   write_text(dir + "/mesh.foo", "hello");
   expect_error(dir + "/mesh.foo", "unknown mesh format");
+  // A binary STL (its header does not name the format) under a name without an extension.
+  std::filesystem::copy_file(quadgrasp::testing::test_data("ycb/005_tomato_soup_can.stl"),
+                             dir + "/soup_can", std::filesystem::copy_options::overwrite_existing);
+  expect_error(dir + "/soup_can", "no extension to say its format");
   write_text(dir + "/nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
   expect_error(dir + "/nan.obj", "non-finite");
   write_text(dir + "/inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\ninf 1 0\n3 0 1 2\n");
