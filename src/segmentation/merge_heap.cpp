@@ -69,7 +69,28 @@ MergeCandidate MergeHeap::pop() {
   const MergeCandidate top = heap_.front();
   const MergeCandidate last = heap_.back();
   heap_.pop_back();
-  if (!heap_.empty()) sift_down(heap_, 0, last);
+  if (heap_.empty()) return top;
+  // Floyd's pop: the hole goes down to a leaf along the least children (no comparison with
+  // `last` on the way, which mostly belongs near the bottom), then `last` rises from there.
+  const std::size_t size = heap_.size();
+  std::size_t hole = 0;
+  for (;;) {
+    const std::size_t first = kArity * hole + 1;
+    if (first >= size) break;
+    const std::size_t end = std::min(first + kArity, size);
+    std::size_t best = first;
+    for (std::size_t child = first + 1; child < end; ++child)
+      if (earlier(heap_[child], heap_[best])) best = child;
+    heap_[hole] = heap_[best];
+    hole = best;
+  }
+  while (hole > 0) {
+    const std::size_t parent = (hole - 1) / kArity;
+    if (!earlier(last, heap_[parent])) break;
+    heap_[hole] = heap_[parent];
+    hole = parent;
+  }
+  heap_[hole] = last;
   return top;
 }
 
