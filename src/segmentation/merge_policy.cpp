@@ -78,7 +78,9 @@ bool MergePolicy::acceptable(const QuadricFit& quadric, double rival_rms, const 
   if (!quadric.solved || quadric.rms() >= rival_rms) return false;
   if (quadric.normal_misfit > options_.max_normal_misfit) return false;
   const double part_limit = options_.part_error_ratio * std::max(tolerance_, quadric.rms());
-  for (const ClusterView* part : std::array<const ClusterView*, 2>{&a, &b}) {
+  // b first: the caller's b is the neighbour, which fails far more often (on the bowl 8,573
+  // times against 154), so that a's test is mostly skipped; the outcome is the same.
+  for (const ClusterView* part : std::array<const ClusterView*, 2>{&b, &a}) {
     const QuadricFit on_part = evaluate_quadric(
         assemble_system(join_moments(part->plane, part->higher)), quadric.coefficients);
     if (on_part.rms() > part_limit) return false;
