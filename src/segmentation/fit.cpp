@@ -109,12 +109,16 @@ void assemble_entries(const QuadricMoments& m, QuadricSystem& s,
 
 }  // namespace
 
-QuadricSystem assemble_system(const QuadricMoments& m) {
-  QuadricSystem s;
+void assemble_system(const QuadricMoments& m, QuadricSystem& s) {
   s.area = m.area();
   // Unrolled at compile time (the system is assembled for every quadric test): the same
   // products and sums as loops over the layout, without its look-ups.
   assemble_entries(m, s, std::make_integer_sequence<int, 100>{});
+}
+
+QuadricSystem assemble_system(const QuadricMoments& m) {
+  QuadricSystem s;
+  assemble_system(m, s);
   return s;
 }
 

@@ -81,8 +81,13 @@ bool MergePolicy::acceptable(const QuadricFit& quadric, double rival_rms, const 
   // b first: the caller's b is the neighbour, which fails far more often (on the bowl 8,573
   // times against 154), so that a's test is mostly skipped; the outcome is the same.
   for (const ClusterView* part : std::array<const ClusterView*, 2>{&b, &a}) {
-    const QuadricFit on_part = evaluate_quadric(
-        assemble_system(join_moments(part->plane, part->higher)), quadric.coefficients);
+    QuadricSystemCache assembled;  // when the caller keeps none
+    QuadricSystemCache& own = part->system != nullptr ? *part->system : assembled;
+    if (!own.assembled) {
+      assemble_system(join_moments(part->plane, part->higher), own.system);
+      own.assembled = true;
+    }
+    const QuadricFit on_part = evaluate_quadric(own.system, quadric.coefficients);
     if (on_part.rms() > part_limit) return false;
     // A part that its own fit approximates closely must stay close: two exact pieces (a
     // bottle's flat and the cylinder arc beside it) do not merge into one loose quadric just

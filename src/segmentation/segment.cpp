@@ -145,8 +145,9 @@ float place(const PlaneMoments& a, const PlaneMoments& b) {
 
 // A candidate merge of slots a and b: the policy's cost and model, the heap's bookkeeping.
 // plane_msd: plane_mean_squared_distance of the two.
+// a_system: where a's own fitting system is kept across its candidates (a does not change).
 MergeCandidate candidate(ClusterState& state, const MergePolicy& policy, double scale, int a, int b,
-                         double plane_msd) {
+                         double plane_msd, QuadricSystemCache& a_system) {
   MergeCandidate c;
   c.a = std::min(a, b);
   c.b = std::max(a, b);
@@ -160,7 +161,7 @@ MergeCandidate candidate(ClusterState& state, const MergePolicy& policy, double 
   if (const std::optional<MergeCost> decided = policy.plane_decides(pa, pb, plane_msd)) {
     cost = *decided;
   } else {
-    cost = policy.evaluate({pa, state.higher(a), state.slots[ia].error},
+    cost = policy.evaluate({pa, state.higher(a), state.slots[ia].error, &a_system},
                            {pb, state.higher(b), state.slots[ib].error}, plane_msd);
   }
   c.set_fit(static_cast<float>(cost.cost * scale),
@@ -177,17 +178,19 @@ void push_candidates(ClusterState& state, const MergePolicy& policy, double scal
   auto plane = [&state](int slot) -> const PlaneMoments& {
     return state.plane[static_cast<size_t>(slot)];
   };
+  QuadricSystemCache a_system;  // assembled by the first quadric test that needs it
   size_t i = 0;
   for (; i + 1 < others.size(); i += 2) {
     const int b0 = others[i], b1 = others[i + 1];
     const std::array<double, 2> msd = plane_mean_squared_distances(pa, plane(b0), plane(b1));
-    heap.push(candidate(state, policy, scale, a, b0, msd[0]), merged_size(b0));
-    heap.push(candidate(state, policy, scale, a, b1, msd[1]), merged_size(b1));
+    heap.push(candidate(state, policy, scale, a, b0, msd[0], a_system), merged_size(b0));
+    heap.push(candidate(state, policy, scale, a, b1, msd[1], a_system), merged_size(b1));
   }
   if (i < others.size()) {
     const int b = others[i];
-    heap.push(candidate(state, policy, scale, a, b, plane_mean_squared_distance(pa, plane(b))),
-              merged_size(b));
+    heap.push(
+        candidate(state, policy, scale, a, b, plane_mean_squared_distance(pa, plane(b)), a_system),
+        merged_size(b));
   }
 }
 

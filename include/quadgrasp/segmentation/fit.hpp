@@ -44,6 +44,8 @@ struct QuadricSystem {
   double area = 0.0;
 };
 QuadricSystem assemble_system(const QuadricMoments& moments);
+/// The same, written into system (a caller keeping a system saves the 1.7 KB copy).
+void assemble_system(const QuadricMoments& moments, QuadricSystem& system);
 
 struct PlaneFit {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, along the mean face normal

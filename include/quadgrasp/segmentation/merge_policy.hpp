@@ -22,11 +22,20 @@
 
 namespace quadgrasp::segmentation {
 
+/// A cluster's own fitting system (assemble_system of its moments), once assembled.
+struct QuadricSystemCache {
+  QuadricSystem system;
+  bool assembled = false;
+};
+
 /// One cluster as the policy sees it.
 struct ClusterView {
   const PlaneMoments& plane;
   const HigherMoments& higher;
   double own_error = 0.0;  ///< normalised RMS error of the fit that made it (0 for a face)
+  /// Where the cluster's own system is kept, for a caller testing one cluster against each of
+  /// its neighbours; null: assembled at each test that needs it.
+  QuadricSystemCache* system = nullptr;
 };
 
 struct MergeCost {
