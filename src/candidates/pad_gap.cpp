@@ -46,10 +46,20 @@ struct Prism {
   Eigen::Vector2d window_lo, window_hi;
   double behind, ahead;
   Eigen::Vector3d lo, hi;
+  // The axes' absolute values, which every node's reach reads (the same doubles as taken
+  // per node).
+  Eigen::Vector3d abs_u, abs_v, abs_closing;
 
   Prism(const PadPlane& p, const Eigen::Vector2d& wlo, const Eigen::Vector2d& whi, double b,
         double a)
-      : pad(p), window_lo(wlo), window_hi(whi), behind(b), ahead(a) {
+      : pad(p),
+        window_lo(wlo),
+        window_hi(whi),
+        behind(b),
+        ahead(a),
+        abs_u(p.axis_u.cwiseAbs()),
+        abs_v(p.axis_v.cwiseAbs()),
+        abs_closing(p.closing.cwiseAbs()) {
     lo = Eigen::Vector3d::Constant(kInfinity);
     hi = -lo;
     for (double u : {window_lo.x(), window_hi.x()})
@@ -67,24 +77,25 @@ struct Prism {
 
   // The least depth of the node's box along the closing direction when it may meet the prism
   // (its axis-aligned box and its own three axes, widened by kBoundSlack) and may hold a face
-  // turned toward the pad, else +inf.
-  double depth_bound(const FaceTree::Node& node) const {
+  // turned toward the pad, else +inf; +inf too when that depth exceeds `cutoff` (a search
+  // skips such a node either way, and its cutoff never grows). The tests are pure, so their
+  // order only decides the work: the depth's first, since a search's cutoff drops most nodes.
+  double depth_bound(const FaceTree::Node& node, double cutoff = kInfinity) const {
     const Eigen::Vector3d& box_lo = node.lo;
     const Eigen::Vector3d& box_hi = node.hi;
     if (!box_meets_box(box_lo, box_hi)) return kInfinity;
+    const Eigen::Vector3d c = 0.5 * (box_lo + box_hi) - pad.center;
+    const Eigen::Vector3d h = 0.5 * (box_hi - box_lo);
+    const double ct = c.dot(pad.closing), rt = abs_closing.dot(h) + kBoundSlack;
+    if (ct + rt < -behind || ct - rt > ahead || ct - rt > cutoff) return kInfinity;
     double facing = 0.0;  // the least n . closing over the node's normal box
     for (int k = 0; k < 3; ++k)
       facing += pad.closing[k] * (pad.closing[k] >= 0.0 ? node.normal_lo[k] : node.normal_hi[k]);
     if (facing > kTurnedAwaySlack) return kInfinity;
-    const Eigen::Vector3d c = 0.5 * (box_lo + box_hi) - pad.center;
-    const Eigen::Vector3d h = 0.5 * (box_hi - box_lo);
-    const auto reach = [&](const Eigen::Vector3d& axis) { return axis.cwiseAbs().dot(h); };
-    const double cu = c.dot(pad.axis_u), ru = reach(pad.axis_u) + kBoundSlack;
+    const double cu = c.dot(pad.axis_u), ru = abs_u.dot(h) + kBoundSlack;
     if (cu + ru < window_lo.x() || cu - ru > window_hi.x()) return kInfinity;
-    const double cv = c.dot(pad.axis_v), rv = reach(pad.axis_v) + kBoundSlack;
+    const double cv = c.dot(pad.axis_v), rv = abs_v.dot(h) + kBoundSlack;
     if (cv + rv < window_lo.y() || cv - rv > window_hi.y()) return kInfinity;
-    const double ct = c.dot(pad.closing), rt = reach(pad.closing) + kBoundSlack;
-    if (ct + rt < -behind || ct - rt > ahead) return kInfinity;
     return ct - rt;
   }
 };
@@ -194,30 +205,31 @@ GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, const Eigen::Vec
   const TriangleMesh& mesh = bvh.mesh();
   // Every face that writes a ray has a point in the prism (the ray's cell centre at its gap):
   // the tree's boxes that may meet the prism, then the faces whose boxes meet the prism's box,
-  // written in ascending order (the first face wins a tie).
+  // rastered as the search meets them. Each ray keeps the least (gap, face): the least gap
+  // and, among equal gaps, the lowest face, as writing the faces in ascending order with the
+  // first face winning a tie would.
   const Prism prism(pad, window_lo, window_hi, behind, ahead);
-  std::vector<int> faces;
   bvh.tree().search(
       [&](const FaceTree::Node& node) {
         return std::isfinite(prism.depth_bound(node)) ? 0.0 : kInfinity;
       },
       [&](int f) {
-        const auto [a, b, c] = mesh.corners(f);
-        if (prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)))
-          faces.push_back(f);
+        const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
+        const auto& [a, b, c] = corners;
+        raster_face(
+            corners, pad, g, behind, ahead, kInfinity,
+            [&] {
+              return prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
+            },
+            [&](size_t k, double t) {
+              if (t < g.gap[k] || (t == g.gap[k] && f < g.face[k])) {
+                g.gap[k] = t;
+                g.face[k] = f;
+              }
+            });
         return kInfinity;
       },
       kInfinity);
-  std::sort(faces.begin(), faces.end());
-  for (int f : faces)
-    raster_face(
-        mesh.corners(f), pad, g, behind, ahead, kInfinity, [] { return true; },
-        [&](size_t k, double t) {
-          if (t < g.gap[k]) {
-            g.gap[k] = t;
-            g.face[k] = f;
-          }
-        });
   return g;
 }
 
@@ -263,7 +275,7 @@ std::vector<std::optional<PadTouch>> pad_first_touches(const MeshBvh& bvh,
   // A node or face is skipped only when it is deeper than every pad's least gap so far.
   double cutoff = kInfinity;
   bvh.tree().search(
-      [&](const FaceTree::Node& node) { return prism.depth_bound(node); },
+      [&](const FaceTree::Node& node) { return prism.depth_bound(node, cutoff); },
       [&](int f) {
         const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
         const auto& [a, b, c] = corners;
