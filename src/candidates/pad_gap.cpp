@@ -151,15 +151,22 @@ void raster_cells(const FaceDepths& f, const PadPlane& pad, const GapField& g, d
   const double v_hi = std::max({q[0].y(), q[1].y(), q[2].y()});
   const int i0 = std::max(0, static_cast<int>(std::ceil((u_lo - g.u0) / g.du - 0.5)));
   const int i1 = std::min(g.nu - 1, static_cast<int>(std::floor((u_hi - g.u0) / g.du - 0.5)));
+  if (i0 > i1) return;  // no cell centre within the face's u range
   const int j0 = std::max(0, static_cast<int>(std::ceil((v_lo - g.v0) / g.dv - 0.5)));
   const int j1 = std::min(g.nv - 1, static_cast<int>(std::floor((v_hi - g.v0) / g.dv - 0.5)));
+  // The same products and sums per cell as written out in full (x = cell centre - q0,
+  // b1 = (x_u e2_v - x_v e2_u) / det, b2 = (e1_u x_v - e1_v x_u) / det, t along the
+  // edges), those that do not change along a row taken once per row.
+  const double t1 = q[1].z() - q[0].z(), t2 = q[2].z() - q[0].z();
   for (int i = i0; i <= i1; ++i) {
+    const double xu = g.cell_center(i, 0).x() - q[0].x();
+    const double xu_e2v = xu * e2.y(), e1v_xu = e1.y() * xu;
     for (int j = j0; j <= j1; ++j) {
-      const Eigen::Vector2d x = g.cell_center(i, j) - q[0].head<2>();
-      const double b1 = (x.x() * e2.y() - x.y() * e2.x()) / det;
-      const double b2 = (e1.x() * x.y() - e1.y() * x.x()) / det;
+      const double xv = g.cell_center(i, j).y() - q[0].y();
+      const double b1 = (xu_e2v - xv * e2.x()) / det;
+      const double b2 = (e1.x() * xv - e1v_xu) / det;
       if (b1 < -kEdgeSlack || b2 < -kEdgeSlack || b1 + b2 > 1.0 + kEdgeSlack) continue;
-      const double t = q[0].z() + b1 * (q[1].z() - q[0].z()) + b2 * (q[2].z() - q[0].z());
+      const double t = q[0].z() + b1 * t1 + b2 * t2;
       if (t < -behind || t > ahead) continue;
       hit(static_cast<size_t>(i) * static_cast<size_t>(g.nv) + static_cast<size_t>(j), t);
     }
