@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 namespace quadgrasp {
 namespace {
@@ -36,8 +37,11 @@ struct Builder {
     }
   }
 
-  // Fills node `index` with faces[begin, end).
-  void build(int index, int begin, int end) {
+  int depth = 0;  // the deepest node's level (the root's is 0)
+
+  // Fills node `index`, at `level`, with faces[begin, end).
+  void build(int index, int begin, int end, int level) {
+    depth = std::max(depth, level);
     if (end - begin <= kFaceTreeLeaf) {
       bounds(nodes[static_cast<size_t>(index)], begin, end);
       nodes[static_cast<size_t>(index)].first = begin;
@@ -65,8 +69,8 @@ struct Builder {
     nodes.emplace_back();
     nodes[static_cast<size_t>(index)].first = left;
     nodes[static_cast<size_t>(index)].count = 0;
-    build(left, begin, mid);
-    build(left + 1, mid, end);
+    build(left, begin, mid, level + 1);
+    build(left + 1, mid, end, level + 1);
     // An inner node's bounds are its children's: each face's corners are read once.
     FaceTree::Node& n = nodes[static_cast<size_t>(index)];
     const FaceTree::Node& l = nodes[static_cast<size_t>(left)];
@@ -104,7 +108,9 @@ FaceTree::FaceTree(const TriangleMesh& mesh) {
   }
   nodes_.reserve(node_count(n));
   nodes_.emplace_back();
-  b.build(0, 0, n);
+  b.build(0, 0, n, 0);
+  // A search's stack holds at most the depth plus one entries.
+  if (b.depth + 1 > kFaceTreeStackSize) throw std::length_error("face tree too deep");
   faces_.resize(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k)
     faces_[static_cast<size_t>(k)] = b.entries[static_cast<size_t>(k)].face;

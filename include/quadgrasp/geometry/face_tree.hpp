@@ -21,9 +21,10 @@ namespace quadgrasp {
 
 /// Faces per leaf at most.
 inline constexpr int kFaceTreeLeaf = 4;
-/// Entries a search's stack is given at once: it holds at most one pending child per level,
-/// and a median-split tree of 4-face leaves is 22 levels deep for 16M faces.
-inline constexpr int kFaceTreeStackReserve = 32;
+/// Entries a search's stack holds at most: one pending child per level below the root and
+/// the next node, so the tree's depth plus one; a median-split tree of 4-face leaves is 29
+/// levels deep for 2^31 faces (the constructor checks the depth).
+inline constexpr int kFaceTreeStackSize = 64;
 
 class FaceTree {
  public:
@@ -48,12 +49,17 @@ class FaceTree {
   template <class Bound, class Visit>
   void search(Bound&& bound, Visit&& visit, double cutoff) const {
     if (nodes_.empty()) return;
-    std::vector<std::pair<int, double>> stack;  // node, its bound
-    stack.reserve(kFaceTreeStackReserve);
-    stack.emplace_back(0, bound(nodes_[0]));
-    while (!stack.empty()) {
-      const auto [index, key] = stack.back();
-      stack.pop_back();
+    // node, its bound; a fixed array (no allocation per search), never overrun (see
+    // kFaceTreeStackSize)
+    struct Entry {
+      int index;
+      double key;
+    };
+    std::array<Entry, kFaceTreeStackSize> stack;  // left uninitialised: written before read
+    size_t size = 0;
+    stack[size++] = {0, bound(nodes_[0])};
+    while (size > 0) {
+      const auto [index, key] = stack[--size];
       if (!(key <= cutoff) || !(key < std::numeric_limits<double>::infinity())) continue;
       const Node& n = nodes_[static_cast<size_t>(index)];
       if (n.count > 0) {
@@ -66,11 +72,11 @@ class FaceTree {
       const double kl = bound(l), kr = bound(r);
       // The lower bound is popped first; +inf is nothing to visit.
       if (kl <= kr) {
-        if (kr < std::numeric_limits<double>::infinity()) stack.emplace_back(n.first + 1, kr);
-        if (kl < std::numeric_limits<double>::infinity()) stack.emplace_back(n.first, kl);
+        if (kr < std::numeric_limits<double>::infinity()) stack[size++] = {n.first + 1, kr};
+        if (kl < std::numeric_limits<double>::infinity()) stack[size++] = {n.first, kl};
       } else {
-        if (kl < std::numeric_limits<double>::infinity()) stack.emplace_back(n.first, kl);
-        if (kr < std::numeric_limits<double>::infinity()) stack.emplace_back(n.first + 1, kr);
+        if (kl < std::numeric_limits<double>::infinity()) stack[size++] = {n.first, kl};
+        if (kr < std::numeric_limits<double>::infinity()) stack[size++] = {n.first + 1, kr};
       }
     }
   }
