@@ -29,6 +29,14 @@ constexpr double kRegionSlack = 1e-9;
 // under a crushed pad), and it is not contact area.
 constexpr double kContactRoundoff = 1e-9;
 
+// The gap of a ray that meets no face.
+constexpr double kNoHit = std::numeric_limits<double>::infinity();
+
+// Whether any ray of the field meets a face (hits() > 0, stopping at the first).
+bool any_hit(const GapField& g) {
+  return std::any_of(g.face.begin(), g.face.end(), [](int f) { return f >= 0; });
+}
+
 struct Region {
   int i_lo = 0, i_hi = -1, j_lo = 0, j_hi = -1;  // cells with p > 0 (inclusive)
 };
@@ -111,6 +119,12 @@ Pressed press_gaps(const GapField& g, double stiffness, double force, double rub
   double carried = 0.0;
   int rigid = 0;
   for (size_t k = 0; k < g.gap.size(); ++k) {
+    // A cell without a hit (gap +inf) would get max(0, -inf) = +0, add +0 to the (non-negative)
+    // sum and not count as rigid: written directly.
+    if (g.gap[k] == kNoHit) {
+      weights[k] = 0.0;
+      continue;
+    }
     weights[k] = std::max(0.0, delta - (g.gap[k] - g_min));
     carried += weights[k];
     rigid += g.gap[k] - g_min <= kRigidTouch * rubber ? 1 : 0;
@@ -173,8 +187,10 @@ ContactPressure solve_gaps(const GapField& g, double stiffness, double force, do
 }
 
 struct Sampled {
-  GapField full;   // the whole pad
-  GapField field;  // the last window sampled
+  GapField full;               // the whole pad
+  GapField field;              // the last window sampled
+  double full_min_gap = 0.0;   // m, full.min_gap()
+  double field_min_gap = 0.0;  // m, field.min_gap()
   ContactPressure pressure;
   double rubber = 0.0;          // m, the rubber's thickness
   std::vector<double> weights;  // m, each cell's compression (pressure / stiffness)
@@ -185,12 +201,13 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
   Sampled s;
   s.rubber = ahead;
   s.full = pad_gap_field(bvh, pad, behind, ahead);
-  if (s.full.hits() == 0) return std::nullopt;
+  if (!any_hit(s.full)) return std::nullopt;
   s.field = s.full;
   Region region;
   // A field refined on a finer window is solved again there: its extent is measured only for
   // the field kept.
   Pressed pressed = press_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
+  s.full_min_gap = pressed.g_min;
   for (int step = 0; step < kMaxRefinements; ++step) {
     const GapField& g = s.field;
     const double width = (region.i_hi - region.i_lo + 3) * g.du;
@@ -202,10 +219,11 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
     const Eigen::Vector2d hi(std::min(pad.half_u, g.u0 + (region.i_hi + 2) * g.du),
                              std::min(pad.half_v, g.v0 + (region.j_hi + 2) * g.dv));
     GapField finer = pad_gap_field(bvh, pad, lo, hi, kPadGapRays, kPadGapRays, behind, ahead);
-    if (finer.hits() == 0) break;
+    if (!any_hit(finer)) break;
     s.field = std::move(finer);
     pressed = press_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
   }
+  s.field_min_gap = pressed.g_min;
   s.pressure = measure_extent(s.field, pressed, region, s.weights);
   return s;
 }
@@ -254,10 +272,10 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
   const GapField& g = s.field;
   MeshPressure m;
   m.pressure = s.pressure;
-  // The first cell of the least gap; its gap is min_gap()'s value (the first of the least too).
+  // The first cell of the least gap, whose gap is min_gap()'s value (the first of the least
+  // too): the first cell whose gap equals it.
   size_t touch = 0;
-  for (size_t k = 0; k < g.gap.size(); ++k)
-    if (g.gap[k] < g.gap[touch]) touch = k;
+  while (touch + 1 < g.gap.size() && !(g.gap[touch] == s.field_min_gap)) ++touch;
   m.touch_gap = g.gap[touch];
   const int ti = static_cast<int>(touch / static_cast<size_t>(g.nv));
   const int tj = static_cast<int>(touch % static_cast<size_t>(g.nv));
@@ -371,7 +389,7 @@ bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, cons
   if (!surface.convex() || !(fitted.pressure.delta > 0.0)) return false;
   const double fit_gap = (contact.position - plane.center).dot(plane.closing);
   const double agreement = kClosedFormAgreement * fitted.pressure.delta;
-  if (std::abs(s.full.min_gap() - fit_gap) > agreement) return false;
+  if (std::abs(s.full_min_gap - fit_gap) > agreement) return false;
   const LocalShape shape =
       surface_local_shape(surface, fitted.position, fitted.normal, pad.axis_u, pad.axis_v);
   const GapField& g = s.full;
