@@ -191,6 +191,7 @@ struct Sampled {
   GapField field;              // the last window sampled
   double full_min_gap = 0.0;   // m, full.min_gap()
   double field_min_gap = 0.0;  // m, field.min_gap()
+  Region region;               // the field's cells with weights > 0 (press_gaps)
   ContactPressure pressure;
   double rubber = 0.0;          // m, the rubber's thickness
   std::vector<double> weights;  // m, each cell's compression (pressure / stiffness)
@@ -224,6 +225,7 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
     pressed = press_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
   }
   s.field_min_gap = pressed.g_min;
+  s.region = region;
   s.pressure = measure_extent(s.field, pressed, region, s.weights);
   return s;
 }
@@ -239,32 +241,29 @@ bool strictly_increasing_centers(const GapField& g) {
 }
 
 // The support of the cells that carry pressure, in the field's (u, v), ties broken about the
-// centre of pressure `center` (same coordinates); each point's index is its cell.
+// centre of pressure `center` (same coordinates); each point's index is its cell. `r` bounds
+// the cells with weights > 0 (press_gaps' region): the cells outside it offer nothing.
 RegionSupportAccumulator touched_support(const GapField& g, const std::vector<double>& weights,
-                                         const Eigen::Vector2d& center) {
+                                         const Eigen::Vector2d& center, const Region& r) {
   RegionSupportAccumulator support;
   support.origin = center;
+  const auto offer = [&](int i, int j) {
+    const size_t k = cell(g, i, j);
+    if (weights[k] > 0.0) support.add(g.cell_center(i, j), static_cast<int>(k));
+  };
   // The accumulator keeps, per direction (+-u, +-v), the first cell of those reaching farthest (the
   // nearest its line among them): with the centres increasing along each axis, those cells lie
   // on the pressed cells' first or last row or column, so only the cells there are offered, in
   // the same order (the others change no choice).
-  Region r{g.nu, -1, g.nv, -1};
   const bool border_only = strictly_increasing_centers(g);
-  if (border_only)
-    for (int i = 0; i < g.nu; ++i)
-      for (int j = 0; j < g.nv; ++j)
-        if (weights[cell(g, i, j)] > 0.0) {
-          r.i_lo = std::min(r.i_lo, i);
-          r.i_hi = std::max(r.i_hi, i);
-          r.j_lo = std::min(r.j_lo, j);
-          r.j_hi = std::max(r.j_hi, j);
-        }
-  for (int i = 0; i < g.nu; ++i)
-    for (int j = 0; j < g.nv; ++j) {
-      if (border_only && i != r.i_lo && i != r.i_hi && j != r.j_lo && j != r.j_hi) continue;
-      const size_t k = cell(g, i, j);
-      if (weights[k] > 0.0) support.add(g.cell_center(i, j), static_cast<int>(k));
+  for (int i = r.i_lo; i <= r.i_hi; ++i) {
+    if (border_only && i != r.i_lo && i != r.i_hi) {
+      offer(i, r.j_lo);
+      if (r.j_hi != r.j_lo) offer(i, r.j_hi);
+      continue;
     }
+    for (int j = r.j_lo; j <= r.j_hi; ++j) offer(i, j);
+  }
   return support;
 }
 
@@ -305,7 +304,8 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
       if (m.faces.empty() || m.faces.back() != g.face[k]) m.faces.push_back(g.face[k]);
     }
   m.center_of_pressure = cop / weight;
-  const RegionSupportAccumulator support = touched_support(g, s.weights, s.pressure.center);
+  const RegionSupportAccumulator support =
+      touched_support(g, s.weights, s.pressure.center, s.region);
   for (size_t d = 0; d < m.region_support.size(); ++d) {
     const size_t k = static_cast<size_t>(support.index[d]);
     m.region_support[d] = point(support.points[d], g.gap[k]);
@@ -435,7 +435,7 @@ void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPl
     const Eigen::Vector3d x = plane.center + uv.x() * plane.axis_u + uv.y() * plane.axis_v;
     return x - (x - r.position).dot(r.normal) * r.normal;
   };
-  const RegionSupportAccumulator support = touched_support(g, weights, p.center);
+  const RegionSupportAccumulator support = touched_support(g, weights, p.center, region);
   r.center_of_pressure = on_plane(p.center);
   p.center = tangent_coordinates(r, r.center_of_pressure);
   for (size_t d = 0; d < p.support.size(); ++d)
