@@ -102,13 +102,16 @@ struct Prism {
 
 // A face's corners about the pad's centre and their depths along the closing direction: the
 // same doubles for every pad of one prism (they read only its centre and closing direction).
+// Inlined: called for every face a search meets (about 720k times on the mug), where the call
+// and the returned copy cost a sixth of the work.
 struct FaceDepths {
   std::array<Eigen::Vector3d, 3> d;  // corners about the pad's centre
   std::array<double, 3> t{};         // their depths
   double t_min = 0.0, t_max = 0.0;
 };
 
-FaceDepths face_depths(const std::array<Eigen::Vector3d, 3>& corners, const PadPlane& pad) {
+[[gnu::always_inline]] inline FaceDepths face_depths(const std::array<Eigen::Vector3d, 3>& corners,
+                                                     const PadPlane& pad) {
   FaceDepths f;
   for (size_t k = 0; k < 3; ++k) {
     f.d[k] = corners[k] - pad.center;
