@@ -46,10 +46,20 @@ struct Prism {
   Eigen::Vector2d window_lo, window_hi;
   double behind, ahead;
   Eigen::Vector3d lo, hi;
+  // The axes' absolute values, which every node's reach reads (the same doubles as taken
+  // per node).
+  Eigen::Vector3d abs_u, abs_v, abs_closing;
 
   Prism(const PadPlane& p, const Eigen::Vector2d& wlo, const Eigen::Vector2d& whi, double b,
         double a)
-      : pad(p), window_lo(wlo), window_hi(whi), behind(b), ahead(a) {
+      : pad(p),
+        window_lo(wlo),
+        window_hi(whi),
+        behind(b),
+        ahead(a),
+        abs_u(p.axis_u.cwiseAbs()),
+        abs_v(p.axis_v.cwiseAbs()),
+        abs_closing(p.closing.cwiseAbs()) {
     lo = Eigen::Vector3d::Constant(kInfinity);
     hi = -lo;
     for (double u : {window_lo.x(), window_hi.x()})
@@ -67,37 +77,41 @@ struct Prism {
 
   // The least depth of the node's box along the closing direction when it may meet the prism
   // (its axis-aligned box and its own three axes, widened by kBoundSlack) and may hold a face
-  // turned toward the pad, else +inf.
-  double depth_bound(const FaceTree::Node& node) const {
+  // turned toward the pad, else +inf; +inf too when that depth exceeds `cutoff` (a search
+  // skips such a node either way, and its cutoff never grows). The tests are pure, so their
+  // order only decides the work: the depth's first, since a search's cutoff drops most nodes.
+  double depth_bound(const FaceTree::Node& node, double cutoff = kInfinity) const {
     const Eigen::Vector3d& box_lo = node.lo;
     const Eigen::Vector3d& box_hi = node.hi;
     if (!box_meets_box(box_lo, box_hi)) return kInfinity;
+    const Eigen::Vector3d c = 0.5 * (box_lo + box_hi) - pad.center;
+    const Eigen::Vector3d h = 0.5 * (box_hi - box_lo);
+    const double ct = c.dot(pad.closing), rt = abs_closing.dot(h) + kBoundSlack;
+    if (ct + rt < -behind || ct - rt > ahead || ct - rt > cutoff) return kInfinity;
     double facing = 0.0;  // the least n . closing over the node's normal box
     for (int k = 0; k < 3; ++k)
       facing += pad.closing[k] * (pad.closing[k] >= 0.0 ? node.normal_lo[k] : node.normal_hi[k]);
     if (facing > kTurnedAwaySlack) return kInfinity;
-    const Eigen::Vector3d c = 0.5 * (box_lo + box_hi) - pad.center;
-    const Eigen::Vector3d h = 0.5 * (box_hi - box_lo);
-    const auto reach = [&](const Eigen::Vector3d& axis) { return axis.cwiseAbs().dot(h); };
-    const double cu = c.dot(pad.axis_u), ru = reach(pad.axis_u) + kBoundSlack;
+    const double cu = c.dot(pad.axis_u), ru = abs_u.dot(h) + kBoundSlack;
     if (cu + ru < window_lo.x() || cu - ru > window_hi.x()) return kInfinity;
-    const double cv = c.dot(pad.axis_v), rv = reach(pad.axis_v) + kBoundSlack;
+    const double cv = c.dot(pad.axis_v), rv = abs_v.dot(h) + kBoundSlack;
     if (cv + rv < window_lo.y() || cv - rv > window_hi.y()) return kInfinity;
-    const double ct = c.dot(pad.closing), rt = reach(pad.closing) + kBoundSlack;
-    if (ct + rt < -behind || ct - rt > ahead) return kInfinity;
     return ct - rt;
   }
 };
 
 // A face's corners about the pad's centre and their depths along the closing direction: the
 // same doubles for every pad of one prism (they read only its centre and closing direction).
+// Inlined: called for every face a search meets (about 720k times on the mug), where the call
+// and the returned copy cost a sixth of the work.
 struct FaceDepths {
   std::array<Eigen::Vector3d, 3> d;  // corners about the pad's centre
   std::array<double, 3> t{};         // their depths
   double t_min = 0.0, t_max = 0.0;
 };
 
-FaceDepths face_depths(const std::array<Eigen::Vector3d, 3>& corners, const PadPlane& pad) {
+[[gnu::always_inline]] inline FaceDepths face_depths(const std::array<Eigen::Vector3d, 3>& corners,
+                                                     const PadPlane& pad) {
   FaceDepths f;
   for (size_t k = 0; k < 3; ++k) {
     f.d[k] = corners[k] - pad.center;
@@ -140,15 +154,22 @@ void raster_cells(const FaceDepths& f, const PadPlane& pad, const GapField& g, d
   const double v_hi = std::max({q[0].y(), q[1].y(), q[2].y()});
   const int i0 = std::max(0, static_cast<int>(std::ceil((u_lo - g.u0) / g.du - 0.5)));
   const int i1 = std::min(g.nu - 1, static_cast<int>(std::floor((u_hi - g.u0) / g.du - 0.5)));
+  if (i0 > i1) return;  // no cell centre within the face's u range
   const int j0 = std::max(0, static_cast<int>(std::ceil((v_lo - g.v0) / g.dv - 0.5)));
   const int j1 = std::min(g.nv - 1, static_cast<int>(std::floor((v_hi - g.v0) / g.dv - 0.5)));
+  // The same products and sums per cell as written out in full (x = cell centre - q0,
+  // b1 = (x_u e2_v - x_v e2_u) / det, b2 = (e1_u x_v - e1_v x_u) / det, t along the
+  // edges), those that do not change along a row taken once per row.
+  const double t1 = q[1].z() - q[0].z(), t2 = q[2].z() - q[0].z();
   for (int i = i0; i <= i1; ++i) {
+    const double xu = g.cell_center(i, 0).x() - q[0].x();
+    const double xu_e2v = xu * e2.y(), e1v_xu = e1.y() * xu;
     for (int j = j0; j <= j1; ++j) {
-      const Eigen::Vector2d x = g.cell_center(i, j) - q[0].head<2>();
-      const double b1 = (x.x() * e2.y() - x.y() * e2.x()) / det;
-      const double b2 = (e1.x() * x.y() - e1.y() * x.x()) / det;
+      const double xv = g.cell_center(i, j).y() - q[0].y();
+      const double b1 = (xu_e2v - xv * e2.x()) / det;
+      const double b2 = (e1.x() * xv - e1v_xu) / det;
       if (b1 < -kEdgeSlack || b2 < -kEdgeSlack || b1 + b2 > 1.0 + kEdgeSlack) continue;
-      const double t = q[0].z() + b1 * (q[1].z() - q[0].z()) + b2 * (q[2].z() - q[0].z());
+      const double t = q[0].z() + b1 * t1 + b2 * t2;
       if (t < -behind || t > ahead) continue;
       hit(static_cast<size_t>(i) * static_cast<size_t>(g.nv) + static_cast<size_t>(j), t);
     }
@@ -194,30 +215,31 @@ GapField pad_gap_field(const MeshBvh& bvh, const PadPlane& pad, const Eigen::Vec
   const TriangleMesh& mesh = bvh.mesh();
   // Every face that writes a ray has a point in the prism (the ray's cell centre at its gap):
   // the tree's boxes that may meet the prism, then the faces whose boxes meet the prism's box,
-  // written in ascending order (the first face wins a tie).
+  // rastered as the search meets them. Each ray keeps the least (gap, face): the least gap
+  // and, among equal gaps, the lowest face, as writing the faces in ascending order with the
+  // first face winning a tie would.
   const Prism prism(pad, window_lo, window_hi, behind, ahead);
-  std::vector<int> faces;
   bvh.tree().search(
       [&](const FaceTree::Node& node) {
         return std::isfinite(prism.depth_bound(node)) ? 0.0 : kInfinity;
       },
       [&](int f) {
-        const auto [a, b, c] = mesh.corners(f);
-        if (prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)))
-          faces.push_back(f);
+        const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
+        const auto& [a, b, c] = corners;
+        raster_face(
+            corners, pad, g, behind, ahead, kInfinity,
+            [&] {
+              return prism.box_meets_box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
+            },
+            [&](size_t k, double t) {
+              if (t < g.gap[k] || (t == g.gap[k] && f < g.face[k])) {
+                g.gap[k] = t;
+                g.face[k] = f;
+              }
+            });
         return kInfinity;
       },
       kInfinity);
-  std::sort(faces.begin(), faces.end());
-  for (int f : faces)
-    raster_face(
-        mesh.corners(f), pad, g, behind, ahead, kInfinity, [] { return true; },
-        [&](size_t k, double t) {
-          if (t < g.gap[k]) {
-            g.gap[k] = t;
-            g.face[k] = f;
-          }
-        });
   return g;
 }
 
@@ -263,7 +285,7 @@ std::vector<std::optional<PadTouch>> pad_first_touches(const MeshBvh& bvh,
   // A node or face is skipped only when it is deeper than every pad's least gap so far.
   double cutoff = kInfinity;
   bvh.tree().search(
-      [&](const FaceTree::Node& node) { return prism.depth_bound(node); },
+      [&](const FaceTree::Node& node) { return prism.depth_bound(node, cutoff); },
       [&](int f) {
         const std::array<Eigen::Vector3d, 3> corners = mesh.corners(f);
         const auto& [a, b, c] = corners;

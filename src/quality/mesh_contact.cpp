@@ -29,6 +29,14 @@ constexpr double kRegionSlack = 1e-9;
 // under a crushed pad), and it is not contact area.
 constexpr double kContactRoundoff = 1e-9;
 
+// The gap of a ray that meets no face.
+constexpr double kNoHit = std::numeric_limits<double>::infinity();
+
+// Whether any ray of the field meets a face (hits() > 0, stopping at the first).
+bool any_hit(const GapField& g) {
+  return std::any_of(g.face.begin(), g.face.end(), [](int f) { return f >= 0; });
+}
+
 struct Region {
   int i_lo = 0, i_hi = -1, j_lo = 0, j_hi = -1;  // cells with p > 0 (inclusive)
 };
@@ -111,6 +119,12 @@ Pressed press_gaps(const GapField& g, double stiffness, double force, double rub
   double carried = 0.0;
   int rigid = 0;
   for (size_t k = 0; k < g.gap.size(); ++k) {
+    // A cell without a hit (gap +inf) would get max(0, -inf) = +0, add +0 to the (non-negative)
+    // sum and not count as rigid: written directly.
+    if (g.gap[k] == kNoHit) {
+      weights[k] = 0.0;
+      continue;
+    }
     weights[k] = std::max(0.0, delta - (g.gap[k] - g_min));
     carried += weights[k];
     rigid += g.gap[k] - g_min <= kRigidTouch * rubber ? 1 : 0;
@@ -173,8 +187,11 @@ ContactPressure solve_gaps(const GapField& g, double stiffness, double force, do
 }
 
 struct Sampled {
-  GapField full;   // the whole pad
-  GapField field;  // the last window sampled
+  GapField full;               // the whole pad
+  GapField field;              // the last window sampled
+  double full_min_gap = 0.0;   // m, full.min_gap()
+  double field_min_gap = 0.0;  // m, field.min_gap()
+  Region region;               // the field's cells with weights > 0 (press_gaps)
   ContactPressure pressure;
   double rubber = 0.0;          // m, the rubber's thickness
   std::vector<double> weights;  // m, each cell's compression (pressure / stiffness)
@@ -185,12 +202,13 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
   Sampled s;
   s.rubber = ahead;
   s.full = pad_gap_field(bvh, pad, behind, ahead);
-  if (s.full.hits() == 0) return std::nullopt;
+  if (!any_hit(s.full)) return std::nullopt;
   s.field = s.full;
   Region region;
   // A field refined on a finer window is solved again there: its extent is measured only for
   // the field kept.
   Pressed pressed = press_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
+  s.full_min_gap = pressed.g_min;
   for (int step = 0; step < kMaxRefinements; ++step) {
     const GapField& g = s.field;
     const double width = (region.i_hi - region.i_lo + 3) * g.du;
@@ -202,10 +220,12 @@ std::optional<Sampled> sample(const MeshBvh& bvh, const PadPlane& pad, double st
     const Eigen::Vector2d hi(std::min(pad.half_u, g.u0 + (region.i_hi + 2) * g.du),
                              std::min(pad.half_v, g.v0 + (region.j_hi + 2) * g.dv));
     GapField finer = pad_gap_field(bvh, pad, lo, hi, kPadGapRays, kPadGapRays, behind, ahead);
-    if (finer.hits() == 0) break;
+    if (!any_hit(finer)) break;
     s.field = std::move(finer);
     pressed = press_gaps(s.field, stiffness, force, s.rubber, region, s.weights);
   }
+  s.field_min_gap = pressed.g_min;
+  s.region = region;
   s.pressure = measure_extent(s.field, pressed, region, s.weights);
   return s;
 }
@@ -221,32 +241,29 @@ bool strictly_increasing_centers(const GapField& g) {
 }
 
 // The support of the cells that carry pressure, in the field's (u, v), ties broken about the
-// centre of pressure `center` (same coordinates); each point's index is its cell.
+// centre of pressure `center` (same coordinates); each point's index is its cell. `r` bounds
+// the cells with weights > 0 (press_gaps' region): the cells outside it offer nothing.
 RegionSupportAccumulator touched_support(const GapField& g, const std::vector<double>& weights,
-                                         const Eigen::Vector2d& center) {
+                                         const Eigen::Vector2d& center, const Region& r) {
   RegionSupportAccumulator support;
   support.origin = center;
+  const auto offer = [&](int i, int j) {
+    const size_t k = cell(g, i, j);
+    if (weights[k] > 0.0) support.add(g.cell_center(i, j), static_cast<int>(k));
+  };
   // The accumulator keeps, per direction (+-u, +-v), the first cell of those reaching farthest (the
   // nearest its line among them): with the centres increasing along each axis, those cells lie
   // on the pressed cells' first or last row or column, so only the cells there are offered, in
   // the same order (the others change no choice).
-  Region r{g.nu, -1, g.nv, -1};
   const bool border_only = strictly_increasing_centers(g);
-  if (border_only)
-    for (int i = 0; i < g.nu; ++i)
-      for (int j = 0; j < g.nv; ++j)
-        if (weights[cell(g, i, j)] > 0.0) {
-          r.i_lo = std::min(r.i_lo, i);
-          r.i_hi = std::max(r.i_hi, i);
-          r.j_lo = std::min(r.j_lo, j);
-          r.j_hi = std::max(r.j_hi, j);
-        }
-  for (int i = 0; i < g.nu; ++i)
-    for (int j = 0; j < g.nv; ++j) {
-      if (border_only && i != r.i_lo && i != r.i_hi && j != r.j_lo && j != r.j_hi) continue;
-      const size_t k = cell(g, i, j);
-      if (weights[k] > 0.0) support.add(g.cell_center(i, j), static_cast<int>(k));
+  for (int i = r.i_lo; i <= r.i_hi; ++i) {
+    if (border_only && i != r.i_lo && i != r.i_hi) {
+      offer(i, r.j_lo);
+      if (r.j_hi != r.j_lo) offer(i, r.j_hi);
+      continue;
     }
+    for (int j = r.j_lo; j <= r.j_hi; ++j) offer(i, j);
+  }
   return support;
 }
 
@@ -254,10 +271,10 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
   const GapField& g = s.field;
   MeshPressure m;
   m.pressure = s.pressure;
-  // The first cell of the least gap; its gap is min_gap()'s value (the first of the least too).
+  // The first cell of the least gap, whose gap is min_gap()'s value (the first of the least
+  // too): the first cell whose gap equals it.
   size_t touch = 0;
-  for (size_t k = 0; k < g.gap.size(); ++k)
-    if (g.gap[k] < g.gap[touch]) touch = k;
+  while (touch + 1 < g.gap.size() && !(g.gap[touch] == s.field_min_gap)) ++touch;
   m.touch_gap = g.gap[touch];
   const int ti = static_cast<int>(touch / static_cast<size_t>(g.nv));
   const int tj = static_cast<int>(touch % static_cast<size_t>(g.nv));
@@ -287,7 +304,8 @@ MeshPressure to_mesh_pressure(const TriangleMesh& mesh, const PadPlane& pad, con
       if (m.faces.empty() || m.faces.back() != g.face[k]) m.faces.push_back(g.face[k]);
     }
   m.center_of_pressure = cop / weight;
-  const RegionSupportAccumulator support = touched_support(g, s.weights, s.pressure.center);
+  const RegionSupportAccumulator support =
+      touched_support(g, s.weights, s.pressure.center, s.region);
   for (size_t d = 0; d < m.region_support.size(); ++d) {
     const size_t k = static_cast<size_t>(support.index[d]);
     m.region_support[d] = point(support.points[d], g.gap[k]);
@@ -371,7 +389,7 @@ bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, cons
   if (!surface.convex() || !(fitted.pressure.delta > 0.0)) return false;
   const double fit_gap = (contact.position - plane.center).dot(plane.closing);
   const double agreement = kClosedFormAgreement * fitted.pressure.delta;
-  if (std::abs(s.full.min_gap() - fit_gap) > agreement) return false;
+  if (std::abs(s.full_min_gap - fit_gap) > agreement) return false;
   const LocalShape shape =
       surface_local_shape(surface, fitted.position, fitted.normal, pad.axis_u, pad.axis_v);
   const GapField& g = s.full;
@@ -417,7 +435,7 @@ void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPl
     const Eigen::Vector3d x = plane.center + uv.x() * plane.axis_u + uv.y() * plane.axis_v;
     return x - (x - r.position).dot(r.normal) * r.normal;
   };
-  const RegionSupportAccumulator support = touched_support(g, weights, p.center);
+  const RegionSupportAccumulator support = touched_support(g, weights, p.center, region);
   r.center_of_pressure = on_plane(p.center);
   p.center = tangent_coordinates(r, r.center_of_pressure);
   for (size_t d = 0; d < p.support.size(); ++d)
