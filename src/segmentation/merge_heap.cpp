@@ -25,32 +25,19 @@ bool earlier(const MergeCandidate& x, const MergeCandidate& y) {
 // same order, the order being total on them.
 constexpr std::size_t kArity = 4;
 
-// The least of node's children, or 0 (the root, nobody's child) when it has none.
-std::size_t least_child(const std::vector<MergeCandidate>& heap, std::size_t node) {
-  const std::size_t first = kArity * node + 1;
-  if (first >= heap.size()) return 0;
-  const std::size_t end = std::min(first + kArity, heap.size());
-  std::size_t best = first;
-  for (std::size_t child = first + 1; child < end; ++child)
-    if (earlier(heap[child], heap[best])) best = child;
-  return best;
-}
-
-// Moves c down from the hole at `hole` to its place.
+// Moves c down from the hole at `hole` to its place among the first `size` entries.
 void sift_down(std::vector<MergeCandidate>& heap, std::size_t hole, const MergeCandidate& c) {
-  for (std::size_t best; (best = least_child(heap, hole)) != 0 && earlier(heap[best], c);
-       hole = best)
+  const std::size_t size = heap.size();
+  for (;;) {
+    const std::size_t first = kArity * hole + 1;
+    if (first >= size) break;
+    const std::size_t last = std::min(first + kArity, size);
+    std::size_t best = first;
+    for (std::size_t child = first + 1; child < last; ++child)
+      if (earlier(heap[child], heap[best])) best = child;
+    if (!earlier(heap[best], c)) break;
     heap[hole] = heap[best];
-  heap[hole] = c;
-}
-
-// Moves c up from the hole at `hole` to its place.
-void sift_up(std::vector<MergeCandidate>& heap, std::size_t hole, const MergeCandidate& c) {
-  while (hole > 0) {
-    const std::size_t parent = (hole - 1) / kArity;
-    if (!earlier(c, heap[parent])) break;
-    heap[hole] = heap[parent];
-    hole = parent;
+    hole = best;
   }
   heap[hole] = c;
 }
@@ -61,8 +48,15 @@ void MergeHeap::push(MergeCandidate c, int merged_size) {
   const double bucket = std::min(static_cast<double>(c.cost()) * inverse_quantum_, kMaxBucket);
   const auto size = std::min(static_cast<std::uint64_t>(merged_size), kSizeMask);
   c.key = (static_cast<std::uint64_t>(bucket) << kSizeBits) | size;
+  std::size_t hole = heap_.size();
   heap_.emplace_back();
-  sift_up(heap_, heap_.size() - 1, c);
+  while (hole > 0) {
+    const std::size_t parent = (hole - 1) / kArity;
+    if (!earlier(c, heap_[parent])) break;
+    heap_[hole] = heap_[parent];
+    hole = parent;
+  }
+  heap_[hole] = c;
 }
 
 void MergeHeap::rebuild() {
@@ -78,10 +72,25 @@ MergeCandidate MergeHeap::pop() {
   if (heap_.empty()) return top;
   // Floyd's pop: the hole goes down to a leaf along the least children (no comparison with
   // `last` on the way, which mostly belongs near the bottom), then `last` rises from there.
+  const std::size_t size = heap_.size();
   std::size_t hole = 0;
-  for (std::size_t best; (best = least_child(heap_, hole)) != 0; hole = best)
+  for (;;) {
+    const std::size_t first = kArity * hole + 1;
+    if (first >= size) break;
+    const std::size_t end = std::min(first + kArity, size);
+    std::size_t best = first;
+    for (std::size_t child = first + 1; child < end; ++child)
+      if (earlier(heap_[child], heap_[best])) best = child;
     heap_[hole] = heap_[best];
-  sift_up(heap_, hole, last);
+    hole = best;
+  }
+  while (hole > 0) {
+    const std::size_t parent = (hole - 1) / kArity;
+    if (!earlier(last, heap_[parent])) break;
+    heap_[hole] = heap_[parent];
+    hole = parent;
+  }
+  heap_[hole] = last;
   return top;
 }
 
