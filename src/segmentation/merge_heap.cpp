@@ -72,6 +72,8 @@ MergeCandidate MergeHeap::pop() {
   if (heap_.empty()) return top;
   // Floyd's pop: the hole goes down to a leaf along the least children (no comparison with
   // `last` on the way, which mostly belongs near the bottom), then `last` rises from there.
+  // Written out rather than through helpers shared with sift_down and push: so folded, the
+  // 1M-face segmentation ran 15% slower (docs/profile.md, stop 24).
   const std::size_t size = heap_.size();
   std::size_t hole = 0;
   for (;;) {
