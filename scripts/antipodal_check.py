@@ -2,9 +2,10 @@
 """An independent antipodal grasp sampler (the Dex-Net / GPD kind), to check quadgrasp's coverage.
 
 For each mesh: sample surface points (area-weighted, numpy's PCG64 with a fixed seed), cast
-from each along the inward face normal to the face it leaves the object through, keep pairs
-no wider than the opening (minus the 2 mm margin) whose far normal lies inside the friction
-cone, try 8 approach directions about the closing axis, and test the gripper's boxes (pads
+from each along the inward face normal, and then along directions drawn inside the friction
+cone about it (Dex-Net 1.0's sampler: Mahler et al., ICRA 2016), to the face the line leaves
+the object through; keep, per point, the first line no wider than the opening (minus the 2 mm
+margin) whose far normal lies inside the friction cone too, try 8 approach directions about the closing axis, and test the gripper's boxes (pads
 without the 1 mm they may indent, fingers, palm: the gripper.hpp model) against the mesh's
 triangles by the separating-axis test (Akenine-Moller 2001). Then run `quadgrasp plan` on
 the same mesh and report whether it found a feasible grasp.
@@ -22,6 +23,7 @@ import sys
 import numpy as np
 
 SAMPLES = 400
+CONE_DIRECTIONS = 4  # lines per point drawn inside the friction cone, after the normal
 APPROACHES = 8
 WIDTH_MARGIN = 0.002  # m, ScreeningOptions::width_margin
 CONTACT_ALLOWANCE = 0.001  # m, ScreeningOptions::contact_allowance
@@ -143,20 +145,35 @@ def sampler(tri, g):
     cone = np.cos(np.arctan(g["friction"]))
     limit = g["max_width"] - WIDTH_MARGIN
     found = 0
+    half_angle = np.arctan(g["friction"])
     for f, a, b in zip(faces, r1, r2):
         s = np.sqrt(a)
         p = (1 - s) * tri[f, 0] + s * (1 - b) * tri[f, 1] + s * b * tri[f, 2]
-        x = -normals[f]
-        t, idx = ray_hits(tri, p, x)
-        order = np.argsort(t)
-        far = None
-        for k in order:
-            if idx[k] != f and normals[idx[k]] @ x > 0:
-                far = k
-                break
-        if far is None or t[far] > limit or t[far] < g["min_width"]:
-            continue
-        if normals[idx[far]] @ x < cone:
+        inward = -normals[f]
+        e0 = np.cross(inward, [1, 0, 0] if abs(inward[0]) < 0.9 else [0, 1, 0])
+        e0 /= np.linalg.norm(e0)
+        e1 = np.cross(inward, e0)
+        lines = [inward]
+        for _ in range(CONE_DIRECTIONS):  # uniform over the cone's solid angle
+            cos_t = 1 - rng.random() * (1 - np.cos(half_angle))
+            phi = 2 * np.pi * rng.random()
+            sin_t = np.sqrt(max(0.0, 1 - cos_t * cos_t))
+            lines.append(cos_t * inward + sin_t * (np.cos(phi) * e0 + np.sin(phi) * e1))
+        x = far = t = None
+        for line in lines:
+            t, idx = ray_hits(tri, p, line)
+            hit = None
+            for k in np.argsort(t):
+                if idx[k] != f and normals[idx[k]] @ line > 0:
+                    hit = k
+                    break
+            if hit is None or t[hit] > limit or t[hit] < g["min_width"]:
+                continue
+            if normals[idx[hit]] @ line < cone:
+                continue
+            x, far = line, hit
+            break
+        if x is None:
             continue
         q = p + t[far] * x
         centre, width = 0.5 * (p + q), t[far]

@@ -61,30 +61,49 @@ std::vector<Candidate> antipodal_candidates(const MeshBvh& bvh,
   };
   struct Pair {
     Sample near;
+    Eigen::Vector3d closing;  // unit, from the near contact to the far one
     LineHit far;
     double com_distance = 0.0;  // m, from the centre of mass to the closing line
+  };
+  // Where the line from the sample along x leaves the object: the first face crossed outward.
+  auto far_side = [&](const Sample& s, const Eigen::Vector3d& x) -> std::optional<LineHit> {
+    for (const LineHit& h : intersect_line(bvh, s.point, x)) {
+      if (h.t <= kSelfHit || h.face == s.face) continue;
+      if (face_normal(mesh, h.face).dot(x) <= 0.0) continue;  // entering again: not the far side
+      return h;
+    }
+    return std::nullopt;
+  };
+  auto within = [&](const std::optional<LineHit>& far, const Eigen::Vector3d& x) {
+    return far && far->t <= options.max_width && far->t >= options.min_width &&
+           face_normal(mesh, far->face).dot(x) >= cone;
   };
   std::vector<Pair> pairs;
   for (const Sample& s : sample_surface(mesh, std::max(options.points, 0))) {
     if (!options.center_of_mass && static_cast<int>(pairs.size()) >= options.max_pairs) break;
     const Eigen::Vector3d n = face_normal(mesh, s.face);
     if (n.isZero()) continue;
-    const Eigen::Vector3d x = -n;  // inward
-    std::optional<LineHit> far;
-    for (const LineHit& h : intersect_line(bvh, s.point, x)) {
-      if (h.t <= kSelfHit || h.face == s.face) continue;
-      if (face_normal(mesh, h.face).dot(x) <= 0.0) continue;  // entering again: not the far side
-      far = h;
-      break;
+    Eigen::Vector3d x = -n;  // inward
+    std::optional<LineHit> far = far_side(s, x);
+    if (!far) continue;
+    if (!within(far, x)) {
+      // The balanced line: the bisector of the inward normal here and the outward one there
+      // puts the line as far inside both friction cones as the two faces allow (for two
+      // planes, along their common normal), so two faces each tilted less than the cone's
+      // half-angle from the line between them (a cone's or a wedge's sides) still pair.
+      const Eigen::Vector3d balanced = x + face_normal(mesh, far->face);
+      if (!(balanced.norm() > 0.0)) continue;
+      x = balanced.normalized();
+      if (-n.dot(x) < cone) continue;  // the near side outside its cone
+      far = far_side(s, x);
+      if (!within(far, x)) continue;
     }
-    if (!far || far->t > options.max_width || far->t < options.min_width) continue;
-    if (face_normal(mesh, far->face).dot(x) < cone) continue;  // outside the friction cone
     double distance = 0.0;
     if (options.center_of_mass) {
       const Eigen::Vector3d d = *options.center_of_mass - s.point;
       distance = (d - d.dot(x) * x).norm();
     }
-    pairs.push_back({s, *far, distance});
+    pairs.push_back({s, x, *far, distance});
   }
   if (options.center_of_mass)
     std::stable_sort(pairs.begin(), pairs.end(),
@@ -95,7 +114,7 @@ std::vector<Candidate> antipodal_candidates(const MeshBvh& bvh,
     const Sample& s = p.near;
     const LineHit& far = p.far;
     const Eigen::Vector3d n = face_normal(mesh, s.face);
-    const Eigen::Vector3d x = -n;
+    const Eigen::Vector3d& x = p.closing;
     const Eigen::Vector3d far_normal = face_normal(mesh, far.face);
     const int a = surface_of(s.face), b = surface_of(far.face);
     const std::vector<Contact> contacts = {Contact{a, s.point, n},

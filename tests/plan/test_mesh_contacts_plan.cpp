@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/mass.hpp"
@@ -26,12 +27,14 @@ constexpr double kWidthTolerance = 5e-4;  // m: a ray cell and the mesh's flat r
 constexpr double kCanMass = 0.3;          // kg
 constexpr double k_rim_radius() { return 0.5 * kCanDiameter - 0.5 * kRim; }
 
-Plan plan_mesh(const TriangleMesh& mesh, double mass, ContactModel contacts) {
+Plan plan_mesh(const TriangleMesh& mesh, double mass, ContactModel contacts,
+               std::optional<SupportPlane> support = std::nullopt) {
   const Topology topology = compute_topology(mesh);
   const MassProperties props = compute_mass_properties(mesh, topology);
   PlanOptions options;
   options.mass = mass;
   options.screening.contacts = contacts;
+  options.screening.support = support;
   return plan_grasps(mesh, topology, props, load_gripper("franka"), options);
 }
 
@@ -187,4 +190,32 @@ TEST(MeshContactsPlan, FlaredCupIsTakenAcrossTheWallAlongItsNormal) {
   EXPECT_NEAR(off[0], -kWall, sagitta + kWidthTolerance);
   EXPECT_GE(c.width, kWall - kWidthTolerance);
   EXPECT_LE(c.width, kWall + sagitta + kWidthTolerance);
+}
+
+TEST(MeshContactsPlan, StandingConeIsTakenAcrossItsSide) {
+  // A cone 60 mm across its base and 80 mm high, standing on the table: its side is fitted by
+  // no surface the paper's generators take (a cone is a degenerate quadric), and its normals
+  // are 20.6 degrees off the horizontal, inside the Franka's friction cone (26.6 degrees) but
+  // 41 degrees apart from each other across the cone, so only a closing line between the two
+  // normals, near horizontal, pairs its sides (candidates/antipodal.hpp).
+  constexpr double kRadius = 0.03, kHeight = 0.08;
+  const TriangleMesh cone =
+      quadgrasp::testing::make_revolved({{0.0, 0.0}, {kRadius, 0.0}, {0.0, kHeight}}, 96);
+  const double mass = 1000.0 * std::numbers::pi * kRadius * kRadius * kHeight / 3.0;  // water
+  const Plan plan = plan_mesh(cone, mass, ContactModel::kMesh, lowest_support(cone));
+  ASSERT_FALSE(plan.grasps.empty());
+  const PlannedGrasp& best = plan.grasps.front();
+  ASSERT_TRUE(best.candidate.feasible());
+  ASSERT_TRUE(best.rating);
+  EXPECT_EQ(best.candidate.kind, CandidateKind::kAntipodal);
+  EXPECT_EQ(best.rating->hold_class, HoldClass::kEveryOrientation);
+  EXPECT_GE(best.rating->max_mass, mass);
+  const Eigen::Vector3d x = best.candidate.tcp.linear().col(0);
+  EXPECT_LT(std::abs(x.z()), std::sin(2.0 * std::numbers::pi / 96));  // about horizontal
+  // Across the cone at the contacts' height: its diameter there. (A vertical flat pad meets
+  // the sloping side first along the pad's lower edge, so the contacts lie below the TCP.)
+  ASSERT_EQ(best.candidate.contacts.size(), 2u);
+  const double z =
+      0.5 * (best.candidate.contacts[0].position.z() + best.candidate.contacts[1].position.z());
+  EXPECT_NEAR(best.candidate.width, 2.0 * kRadius * (1.0 - z / kHeight), 2e-3);
 }

@@ -9,7 +9,11 @@
 // and the golden-ratio sequence). From each, the line along the inward face normal to the
 // first face it leaves the object through (the far side); the pair is kept when it is at most
 // max_width apart and the far side's outward normal lies inside the friction cone about the
-// line (angle <= atan(mu); the near side is on the line's axis by construction). At most
+// line (angle <= atan(mu); the near side is on the line's axis by construction). Where the far
+// normal is outside, the line along the bisector of the near inward and the far outward
+// normal (the two planes' common normal, as deep inside both cones as they allow) is cast
+// instead and kept when both normals lie inside its cone: a cone's sides, each within the
+// friction angle of the horizontal but twice that apart, pair only so. At most
 // max_pairs pairs: in sample order, or with a centre of mass those whose closing lines pass
 // nearest it (ties in sample order; a soft finger resists the weight's torque about the
 // contacts only by torsional friction, mu N e with e a few mm, so the weight's arm, the
