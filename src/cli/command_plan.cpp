@@ -28,6 +28,20 @@
 namespace quadgrasp::cli {
 namespace {
 
+// "(x, y, z)" with `decimals` after the point: the summary's poses, which the shortest
+// round-trip form would print as 17 digits of noise on a symmetric object.
+std::string rounded_triple(const Eigen::Vector3d& v, int decimals) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(decimals) << "(";
+  for (int k = 0; k < 3; ++k) {
+    const double scale = std::pow(10.0, decimals);
+    const double x = std::round(v(k) * scale) / scale;
+    o << (k ? ", " : "") << (x == 0.0 ? 0.0 : x);  // no "-0.0"
+  }
+  o << ")";
+  return o.str();
+}
+
 // --jobs above this is surely a typo (threads, not objects).
 constexpr int kMaxPlanJobs = 256;
 
@@ -116,7 +130,9 @@ std::string summary(const Plan& plan, int top, double total_s) {
     for (int id : g.candidate.surfaces) s << " " << id;
     s << " (" << to_string(g.candidate.placement) << " placement, " << g.alternatives
       << " alternatives): score " << r.score << ", width " << g.candidate.width * 1000
-      << " mm, hold class " << to_string(r.hold_class) << ": holds up to " << r.max_mass * 1000
+      << " mm, TCP at " << rounded_triple(1000.0 * g.candidate.tcp.translation(), 1)
+      << " mm approaching " << rounded_triple(g.candidate.tcp.linear().col(2), 2) << ", hold class "
+      << to_string(r.hold_class) << ": holds up to " << r.max_mass * 1000
       << " g in every orientation, " << r.max_mass_approach_down * 1000
       << " g approaching down (object " << plan.mass * 1000 << " g); CoM may be "
       << r.max_com_offset * 1000 << " mm off the grasp line (is " << r.com_offset * 1000 << " mm)";

@@ -2,6 +2,7 @@
 // the documented exit statuses.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -32,6 +33,23 @@ TEST(PlanCli, PlansTheDemoModelWithoutArguments) {
   }
   EXPECT_TRUE(plane && quadric);
   EXPECT_NE(r.err.find("#1 "), std::string::npos) << r.err;
+  // The summary's #1 gives the JSON's first TCP position (mm, to 0.1) and approach (+z, to 0.01).
+  {
+    const auto& m = j["grasps"][0]["tcp"]["matrix"];
+    const std::string line = r.err.substr(r.err.find("#1 "));
+    const size_t at = line.find("TCP at (");
+    ASSERT_NE(at, std::string::npos) << line;
+    double p[3], z[3];
+    ASSERT_EQ(
+        std::sscanf(line.c_str() + at, "TCP at (%lf, %lf, %lf) mm approaching (%lf, %lf, %lf)",
+                    &p[0], &p[1], &p[2], &z[0], &z[1], &z[2]),
+        6)
+        << line;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(p[k], 1000.0 * m[k][3].get<double>(), 0.05 + 1e-9) << line;
+      EXPECT_NEAR(z[k], m[k][2].get<double>(), 0.005 + 1e-9) << line;
+    }
+  }
   // The scene reads back (Assimp's GLB importer): the object plus the gripper boxes.
   const LoadedMesh scene = load_mesh(dir + "/scene.glb");
   EXPECT_GT(scene.mesh.face_count(), j["mesh"]["faces"].get<int>() + 12);
