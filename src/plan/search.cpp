@@ -19,6 +19,9 @@ constexpr int kMaxFootprintCells = 256;
 constexpr int kMaxGridPoints = 41;
 // A plane whose normal is this close to perpendicular to the closing axis gives no contact.
 constexpr double kMinNormalAlongClosing = 1e-3;
+// Coverage samples across a plane patch narrower than the pad, per coverage_samples across
+// its extent (search.hpp).
+constexpr double kNarrowPatchSampling = 2.0;
 // Quantum of the closing line's direction in the footprint cache key.
 constexpr double kLineKeyQuantum = 1e-9;
 
@@ -296,12 +299,20 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
   double step = options_.position_step > 0.0 ? options_.position_step : std::min(hu, hv);
 
   // Per contact: a plane slides under its pad (footprint), a quadric's tangent point is fixed.
+  // A plane patch narrower than the pad along a pad side (a small part's face) can never lie
+  // under half the pad: there the pad's centre may leave the patch by half the pad, and the
+  // coverage asked for is that fraction of what the patch can fill (the patch's extent over
+  // the pad's side), sampled as finely across the patch as a pad-sized one.
   struct Side {
     const Surface* surface = nullptr;
     const Footprint* print = nullptr;
     Contact contact;
+    double fill_u = 1.0, fill_v = 1.0;  // the patch's extent over the pad's side, at most 1
   };
   std::array<Side, 2> sides;
+  const int coverage_samples = std::max(1, options_.coverage_samples);
+  double fine_a = std::numeric_limits<double>::infinity(),
+         fine_b = fine_a;  // narrow patches' steps
   double a_lo = -std::numeric_limits<double>::infinity(), a_hi = -a_lo;
   double b_lo = a_lo, b_hi = a_hi;
   for (size_t i = 0; i < 2; ++i) {
@@ -311,8 +322,18 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
     s.surface = &surfaces_[static_cast<size_t>(s.contact.surface)];
     if (s.surface->type == SurfaceType::kPlane) {
       s.print = &prepared_footprint(s.contact.surface, x);
-      const auto [al, ah] = s.print->extent(y0, t0);
-      const auto [bl, bh] = s.print->extent(z0, t0);
+      auto [al, ah] = s.print->extent(y0, t0);
+      auto [bl, bh] = s.print->extent(z0, t0);
+      if (ah - al < 2.0 * hu) {
+        s.fill_u = (ah - al) / (2.0 * hu);
+        fine_a = std::min(fine_a, (ah - al) / coverage_samples);
+        al -= hu, ah += hu;
+      }
+      if (bh - bl < 2.0 * hv) {
+        s.fill_v = (bh - bl) / (2.0 * hv);
+        fine_b = std::min(fine_b, (bh - bl) / coverage_samples);
+        bl -= hv, bh += hv;
+      }
       a_lo = std::max(a_lo, al), a_hi = std::min(a_hi, ah);
       b_lo = std::max(b_lo, bl), b_hi = std::min(b_hi, bh);
     } else {
@@ -324,6 +345,13 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
   }
   step =
       std::max({step, (a_hi - a_lo) / (kMaxGridPoints - 1), (b_hi - b_lo) / (kMaxGridPoints - 1)});
+  // Across a narrow patch the grid is as fine as its coverage samples.
+  const double step_a = std::isfinite(fine_a)
+                            ? std::max(std::min(step, fine_a), (a_hi - a_lo) / (kMaxGridPoints - 1))
+                            : step;
+  const double step_b = std::isfinite(fine_b)
+                            ? std::max(std::min(step, fine_b), (b_hi - b_lo) / (kMaxGridPoints - 1))
+                            : step;
   // The width along the pads' centre line through t0 + a y0 + b z0 (plane: where the line
   // meets it; quadric: the fixed tangent point's coordinate along x).
   auto line_along = [&](const Side& s, const Eigen::Vector3d& p) {
@@ -349,10 +377,10 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
 
   // The placements, nearest the centre of mass first.
   std::vector<PlacementKey> keys;
-  const int ka_lo = static_cast<int>(std::ceil(a_lo / step)),
-            ka_hi = static_cast<int>(std::floor(a_hi / step));
-  const int kb_lo = static_cast<int>(std::ceil(b_lo / step)),
-            kb_hi = static_cast<int>(std::floor(b_hi / step));
+  const int ka_lo = static_cast<int>(std::ceil(a_lo / step_a)),
+            ka_hi = static_cast<int>(std::floor(a_hi / step_a));
+  const int kb_lo = static_cast<int>(std::ceil(b_lo / step_b)),
+            kb_hi = static_cast<int>(std::floor(b_hi / step_b));
   keys.push_back({0.0, 0, 0, 0, 0, 0});  // the paper's placement
   int order = 1;
   for (int ka = ka_lo; ka <= ka_hi; ++ka)
@@ -362,7 +390,7 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
         keys.push_back({0.0, std::abs(roll), order++, ka, kb, roll});
       }
   for (PlacementKey& k : keys) {
-    const Eigen::Vector3d p = t0 + k.ka * step * y0 + k.kb * step * z0 - center_of_mass_;
+    const Eigen::Vector3d p = t0 + k.ka * step_a * y0 + k.kb * step_b * z0 - center_of_mass_;
     k.com_distance = (p - p.dot(x) * x).norm();
   }
   std::sort(keys.begin(), keys.end(), [](const PlacementKey& a, const PlacementKey& b) {
@@ -372,12 +400,18 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
 
   // One placement: the rolled frame, the contacts (plane: the centre line's foot; quadric:
   // the tangent point, which must lie on the pad), the pads' coverage of their planes.
-  const int n = std::max(1, options_.coverage_samples);
+  // Samples along a pad side: coverage_samples over a patch at least the pad's size; across a
+  // narrower one (fill < 1) twice that many, so that one row more or less over its edge (the
+  // grid need not line up with it) moves the count by at most about a tenth.
+  auto samples_across = [&](double fill) {
+    return fill < 1.0 ? static_cast<int>(std::ceil(kNarrowPatchSampling * coverage_samples / fill))
+                      : coverage_samples;
+  };
   auto place = [&](const PlacementKey& k) -> std::optional<Candidate> {
     const double theta = k.roll * options_.roll_step;
     const Eigen::Vector3d z = std::cos(theta) * z0 + std::sin(theta) * y0;
     const Eigen::Vector3d y = z.cross(x);
-    const Eigen::Vector3d p = t0 + k.ka * step * y0 + k.kb * step * z0;
+    const Eigen::Vector3d p = t0 + k.ka * step_a * y0 + k.kb * step_b * z0;
     std::array<double, 2> along{};
     Candidate c = seed;
     for (size_t i = 0; i < 2; ++i) {
@@ -388,14 +422,15 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
         if (std::abs(denom) < kMinNormalAlongClosing) return std::nullopt;
         along[i] = s.contact.normal.dot(s.contact.position - p) / denom;
         contact.position = p + along[i] * x;
+        const int nu = samples_across(s.fill_u), nv = samples_across(s.fill_v);
         int over = 0;
-        for (int iu = 0; iu < n; ++iu)
-          for (int iv = 0; iv < n; ++iv) {
-            const double su = ((iu + 0.5) / n - 0.5) * 2.0 * hu;
-            const double sv = ((iv + 0.5) / n - 0.5) * 2.0 * hv;
+        for (int iu = 0; iu < nu; ++iu)
+          for (int iv = 0; iv < nv; ++iv) {
+            const double su = ((iu + 0.5) / nu - 0.5) * 2.0 * hu;
+            const double sv = ((iv + 0.5) / nv - 0.5) * 2.0 * hv;
             over += s.print->over(p + su * y + sv * z) ? 1 : 0;
           }
-        if (over < options_.min_pad_coverage * n * n) return std::nullopt;
+        if (over < options_.min_pad_coverage * nu * nv * s.fill_u * s.fill_v) return std::nullopt;
       } else {
         const Eigen::Vector3d d = s.contact.position - p;
         if (std::abs(d.dot(y)) > hu || std::abs(d.dot(z)) > hv) return std::nullopt;
@@ -414,9 +449,13 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
   // A placement that does not pass is dropped: which parts collide is not kept.
   ScreeningOptions placement_screening = screening_;
   placement_screening.all_colliding_parts = false;
+  // The budget bounds the collision tests: a placement below the support (a cheap test, made
+  // before them) does not count, or on a small part on the table the placements nearest its
+  // centre of mass, every one too low, would use it up before any high enough is reached.
   int to_rate = 0;
+  int budget_used = trial.screened;
   for (const PlacementKey& k : keys) {
-    if (trial.screened >= options_.max_screened || to_rate >= options_.max_rated) break;
+    if (budget_used >= options_.max_screened || to_rate >= options_.max_rated) break;
     Candidate c;
     if (k.order == 0) {
       c = trial.screened_seed;  // the paper's placement, screened above
@@ -425,6 +464,7 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
       if (!placed) continue;
       c = screened(std::move(*placed), placement_screening);
       ++trial.screened;
+      if (c.rejection != Rejection::kBelowSupport) ++budget_used;
     }
     if (!c.feasible()) continue;
     trial.to_rate.push_back(std::move(c));

@@ -107,6 +107,33 @@ TEST(PostureSearch, SlabLyingOnItsBroadFaceOnASupportGetsNoGrasp) {
   EXPECT_EQ(surface_postures, 48);
 }
 
+TEST(PostureSearch, SmallPartOnASupportIsTakenByTheUpperPartOfItsFaces) {
+  // A 10 mm cube on the table: a pad centred on a face (5 mm up) puts the fingertip 4 mm
+  // below the table, so the pads must rise until the fingertip clears it by 2 mm (TCP at
+  // least 11 mm up). There they cover the face's upper part only: under half the pad's
+  // 20 x 18 mm, but most of what a 10 mm face can fill (search.hpp), and that is admissible.
+  constexpr double kSide = 0.01, kClearance = 0.002;
+  TriangleMesh cube = make_box(Eigen::Vector3d::Constant(kSide), 2);
+  for (Eigen::Vector3d& v : cube.vertices) v.z() += 0.5 * kSide;  // standing on z = 0
+  const Object die = make_object(std::move(cube));
+  const Gripper franka = load_gripper("franka");
+  const Plan plan = plan_with(die, franka, true, lowest_support(die.mesh));
+  ASSERT_GT(plan.feasible_count(), 0);
+  const double lowest_tcp = kClearance + 0.5 * franka.pad_height;
+  for (const PlannedGrasp& g : plan.grasps) {
+    if (!g.candidate.feasible()) continue;
+    const Candidate& c = g.candidate;
+    EXPECT_EQ(c.kind, CandidateKind::kPlanePlane);
+    EXPECT_NEAR(c.width, kSide, 1e-9);
+    EXPECT_GE(c.support_clearance, kClearance);
+    // The pads reach down over the die: the TCP no higher than the die's top plus half a pad.
+    EXPECT_GE(c.tcp.translation().z(), lowest_tcp - 1e-9);
+    EXPECT_LE(c.tcp.translation().z(), kSide + 0.5 * franka.pad_height);
+    ASSERT_TRUE(g.rating.has_value());
+    EXPECT_NE(g.rating->hold_class, HoldClass::kNone);
+  }
+}
+
 TEST(PostureSearch, SupportClearanceIsTheLowestGripperCorner) {
   const Gripper franka = load_gripper("franka");
   // Approach straight down (TCP z = -world z) at height 0.05 above the plane z = 0: the

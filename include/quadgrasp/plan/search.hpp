@@ -16,13 +16,20 @@
 // least min_pad_coverage of the pad's area lies over the patch (the patch's faces projected
 // along x, sampled at coverage_samples^2 points of the pad); on a quadric the contact is the
 // fixed point where the pad is tangent (the seed's contact), which must lie on the pad.
+// Along a pad side that the patch is narrower than (a small part's face: its extent e under
+// the side's length l), no pad position puts half the pad over it; there the pad's centre may
+// leave the patch by half the pad, min_pad_coverage is asked of the fraction e / l it can fill,
+// and the grid step and the samples across it are finer (e / coverage_samples; twice the
+// samples per e): a 10 mm part on the table is taken by the upper part of its faces, the
+// fingertips clear of the table.
 // The contact on a plane is where the pad's centre line meets the plane; the TCP is midway
 // between the contacts along x; the width their distance along x (placements whose width
 // does not fit the opening are skipped unscreened).
 //
 // Admissible placements are screened (screening/screen.hpp: opening, support, collision) in
 // order of the TCP's distance from the centre of mass (then the smaller roll, then the
-// paper's placement first), at most max_screened of them; the first max_rated collision-free
+// paper's placement first), at most max_screened of them past the support test (placements
+// below the support do not count: that test is cheap); the first max_rated collision-free
 // ones are rated by the caller's rating function (one place: the contact model plugs in
 // there) and the best kept: by hold class, then score; ties go to the placement nearer the
 // centre of mass, then to the paper's. Rating only the collision-free placements nearest
@@ -54,7 +61,7 @@ struct PostureSearchOptions {
   int roll_steps = 2;                                        ///< rolls -n..n steps
   double min_pad_coverage = 0.5;  ///< fraction of a pad's area over its plane patch
   int coverage_samples = 5;       ///< per pad side
-  int max_screened = 128;         ///< placements screened per seed
+  int max_screened = 128;         ///< placements screened per seed (below the support: not counted)
   int max_rated = 2;              ///< collision-free placements rated per seed
 };
 
