@@ -22,6 +22,12 @@ constexpr double kMinNormalAlongClosing = 1e-3;
 // Coverage samples across a plane patch narrower than the pad, per coverage_samples across
 // its extent (search.hpp).
 constexpr double kNarrowPatchSampling = 2.0;
+// m: a placement raised to the support's clearance is raised this much more, so that the
+// screening's own test of the same clearance passes despite rounding.
+constexpr double kLiftMargin = 1e-6;
+// The support's normal must lie at least this far (a unit vector's component) in the pads'
+// plane for a placement to be raised in it.
+constexpr double kMinLiftAlongPlane = 1e-3;
 // Quantum of the closing line's direction in the footprint cache key.
 constexpr double kLineKeyQuantum = 1e-9;
 
@@ -407,11 +413,12 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
     return fill < 1.0 ? static_cast<int>(std::ceil(kNarrowPatchSampling * coverage_samples / fill))
                       : coverage_samples;
   };
-  auto place = [&](const PlacementKey& k) -> std::optional<Candidate> {
+  auto place = [&](const PlacementKey& k,
+                   const Eigen::Vector3d& shift) -> std::optional<Candidate> {
     const double theta = k.roll * options_.roll_step;
     const Eigen::Vector3d z = std::cos(theta) * z0 + std::sin(theta) * y0;
     const Eigen::Vector3d y = z.cross(x);
-    const Eigen::Vector3d p = t0 + k.ka * step_a * y0 + k.kb * step_b * z0;
+    const Eigen::Vector3d p = t0 + k.ka * step_a * y0 + k.kb * step_b * z0 + shift;
     std::array<double, 2> along{};
     Candidate c = seed;
     for (size_t i = 0; i < 2; ++i) {
@@ -446,6 +453,24 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
     return c;
   };
 
+  // A grid point whose gripper would pass below the support by at most a grid step is raised
+  // to the clearance, in the pads' plane: between grid points lies the narrow band of depths
+  // where a pad still touches a low part (a pencil lying on the table) and the fingertips clear
+  // the table, which the grid alone can step over.
+  const double lift_limit = std::max(step_a, step_b);
+  auto placed_above_support = [&](const PlacementKey& k) -> std::optional<Candidate> {
+    std::optional<Candidate> c = place(k, Eigen::Vector3d::Zero());
+    if (!c || !screening_.support) return c;
+    const SupportPlane& table = *screening_.support;
+    const double deficit = screening_.support_clearance + kLiftMargin -
+                           support_clearance(gripper_, c->tcp, c->width, table);
+    const Eigen::Vector3d up = table.normal - table.normal.dot(x) * x;  // in the pads' plane
+    if (!(deficit > 0.0) || up.norm() < kMinLiftAlongPlane) return c;
+    const double distance = deficit / up.norm();  // raises every gripper point by the deficit
+    if (distance > lift_limit) return c;
+    return place(k, distance * up.normalized());
+  };
+
   // A placement that does not pass is dropped: which parts collide is not kept.
   ScreeningOptions placement_screening = screening_;
   placement_screening.all_colliding_parts = false;
@@ -460,7 +485,7 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
     if (k.order == 0) {
       c = trial.screened_seed;  // the paper's placement, screened above
     } else {
-      std::optional<Candidate> placed = place(k);
+      std::optional<Candidate> placed = placed_above_support(k);
       if (!placed) continue;
       c = screened(std::move(*placed), placement_screening);
       ++trial.screened;

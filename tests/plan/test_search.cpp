@@ -134,6 +134,34 @@ TEST(PostureSearch, SmallPartOnASupportIsTakenByTheUpperPartOfItsFaces) {
   }
 }
 
+TEST(PostureSearch, LyingRodIsTakenWithTheFingertipsAtTheClearance) {
+  // A rod 8 mm across lying on the table (axis along x, centre 4 mm up), the Robotiq 2F-85
+  // (30 mm pads): a pad tangent to the rod at its equator must have the contact on the pad
+  // (TCP at most 15 mm above it, so at most 19 mm up) and the fingertip 2 mm above the table
+  // (TCP at least 17 mm up): a band of 2 mm that the 11 mm grid steps over. A grid point that
+  // would pass below the support by less than a step is raised to the clearance (search.hpp).
+  constexpr double kRadius = 0.004, kLength = 0.15, kClearance = 0.002;
+  TriangleMesh rod = make_elliptic_cylinder(kRadius, kRadius, kLength, 32, 8);
+  for (Eigen::Vector3d& v : rod.vertices) v = Eigen::Vector3d(v.z(), v.y(), kRadius - v.x());
+  const Object pencil = make_object(std::move(rod));
+  const Gripper robotiq = load_gripper("robotiq_2f85");
+  const Plan plan = plan_with(pencil, robotiq, true, lowest_support(pencil.mesh));
+  ASSERT_GT(plan.feasible_count(), 0);
+  int at_clearance = 0;
+  for (const PlannedGrasp& g : plan.grasps) {
+    if (!g.candidate.feasible()) continue;
+    const Candidate& c = g.candidate;
+    EXPECT_GE(c.support_clearance, kClearance);
+    if (c.kind != CandidateKind::kCylinder) continue;
+    // About straight down (the cylinder's postures face its 32 side faces), raised to the
+    // clearance: above it by no more than the pads' closing changes the opening (um).
+    if (c.tcp.linear().col(2).z() < -std::cos(5.0 * std::numbers::pi / 180.0) &&
+        c.support_clearance - kClearance < 1e-5)
+      ++at_clearance;
+  }
+  EXPECT_GT(at_clearance, 0);
+}
+
 TEST(PostureSearch, SupportClearanceIsTheLowestGripperCorner) {
   const Gripper franka = load_gripper("franka");
   // Approach straight down (TCP z = -world z) at height 0.05 above the plane z = 0: the

@@ -21,7 +21,10 @@
 // leave the patch by half the pad, min_pad_coverage is asked of the fraction e / l it can fill,
 // and the grid step and the samples across it are finer (e / coverage_samples; twice the
 // samples per e): a 10 mm part on the table is taken by the upper part of its faces, the
-// fingertips clear of the table.
+// fingertips clear of the table. With a support plane, a grid point whose gripper would pass
+// below it by at most a grid step is raised, in the pads' plane, to the clearance: the band of
+// depths where a pad still touches a low part and the fingertips clear the table can be
+// narrower than the step (a rod 8 mm across under the Robotiq's 30 mm pads: 2 mm).
 // The contact on a plane is where the pad's centre line meets the plane; the TCP is midway
 // between the contacts along x; the width their distance along x (placements whose width
 // does not fit the opening are skipped unscreened).
