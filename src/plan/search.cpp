@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <tuple>
 
 namespace quadgrasp {
 namespace {
@@ -22,6 +23,13 @@ constexpr double kMinNormalAlongClosing = 1e-3;
 // Coverage samples across a plane patch narrower than the pad, per coverage_samples across
 // its extent (search.hpp).
 constexpr double kNarrowPatchSampling = 2.0;
+// A plane patch filling less than this fraction of a pad side (a chamfer, a scan's sliver) is
+// no contact of its own: it keeps the pad-area rule (and so gives no placement), which also
+// bounds the samples and grid points across the narrow ones.
+constexpr double kMinNarrowFill = 0.25;
+// The grid step across a narrow patch, per its extent (the support's lift, below, finds the
+// depth between grid points).
+constexpr double kNarrowPatchStep = 0.5;
 // m: a placement raised to the support's clearance is raised this much more, so that the
 // screening's own test of the same clearance passes despite rounding.
 constexpr double kLiftMargin = 1e-6;
@@ -317,6 +325,7 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
   };
   std::array<Side, 2> sides;
   const int coverage_samples = std::max(1, options_.coverage_samples);
+  auto narrow = [](double fill) { return fill < 1.0 && fill >= kMinNarrowFill; };
   double fine_a = std::numeric_limits<double>::infinity(),
          fine_b = fine_a;  // narrow patches' steps
   double a_lo = -std::numeric_limits<double>::infinity(), a_hi = -a_lo;
@@ -330,15 +339,18 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
       s.print = &prepared_footprint(s.contact.surface, x);
       auto [al, ah] = s.print->extent(y0, t0);
       auto [bl, bh] = s.print->extent(z0, t0);
-      if (ah - al < 2.0 * hu) {
+      // Across a narrow patch the pad covers min_pad_coverage of it only with its centre
+      // within the pad's half side of the patch's middle, less that fraction of the patch.
+      const double f = options_.min_pad_coverage;
+      if (narrow((ah - al) / (2.0 * hu))) {
         s.fill_u = (ah - al) / (2.0 * hu);
-        fine_a = std::min(fine_a, (ah - al) / coverage_samples);
-        al -= hu, ah += hu;
+        fine_a = std::min(fine_a, kNarrowPatchStep * (ah - al));
+        std::tie(al, ah) = std::pair{ah - f * (ah - al) - hu, al + f * (ah - al) + hu};
       }
-      if (bh - bl < 2.0 * hv) {
+      if (narrow((bh - bl) / (2.0 * hv))) {
         s.fill_v = (bh - bl) / (2.0 * hv);
-        fine_b = std::min(fine_b, (bh - bl) / coverage_samples);
-        bl -= hv, bh += hv;
+        fine_b = std::min(fine_b, kNarrowPatchStep * (bh - bl));
+        std::tie(bl, bh) = std::pair{bh - f * (bh - bl) - hv, bl + f * (bh - bl) + hv};
       }
       a_lo = std::max(a_lo, al), a_hi = std::min(a_hi, ah);
       b_lo = std::max(b_lo, bl), b_hi = std::min(b_hi, bh);
@@ -430,14 +442,25 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
         along[i] = s.contact.normal.dot(s.contact.position - p) / denom;
         contact.position = p + along[i] * x;
         const int nu = samples_across(s.fill_u), nv = samples_across(s.fill_v);
-        int over = 0;
-        for (int iu = 0; iu < nu; ++iu)
-          for (int iv = 0; iv < nv; ++iv) {
+        const double needed = options_.min_pad_coverage * nu * nv * s.fill_u * s.fill_v;
+        // At most the samples inside the footprint's box can lie over it: a bound from the
+        // box's overlap with the pad, which rejects most of a small patch's grid unsampled.
+        auto inside = [](std::pair<double, double> box, double half, int samples) {
+          const double overlap = std::min(half, box.second) - std::max(-half, box.first);
+          return overlap < 0.0 ? 0.0 : std::floor(overlap / (2.0 * half / samples)) + 1.0;
+        };
+        if (inside(s.print->extent(y, p), hu, nu) * inside(s.print->extent(z, p), hv, nv) < needed)
+          return std::nullopt;
+        // Counted until the outcome is known: enough over the patch, or too few left to be.
+        int over = 0, left = nu * nv;
+        for (int iu = 0; iu < nu && over < needed; ++iu)
+          for (int iv = 0; iv < nv && over < needed; ++iv, --left) {
+            if (over + left < needed) return std::nullopt;
             const double su = ((iu + 0.5) / nu - 0.5) * 2.0 * hu;
             const double sv = ((iv + 0.5) / nv - 0.5) * 2.0 * hv;
             over += s.print->over(p + su * y + sv * z) ? 1 : 0;
           }
-        if (over < options_.min_pad_coverage * nu * nv * s.fill_u * s.fill_v) return std::nullopt;
+        if (over < needed) return std::nullopt;
       } else {
         const Eigen::Vector3d d = s.contact.position - p;
         if (std::abs(d.dot(y)) > hu || std::abs(d.dot(z)) > hv) return std::nullopt;

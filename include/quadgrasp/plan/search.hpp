@@ -17,11 +17,11 @@
 // along x, sampled at coverage_samples^2 points of the pad); on a quadric the contact is the
 // fixed point where the pad is tangent (the seed's contact), which must lie on the pad.
 // Along a pad side that the patch is narrower than (a small part's face: its extent e under
-// the side's length l), no pad position puts half the pad over it; there the pad's centre may
-// leave the patch by half the pad, min_pad_coverage is asked of the fraction e / l it can fill,
-// and the grid step and the samples across it are finer (e / coverage_samples; twice the
-// samples per e): a 10 mm part on the table is taken by the upper part of its faces, the
-// fingertips clear of the table. With a support plane, a grid point whose gripper would pass
+// the side's length l, e >= l / 4), no pad position puts half the pad over it; there
+// min_pad_coverage is asked of the fraction e / l it can fill, the pad's centre may lie up to
+// l / 2 - min_pad_coverage e from the patch's middle, the grid step across it is e / 2 and the
+// samples are 2 coverage_samples per e: a 10 mm part on the table is taken by the upper part
+// of its faces, the fingertips clear of the table. With a support plane, a grid point whose gripper would pass
 // below it by at most a grid step is raised, in the pads' plane, to the clearance: the band of
 // depths where a pad still touches a low part and the fingertips clear the table can be
 // narrower than the step (a rod 8 mm across under the Robotiq's 30 mm pads: 2 mm).
