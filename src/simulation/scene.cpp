@@ -60,6 +60,9 @@ void check_settings(const Gripper& g, const ValidationSettings& s) {
       throw ConfigError(std::string("validation setting ") + name + " must be positive");
   };
   positive(s.timestep, "timestep");
+  positive(s.light_mass_per_newton, "light_mass_per_newton");
+  if (!(s.min_timestep_fraction > 0.0) || !(s.min_timestep_fraction <= 1.0))
+    throw ConfigError("validation setting min_timestep_fraction must be in (0, 1]");
   positive(s.impratio, "impratio");
   positive(s.close_speed, "close_speed");
   positive(s.close_duration, "close_duration");
@@ -86,6 +89,13 @@ void check_settings(const Gripper& g, const ValidationSettings& s) {
 }
 
 }  // namespace
+
+double simulation_timestep(const ValidationSettings& settings, double mass, double grip_force) {
+  const double light = settings.light_mass_per_newton * grip_force;
+  if (!(mass < light)) return settings.timestep;
+  return settings.timestep *
+         std::max(settings.min_timestep_fraction, std::sqrt(std::max(mass, 0.0) / light));
+}
 
 double default_torsion_radius(const Gripper& g, const ValidationSettings& s) {
   return s.torsion_radius > 0.0 ? s.torsion_radius
@@ -207,6 +217,7 @@ ValidationScene::~ValidationScene() = default;
 const ConvexityAnalysis& ValidationScene::convexity() const { return impl_->convexity; }
 double ValidationScene::object_mass() const { return impl_->object_mass; }
 double ValidationScene::grip_force() const { return impl_->grip_force; }
+double ValidationScene::timestep() const { return impl_->settings.timestep; }
 double ValidationScene::held_displacement() const { return impl_->max_displacement; }
 double ValidationScene::held_rotation() const { return impl_->max_rotation; }
 int ValidationScene::coarse_parts() const {
@@ -388,6 +399,7 @@ ValidationScene build_scene(const MeshBvh& surface, const HalfspaceHull* hull,
   impl->mass = mass;
   impl->gripper = gripper;
   impl->settings = settings;
+  impl->settings.timestep = simulation_timestep(settings, mass.mass, impl->grip_force);
   impl->object_mass = mass.mass;
   impl->finger_travel = 0.5 * (gripper.max_width - gripper.min_width);
   impl->default_torsion_radius = default_torsion_radius(gripper, settings);

@@ -313,3 +313,47 @@ TEST(Simulation, ResultsDoNotDependOnJobs) {
   EXPECT_GT(held, 0);
   EXPECT_GT(failed, 0);
 }
+
+TEST(Simulation, LightObjectsAreSimulatedAtAFinerStep) {
+  // Below light_mass_per_newton x grip force (40 g at 20 N) the step shrinks as the square
+  // root of the mass, so that the pads sink in as deep as into a 40 g object at the full step.
+  ValidationSettings s;
+  EXPECT_DOUBLE_EQ(simulation_timestep(s, 0.5, 20.0), s.timestep);
+  EXPECT_DOUBLE_EQ(simulation_timestep(s, 0.04, 20.0), s.timestep);
+  EXPECT_NEAR(simulation_timestep(s, 0.01, 20.0), 0.5 * s.timestep, 1e-15);
+  EXPECT_NEAR(simulation_timestep(s, 0.01, 5.0), s.timestep, 1e-15);  // 10 g at 5 N: not light
+  EXPECT_NEAR(simulation_timestep(s, 1e-6, 20.0), s.min_timestep_fraction * s.timestep, 1e-15);
+}
+
+TEST(Simulation, SmallLightPartHeldByTheUpperPartOfItsFacesHolds) {
+  // A 10 mm cube of 10 g standing on z = 0, held as on a table: the pads (20 mm tall) reach
+  // down to 2 mm above its base. At the full 1 ms step MuJoCo's contacts let the pads sink
+  // into so light an object until it is pushed out of them while they close; at the step
+  // simulation_timestep gives (0.5 ms) it holds in every direction.
+  constexpr double kSide = 0.01, kMass = 0.01;
+  TriangleMesh cube = make_box(Eigen::Vector3d::Constant(kSide), 2);
+  for (Eigen::Vector3d& v : cube.vertices) v.z() += 0.5 * kSide;
+  const Topology topology = compute_topology(cube);
+  const MassProperties mass =
+      compute_mass_properties(cube, topology, kMass / (kSide * kSide * kSide));
+  ASSERT_NEAR(mass.mass, kMass, 1e-9);
+  const Gripper gripper;  // 20 N, pads 20 x 20 mm
+  const GraspPose grasp =
+      top_down(Eigen::Vector3d(0.0, 0.0, 0.002 + 0.5 * gripper.pad_height), kSide);
+  auto held = [&](const ValidationSettings& settings) {
+    const ValidationScene scene = build_validation_scene(cube, mass, gripper, settings);
+    SimulationState state(scene);
+    int n = 0;
+    for (const Eigen::Vector3d& g : gravity_directions(grasp.tcp, 6))
+      n += simulate_grasp(scene, state, grasp, g).result == ValidationOutcome::kHeld ? 1 : 0;
+    return std::pair{n, scene.timestep()};
+  };
+  const auto [fine, step] = held(ValidationSettings{});
+  EXPECT_NEAR(step, 0.5e-3, 1e-12);
+  EXPECT_EQ(fine, 6);
+  ValidationSettings full_step;
+  full_step.light_mass_per_newton = 1e-9;  // never light: the 1 ms step
+  const auto [coarse, coarse_step] = held(full_step);
+  EXPECT_DOUBLE_EQ(coarse_step, 1e-3);
+  EXPECT_LT(coarse, 6);
+}

@@ -86,7 +86,19 @@ ValidationProtocol parse_protocol(const std::string& name);
 /// Test settings; every field has a documented default (README.md, `quadgrasp validate`).
 struct ValidationSettings {
   // MuJoCo solver (the measured settings under which two-finger grasps hold in 2.2.2).
-  double timestep = 0.001;   ///< s; 0.0005 is the accurate mode
+  /// s, the largest step; 0.0005 is the accurate mode. A light object is simulated at a finer
+  /// one (simulation_timestep).
+  double timestep = 0.001;
+  /// kg per newton of grip force: an object lighter than this times the grip force is
+  /// simulated at timestep sqrt(m / (light_mass_per_newton F)), at least min_timestep_fraction
+  /// of timestep. MuJoCo's contacts take a time constant of solref_min_steps steps (their
+  /// stiffness scales with the object's mass), so the pads sink into a light object by about
+  /// F (solref_min_steps dt)^2 / m, and the finer step keeps that at its depth for a mass of
+  /// light_mass_per_newton F at timestep. Measured at 1 ms and 20 N (docs/validation.md): a
+  /// 10 mm cube of 10 g and a rod 8 mm across of 20 g, held near the pads' edge, are pushed out
+  /// of the closing pads, and both hold at 0.7 ms.
+  double light_mass_per_newton = 0.002;
+  double min_timestep_fraction = 0.1;
   double impratio = 10.0;    ///< friction-to-normal impedance ratio (elliptic cones)
   int solref_min_steps = 3;  ///< contact time constant >= this many time steps
   /// MuJoCo's no-slip post-pass iterations: removes the creep soft friction shows under a
@@ -211,6 +223,7 @@ class ValidationScene {
   const ConvexityAnalysis& convexity() const;
   double object_mass() const;        ///< kg
   double grip_force() const;         ///< N per finger, as simulated
+  double timestep() const;           ///< s, as simulated (simulation_timestep)
   double held_displacement() const;  ///< m, the limit judged
   double held_rotation() const;      ///< rad, the limit judged
   /// Convex parts of the coarse decomposition; 0 for a convex object whose grasps all lay
@@ -236,6 +249,10 @@ class SimulationState {
  private:
   std::unique_ptr<Impl> impl_;
 };
+
+/// s, the step an object of `mass` (kg) held with `grip_force` (N per finger) is simulated at
+/// (ValidationSettings::light_mass_per_newton).
+double simulation_timestep(const ValidationSettings& settings, double mass, double grip_force);
 
 /// Builds the scene (a concave object: its coarse decomposition, from `cache` when given, so
 /// scenes of one mesh at several grip forces decompose it once). `mass` must be the mesh's
