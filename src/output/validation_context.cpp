@@ -14,7 +14,6 @@ ValidationContext make_validation_context(const MeshReport& mesh, const Gripper&
   context.convexity = scene.convexity();
   context.convexity.hull_planes.clear();
   context.settings = settings;
-  context.settings.timestep = scene.timestep();  // as simulated
   context.grasps_source = grasps_source;
   context.held_displacement = scene.held_displacement();
   context.held_rotation = scene.held_rotation();

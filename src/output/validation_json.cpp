@@ -28,6 +28,7 @@ nlohmann::json to_json(const DirectionResult& r) {
   j["collision_model"] = r.collision_model;
   j["pad_part_distance"] = r.pad_part_distance;
   j["simulated_time"] = r.simulated_time;
+  j["timestep"] = r.timestep;
   return j;
 }
 

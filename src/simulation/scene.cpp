@@ -97,6 +97,28 @@ double simulation_timestep(const ValidationSettings& settings, double mass, doub
          std::max(settings.min_timestep_fraction, std::sqrt(std::max(mass, 0.0) / light));
 }
 
+double grasp_effective_mass(const MassProperties& mass, const Eigen::Isometry3d& tcp,
+                            double width) {
+  const Eigen::Vector3d n = tcp.linear().col(0);
+  const Eigen::Matrix3d inverse_inertia = mass.inertia.inverse();
+  double least = mass.mass;
+  for (const double side : {-0.5, 0.5}) {
+    const Eigen::Vector3d r = tcp.translation() + side * width * n - mass.center_of_mass;
+    const Eigen::Vector3d arm = r.cross(n);
+    const double inverse = 1.0 / mass.mass + arm.dot(inverse_inertia * arm);
+    if (inverse > 0.0 && std::isfinite(inverse)) least = std::min(least, 1.0 / inverse);
+  }
+  return least;
+}
+
+double contact_time_constant(const Gripper& g, double mass, const ValidationSettings& s,
+                             double timestep) {
+  // Pad softness: the pad's Winkler stiffness K A / h against the object's mass gives a
+  // time constant sqrt(m / k); MuJoCo needs it at least a few time steps to stay stable.
+  const double pad_stiffness = g.pad_modulus * g.pad_width * g.pad_height / g.pad_thickness;
+  return std::max(s.solref_min_steps * timestep, std::sqrt(mass / pad_stiffness));
+}
+
 double default_torsion_radius(const Gripper& g, const ValidationSettings& s) {
   return s.torsion_radius > 0.0 ? s.torsion_radius
                                 : kDefaultTorsionFraction * std::min(g.pad_width, g.pad_height);
@@ -128,11 +150,7 @@ std::string binary_stl(const TriangleMesh& mesh) {
 
 std::string scene_xml(const Gripper& g, const MassProperties& mass, const ValidationSettings& s,
                       double grip_force, const std::vector<std::string>& object_meshes) {
-  // Pad softness: the pad's Winkler stiffness K A / h against the object's mass gives a
-  // time constant sqrt(m / k); MuJoCo needs it at least a few time steps to stay stable.
-  const double pad_stiffness = g.pad_modulus * g.pad_width * g.pad_height / g.pad_thickness;
-  const double timeconst =
-      std::max(s.solref_min_steps * s.timestep, std::sqrt(mass.mass / pad_stiffness));
+  const double timeconst = contact_time_constant(g, mass.mass, s, s.timestep);
   const double torsion_radius = default_torsion_radius(g, s);
   // MuJoCo 2.2.2 gives a geom pair the larger of the two geoms' friction coefficients
   // (mj_contactParam), so the object's torsional coefficient is 0 and each hand geom's is
@@ -217,7 +235,6 @@ ValidationScene::~ValidationScene() = default;
 const ConvexityAnalysis& ValidationScene::convexity() const { return impl_->convexity; }
 double ValidationScene::object_mass() const { return impl_->object_mass; }
 double ValidationScene::grip_force() const { return impl_->grip_force; }
-double ValidationScene::timestep() const { return impl_->settings.timestep; }
 double ValidationScene::held_displacement() const { return impl_->max_displacement; }
 double ValidationScene::held_rotation() const { return impl_->max_rotation; }
 int ValidationScene::coarse_parts() const {
@@ -399,7 +416,6 @@ ValidationScene build_scene(const MeshBvh& surface, const HalfspaceHull* hull,
   impl->mass = mass;
   impl->gripper = gripper;
   impl->settings = settings;
-  impl->settings.timestep = simulation_timestep(settings, mass.mass, impl->grip_force);
   impl->object_mass = mass.mass;
   impl->finger_travel = 0.5 * (gripper.max_width - gripper.min_width);
   impl->default_torsion_radius = default_torsion_radius(gripper, settings);

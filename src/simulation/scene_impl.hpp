@@ -109,6 +109,10 @@ struct SimulationState::Impl {
 
 /// The torsion radius for a pad without a planned one (ValidationSettings::torsion_radius).
 double default_torsion_radius(const Gripper& gripper, const ValidationSettings& settings);
+// s, MuJoCo's contact time constant (solref[0]) for an object of `mass` at `timestep`: the
+// pad's Winkler stiffness against the mass, at least settings.solref_min_steps steps.
+double contact_time_constant(const Gripper& gripper, double mass,
+                             const ValidationSettings& settings, double timestep);
 
 /// The MJCF text of the scene: the object as one mesh geom per entry of `object_meshes`
 /// (VFS file names), with the mesh's own mass and inertia as an explicit inertial.

@@ -196,6 +196,14 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
     const int pad = side == 0 ? ids.pad_left : ids.pad_right;
     m->geom_friction[3 * pad + 1] = g.friction * e;
   }
+  // The step of this grasp (a light effective mass at the pads: a finer one), and the
+  // contacts' time constant that goes with it (scene_xml's, at this step).
+  const double dt = simulation_timestep(s, grasp_effective_mass(scene.mass, grasp.tcp, grasp.width),
+                                        scene.grip_force);
+  m->opt.timestep = dt;
+  const double timeconst = contact_time_constant(g, scene.mass.mass, s, dt);
+  for (int i = 0; i < m->ngeom; ++i) m->geom_solref[mjNREF * i] = timeconst;
+  result.timestep = dt;
 
   // 1. Pre-grasp: the open hand at the TCP pose.
   reset_quietly(m, d);
@@ -229,7 +237,7 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
   d->ctrl[ids.actuator_left] = scene.grip_force;
   d->ctrl[ids.actuator_right] = scene.grip_force;
   const Timeline& times = hand.times;
-  const int close_steps = static_cast<int>(std::lround(times.release / s.timestep));
+  const int close_steps = static_cast<int>(std::lround(times.release / dt));
   for (int k = 0; k < close_steps; ++k) {
     hand.apply(d->time, d, ids);
     mj_step(m, d);
@@ -282,7 +290,7 @@ DirectionResult run_test(const ValidationScene::Impl& scene, const CollisionLeve
       hand0.inverse() * Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * ids.object_body);
 
   // 3-4. Weight, lift, then shake and settle, or hold and tug.
-  const int end_steps = static_cast<int>(std::lround(times.end / s.timestep));
+  const int end_steps = static_cast<int>(std::lround(times.end / dt));
   const double weight_magnitude = scene.object_mass * kStandardGravity;
   const Eigen::Vector3d weight = weight_magnitude * result.gravity;
   const std::vector<Eigen::Vector3d> tugs = tug_directions();

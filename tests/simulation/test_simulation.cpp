@@ -318,6 +318,15 @@ TEST(Simulation, LightObjectsAreSimulatedAtAFinerStep) {
   // Below light_mass_per_newton x grip force (40 g at 20 N) the step shrinks as the square
   // root of the mass, so that the pads sink in as deep as into a 40 g object at the full step.
   ValidationSettings s;
+  // The mass the pads move: a 10 cm rod of 100 g (I = m L^2 / 12 across it) pushed at its
+  // centre moves all of it; at its end, 1 / (1/m + (L/2)^2 / I) = m / 4.
+  MassProperties rod;
+  rod.mass = 0.1;
+  rod.inertia = Eigen::Vector3d(rod.mass * 0.01 / 12.0, rod.mass * 0.01 / 12.0, 1e-6).asDiagonal();
+  Eigen::Isometry3d across = Eigen::Isometry3d::Identity();  // closing along x, the rod along z
+  EXPECT_NEAR(grasp_effective_mass(rod, across, 0.0), rod.mass, 1e-12);
+  across.translation() = Eigen::Vector3d(0.0, 0.0, 0.05);
+  EXPECT_NEAR(grasp_effective_mass(rod, across, 0.0), 0.25 * rod.mass, 1e-12);
   EXPECT_DOUBLE_EQ(simulation_timestep(s, 0.5, 20.0), s.timestep);
   EXPECT_DOUBLE_EQ(simulation_timestep(s, 0.04, 20.0), s.timestep);
   EXPECT_NEAR(simulation_timestep(s, 0.01, 20.0), 0.5 * s.timestep, 1e-15);
@@ -329,7 +338,7 @@ TEST(Simulation, SmallLightPartHeldByTheUpperPartOfItsFacesHolds) {
   // A 10 mm cube of 10 g standing on z = 0, held as on a table: the pads (20 mm tall) reach
   // down to 2 mm above its base. At the full 1 ms step MuJoCo's contacts let the pads sink
   // into so light an object until it is pushed out of them while they close; at the step
-  // simulation_timestep gives (0.5 ms) it holds in every direction.
+  // simulation_timestep gives for the mass the pads move it holds in every direction.
   constexpr double kSide = 0.01, kMass = 0.01;
   TriangleMesh cube = make_box(Eigen::Vector3d::Constant(kSide), 2);
   for (Eigen::Vector3d& v : cube.vertices) v.z() += 0.5 * kSide;
@@ -344,12 +353,20 @@ TEST(Simulation, SmallLightPartHeldByTheUpperPartOfItsFacesHolds) {
     const ValidationScene scene = build_validation_scene(cube, mass, gripper, settings);
     SimulationState state(scene);
     int n = 0;
-    for (const Eigen::Vector3d& g : gravity_directions(grasp.tcp, 6))
-      n += simulate_grasp(scene, state, grasp, g).result == ValidationOutcome::kHeld ? 1 : 0;
-    return std::pair{n, scene.timestep()};
+    double step = 0.0;
+    for (const Eigen::Vector3d& g : gravity_directions(grasp.tcp, 6)) {
+      const DirectionResult r = simulate_grasp(scene, state, grasp, g);
+      n += r.result == ValidationOutcome::kHeld ? 1 : 0;
+      step = r.timestep;
+    }
+    return std::pair{n, step};
   };
   const auto [fine, step] = held(ValidationSettings{});
-  EXPECT_NEAR(step, 0.5e-3, 1e-12);
+  // The pads push 7 mm above the centre of mass (I = m a^2 / 6): they move 1 / (1/m +
+  // 0.007^2 / I) = 2.5 g, simulated at 1 ms x sqrt(2.5 g / 40 g).
+  const double arm = grasp.tcp.translation().z() - 0.5 * kSide;
+  const double moved = 1.0 / (1.0 / kMass + arm * arm / (kMass * kSide * kSide / 6.0));
+  EXPECT_NEAR(step, 1e-3 * std::sqrt(moved / (0.002 * gripper.grip_force)), 1e-9);
   EXPECT_EQ(fine, 6);
   ValidationSettings full_step;
   full_step.light_mass_per_newton = 1e-9;  // never light: the 1 ms step

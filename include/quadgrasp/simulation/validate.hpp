@@ -89,14 +89,14 @@ struct ValidationSettings {
   /// s, the largest step; 0.0005 is the accurate mode. A light object is simulated at a finer
   /// one (simulation_timestep).
   double timestep = 0.001;
-  /// kg per newton of grip force: an object lighter than this times the grip force is
-  /// simulated at timestep sqrt(m / (light_mass_per_newton F)), at least min_timestep_fraction
-  /// of timestep. MuJoCo's contacts take a time constant of solref_min_steps steps (their
-  /// stiffness scales with the object's mass), so the pads sink into a light object by about
-  /// F (solref_min_steps dt)^2 / m, and the finer step keeps that at its depth for a mass of
-  /// light_mass_per_newton F at timestep. Measured at 1 ms and 20 N (docs/validation.md): a
-  /// 10 mm cube of 10 g and a rod 8 mm across of 20 g, held near the pads' edge, are pushed out
-  /// of the closing pads, and both hold at 0.7 ms.
+  /// kg per newton of grip force: a grasp whose effective mass at the pads (grasp_effective_mass)
+  /// is lighter than this times the grip force is simulated at timestep sqrt(m /
+  /// (light_mass_per_newton F)), at least min_timestep_fraction of timestep. MuJoCo's contacts take
+  /// a time constant of solref_min_steps steps (their stiffness scales with the mass the contact
+  /// moves), so the pads sink into a light object by about F (solref_min_steps dt)^2 / m, and the
+  /// finer step keeps that at its depth for a mass of light_mass_per_newton F at timestep. Measured
+  /// at 1 ms and 20 N (docs/validation.md): a 10 mm cube of 10 g and a rod 8 mm across of 20 g,
+  /// held near the pads' edge, are pushed out of the closing pads, and both hold at 0.7 ms.
   double light_mass_per_newton = 0.002;
   double min_timestep_fraction = 0.1;
   double impratio = 10.0;    ///< friction-to-normal impedance ratio (elliptic cones)
@@ -189,7 +189,8 @@ struct DirectionResult {
   std::optional<double> closed_width;  ///< m, the fingers' pad gap after closing
   /// m, closed_width plus both pads' indentation: where the object's surface is (judged).
   std::optional<double> contact_width;
-  double simulated_time = 0.0;                               ///< s of simulated time
+  double simulated_time = 0.0;  ///< s of simulated time
+  double timestep = 0.0;  ///< s, the step simulated (simulation_timestep; 0 when not simulated)
   ValidationProtocol protocol = ValidationProtocol::kShake;  ///< kShake or kTug
   /// "mesh" (a convex object), "coarse" (decomposition parts) or "local" (parts built
   /// around the grasp); empty when the grasp was not simulated.
@@ -223,7 +224,6 @@ class ValidationScene {
   const ConvexityAnalysis& convexity() const;
   double object_mass() const;        ///< kg
   double grip_force() const;         ///< N per finger, as simulated
-  double timestep() const;           ///< s, as simulated (simulation_timestep)
   double held_displacement() const;  ///< m, the limit judged
   double held_rotation() const;      ///< rad, the limit judged
   /// Convex parts of the coarse decomposition; 0 for a convex object whose grasps all lay
@@ -250,9 +250,16 @@ class SimulationState {
   std::unique_ptr<Impl> impl_;
 };
 
-/// s, the step an object of `mass` (kg) held with `grip_force` (N per finger) is simulated at
-/// (ValidationSettings::light_mass_per_newton).
+/// s, the step a grasp of effective mass `mass` (kg) held with `grip_force` (N per finger) is
+/// simulated at (ValidationSettings::light_mass_per_newton).
 double simulation_timestep(const ValidationSettings& settings, double mass, double grip_force);
+
+/// kg, the mass a pad pushing along the closing axis moves at its contact: the lesser over
+/// the two contacts (the TCP +- width / 2 along its x) of 1 / (1/m + (r x n)^T I^-1 (r x n)),
+/// r from the centre of mass, I about it (Featherstone, Rigid Body Dynamics Algorithms, 2008,
+/// the inverse inertia at a point). A glass held by its stem far below its bowl moves like a
+/// third of its mass.
+double grasp_effective_mass(const MassProperties& mass, const Eigen::Isometry3d& tcp, double width);
 
 /// Builds the scene (a concave object: its coarse decomposition, from `cache` when given, so
 /// scenes of one mesh at several grip forces decompose it once). `mass` must be the mesh's
