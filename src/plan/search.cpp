@@ -339,18 +339,18 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
       s.print = &prepared_footprint(s.contact.surface, x);
       auto [al, ah] = s.print->extent(y0, t0);
       auto [bl, bh] = s.print->extent(z0, t0);
-      // Across a narrow patch the pad covers min_pad_coverage of it only with its centre
-      // within the pad's half side of the patch's middle, less that fraction of the patch.
+      // Across a narrow patch [lo, hi] the pad [c - h, c + h] overlaps f of it only for c in
+      // [lo + f e - h, hi - f e + h].
       const double f = options_.min_pad_coverage;
       if (narrow((ah - al) / (2.0 * hu))) {
         s.fill_u = (ah - al) / (2.0 * hu);
         fine_a = std::min(fine_a, kNarrowPatchStep * (ah - al));
-        std::tie(al, ah) = std::pair{ah - f * (ah - al) - hu, al + f * (ah - al) + hu};
+        std::tie(al, ah) = std::pair{al + f * (ah - al) - hu, ah - f * (ah - al) + hu};
       }
       if (narrow((bh - bl) / (2.0 * hv))) {
         s.fill_v = (bh - bl) / (2.0 * hv);
         fine_b = std::min(fine_b, kNarrowPatchStep * (bh - bl));
-        std::tie(bl, bh) = std::pair{bh - f * (bh - bl) - hv, bl + f * (bh - bl) + hv};
+        std::tie(bl, bh) = std::pair{bl + f * (bh - bl) - hv, bh - f * (bh - bl) + hv};
       }
       a_lo = std::max(a_lo, al), a_hi = std::min(a_hi, ah);
       b_lo = std::max(b_lo, bl), b_hi = std::min(b_hi, bh);

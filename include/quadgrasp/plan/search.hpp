@@ -18,13 +18,14 @@
 // fixed point where the pad is tangent (the seed's contact), which must lie on the pad.
 // Along a pad side that the patch is narrower than (a small part's face: its extent e under
 // the side's length l, e >= l / 4), no pad position puts half the pad over it; there
-// min_pad_coverage is asked of the fraction e / l it can fill, the pad's centre may lie up to
-// l / 2 - min_pad_coverage e from the patch's middle, the grid step across it is e / 2 and the
-// samples are 2 coverage_samples per e: a 10 mm part on the table is taken by the upper part
-// of its faces, the fingertips clear of the table. With a support plane, a grid point whose gripper would pass
-// below it by at most a grid step is raised, in the pads' plane, to the clearance: the band of
-// depths where a pad still touches a low part and the fingertips clear the table can be
-// narrower than the step (a rod 8 mm across under the Robotiq's 30 mm pads: 2 mm).
+// min_pad_coverage (f) is asked of the fraction e / l it can fill, the pad's centre may lie up
+// to l / 2 + (1/2 - f) e from the patch's middle (the pad then overlaps f e of it), the grid
+// step across it is e / 2 and the samples are 2 coverage_samples per e: a 10 mm part on the
+// table is taken by the upper part of its faces, the fingertips clear of the table. With a
+// support plane, a grid point whose gripper would pass below it by at most a grid step is
+// raised, in the pads' plane, to the clearance: the band of depths where a pad still touches
+// a low part and the fingertips clear the table can be narrower than the step (a rod 8 mm
+// across under the Robotiq's 30 mm pads: 2 mm).
 // The contact on a plane is where the pad's centre line meets the plane; the TCP is midway
 // between the contacts along x; the width their distance along x (placements whose width
 // does not fit the opening are skipped unscreened).
