@@ -488,10 +488,16 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
     const double deficit = screening_.support_clearance + kLiftMargin -
                            support_clearance(gripper_, c->tcp, c->width, table);
     const Eigen::Vector3d up = table.normal - table.normal.dot(x) * x;  // in the pads' plane
-    if (!(deficit > 0.0) || up.norm() < kMinLiftAlongPlane) return c;
+    if (!(deficit > 0.0)) return c;
     const double distance = deficit / up.norm();  // raises every gripper point by the deficit
-    if (distance > lift_limit) return c;
-    return place(k, distance * up.normalized());
+    if (up.norm() >= kMinLiftAlongPlane && distance <= lift_limit)
+      return place(k, distance * up.normalized());
+    // Too low to raise: screening would reject it below the support after closing the pads,
+    // whose opening (at most the stroke) moves the fingers by at most this along the normal.
+    const double opening_slack =
+        0.5 * (gripper_.max_width - c->width) * std::abs(table.normal.dot(x));
+    if (deficit > opening_slack + kLiftMargin) return std::nullopt;
+    return c;
   };
 
   // A placement that does not pass is dropped: which parts collide is not kept.

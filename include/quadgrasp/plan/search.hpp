@@ -25,7 +25,8 @@
 // support plane, a grid point whose gripper would pass below it by at most a grid step is
 // raised, in the pads' plane, to the clearance: the band of depths where a pad still touches
 // a low part and the fingertips clear the table can be narrower than the step (a rod 8 mm
-// across under the Robotiq's 30 mm pads: 2 mm).
+// across under the Robotiq's 30 mm pads: 2 mm). One lower than that, by more than the pads'
+// closing could move the fingers, is dropped unscreened (it cannot pass the support test).
 // The contact on a plane is where the pad's centre line meets the plane; the TCP is midway
 // between the contacts along x; the width their distance along x (placements whose width
 // does not fit the opening are skipped unscreened).
