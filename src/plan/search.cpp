@@ -314,9 +314,10 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
 
   // Per contact: a plane slides under its pad (footprint), a quadric's tangent point is fixed.
   // A plane patch narrower than the pad along a pad side (a small part's face) can never lie
-  // under half the pad: there the pad's centre may leave the patch by half the pad, and the
-  // coverage asked for is that fraction of what the patch can fill (the patch's extent over
-  // the pad's side), sampled as finely across the patch as a pad-sized one.
+  // under half the pad: there the coverage asked for is that fraction of what the patch can
+  // fill (the patch's extent over the pad's side), the pad's centre ranges as far as that
+  // allows, and the samples across the patch are twice as many per length as on a pad-sized
+  // one (search.hpp).
   struct Side {
     const Surface* surface = nullptr;
     const Footprint* print = nullptr;
