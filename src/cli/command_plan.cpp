@@ -33,8 +33,8 @@ namespace {
 std::string rounded_triple(const Eigen::Vector3d& v, int decimals) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(decimals) << "(";
+  const double scale = std::pow(10.0, decimals);
   for (int k = 0; k < 3; ++k) {
-    const double scale = std::pow(10.0, decimals);
     const double x = std::round(v(k) * scale) / scale;
     o << (k ? ", " : "") << (x == 0.0 ? 0.0 : x);  // no "-0.0"
   }

@@ -364,7 +364,7 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
   }
   step =
       std::max({step, (a_hi - a_lo) / (kMaxGridPoints - 1), (b_hi - b_lo) / (kMaxGridPoints - 1)});
-  // Across a narrow patch the grid is as fine as its coverage samples.
+  // Across a narrow patch the grid step is kNarrowPatchStep of its extent.
   const double step_a = std::isfinite(fine_a)
                             ? std::max(std::min(step, fine_a), (a_hi - a_lo) / (kMaxGridPoints - 1))
                             : step;
@@ -490,9 +490,10 @@ void PostureSearch::screen_placements(SearchTrial& trial) const {
                            support_clearance(gripper_, c->tcp, c->width, table);
     const Eigen::Vector3d up = table.normal - table.normal.dot(x) * x;  // in the pads' plane
     if (!(deficit > 0.0)) return c;
-    const double distance = deficit / up.norm();  // raises every gripper point by the deficit
-    if (up.norm() >= kMinLiftAlongPlane && distance <= lift_limit)
-      return place(k, distance * up.normalized());
+    if (up.norm() >= kMinLiftAlongPlane) {
+      const double distance = deficit / up.norm();  // raises every gripper point by the deficit
+      if (distance <= lift_limit) return place(k, distance * up.normalized());
+    }
     // Too low to raise: screening would reject it below the support after closing the pads,
     // whose opening (at most the stroke) moves the fingers by at most this along the normal.
     const double opening_slack =

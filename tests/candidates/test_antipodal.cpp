@@ -4,7 +4,11 @@
 // a box, whose opposite faces pair along the inward normal itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 #include "quadgrasp/candidates/antipodal.hpp"
 #include "quadgrasp/geometry/mesh_bvh.hpp"
