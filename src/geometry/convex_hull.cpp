@@ -18,10 +18,16 @@ namespace {
 
 // Qhull options, tried in turn: "Q0" (no facet merging: simplicial facets, and in 6-D several
 // times faster than the default pre-merging, which a grasp's wrenches, lying on two 3-D
-// slices, trigger a lot); if that meets a precision problem, "Qt" (merged, then
-// triangulated); last "QJ" (joggled input, never merges).
+// slices, trigger a lot); if that meets a precision problem, merged facets; last "QJ"
+// (joggled input, never merges). Merged facets are triangulated ("Qt") below 5-D; from 5-D on
+// they are kept whole ("Qx", Qhull's own default there): the triangulation only repeats each
+// merged facet's hyperplane, which is all the callers read, and in 6-D it multiplies the
+// facets about tenfold and the time about twofold (a per-finger wrench set of 169 points:
+// 810 facets in 26 ms, against 8,768 in 55 ms, the same hyperplanes).
 constexpr const char* kQhullOptions = "qhull Q0";
-constexpr const char* kQhullMergeOptions = "qhull Qt";
+constexpr const char* kQhullTriangulatedMergeOptions = "qhull Qt";
+constexpr const char* kQhullMergeOptions = "qhull Qx";
+constexpr int kMergedFacetsKeptFromDimension = 5;
 constexpr const char* kQhullJoggleOptions = "qhull QJ";
 
 // Owns one Qhull run: the qhT state and the in-memory stream its messages go to.
@@ -115,7 +121,10 @@ HalfspaceHull convex_hull(const Eigen::MatrixXd& points, bool with_volume) {
   if (points.cols() <= points.rows() || is_flat(points)) return hull;
   std::string message;
   if (run_qhull(points, kQhullOptions, with_volume, hull, message)) return hull;
-  if (run_qhull(points, kQhullMergeOptions, with_volume, hull, message)) return hull;
+  const char* merge = points.rows() >= kMergedFacetsKeptFromDimension
+                          ? kQhullMergeOptions
+                          : kQhullTriangulatedMergeOptions;
+  if (run_qhull(points, merge, with_volume, hull, message)) return hull;
   if (run_qhull(points, kQhullJoggleOptions, with_volume, hull, message)) {
     hull.joggled = true;
     return hull;

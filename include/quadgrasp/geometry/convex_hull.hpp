@@ -42,7 +42,8 @@ class HullError : public std::runtime_error {
 inline constexpr double kHullFlatRelative = 1e-9;
 
 /// The convex hull of the columns of `points`: Qhull without merging ("Q0"); if Qhull reports
-/// a precision problem, merged and triangulated ("Qt"); then joggled input ("QJ"). Throws
+/// a precision problem, merged facets (below 5-D triangulated, "Qt"; from 5-D whole, "Qx", so
+/// a facet may then stand for several simplicial ones); then joggled input ("QJ"). Throws
 /// HullError if all fail, std::invalid_argument for fewer than two dimensions or non-finite
 /// points. Points that are flat (affine rank below the dimension, see kHullFlatRelative) or
 /// too few give an empty hull with full_dimensional = false. with_volume: also compute the
