@@ -111,20 +111,36 @@ bool run_qhull(const Eigen::MatrixXd& points, const char* options, bool with_vol
   return true;
 }
 
-}  // namespace
+const char* merge_options(const Eigen::MatrixXd& points) {
+  return points.rows() >= kMergedFacetsKeptFromDimension ? kQhullMergeOptions
+                                                         : kQhullTriangulatedMergeOptions;
+}
 
-HalfspaceHull convex_hull(const Eigen::MatrixXd& points, bool with_volume) {
+// The checks both entry points make; true when the points span no full-dimensional hull.
+bool check_points(const Eigen::MatrixXd& points) {
   if (points.rows() < 2) throw std::invalid_argument("convex hull needs at least two dimensions");
   if (!points.allFinite()) throw std::invalid_argument("convex hull of non-finite points");
+  return points.cols() <= points.rows() || is_flat(points);
+}
+
+}  // namespace
+
+HalfspaceHull convex_hull_merged(const Eigen::MatrixXd& points, bool with_volume) {
   HalfspaceHull hull;
   hull.dimension = static_cast<int>(points.rows());
-  if (points.cols() <= points.rows() || is_flat(points)) return hull;
+  if (check_points(points)) return hull;
+  std::string message;
+  if (run_qhull(points, merge_options(points), with_volume, hull, message)) return hull;
+  throw HullError("qhull failed: " + message);
+}
+
+HalfspaceHull convex_hull(const Eigen::MatrixXd& points, bool with_volume) {
+  HalfspaceHull hull;
+  hull.dimension = static_cast<int>(points.rows());
+  if (check_points(points)) return hull;
   std::string message;
   if (run_qhull(points, kQhullOptions, with_volume, hull, message)) return hull;
-  const char* merge = points.rows() >= kMergedFacetsKeptFromDimension
-                          ? kQhullMergeOptions
-                          : kQhullTriangulatedMergeOptions;
-  if (run_qhull(points, merge, with_volume, hull, message)) return hull;
+  if (run_qhull(points, merge_options(points), with_volume, hull, message)) return hull;
   if (run_qhull(points, kQhullJoggleOptions, with_volume, hull, message)) {
     hull.joggled = true;
     return hull;

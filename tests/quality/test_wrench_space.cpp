@@ -101,6 +101,48 @@ TEST(ConvexHull, HandDerivedPolytopes) {
   EXPECT_FALSE(convex_hull(flat).full_dimensional);
 }
 
+// A 6-D cube's facets are not simplices: with merging, each of its 12 is kept whole (Qhull's
+// triangulation would cut each into many simplices on the same hyperplane), also where its
+// faces carry further points. Below 5-D the merged facets stay triangulated: a 3-D box has 12.
+TEST(ConvexHull, MergedFacetsAreKeptWholeFromFiveDimensions) {
+  // Turned, so its corners' coordinates are rounded and its facets only nearly flat.
+  const Eigen::Matrix<double, 6, 6> turn =
+      Eigen::HouseholderQR<Eigen::Matrix<double, 6, 6>>(Eigen::Matrix<double, 6, 6>::Identity() +
+                                                        0.3 * Eigen::Matrix<double, 6, 6>::Ones())
+          .householderQ();
+  // The corners, and points on the faces (their centres and the midpoints of their edges).
+  Eigen::MatrixXd cube(6, 64 + 12 + 64 * 6);
+  int k = 0;
+  for (int i = 0; i < 64; ++i) {
+    Eigen::Matrix<double, 6, 1> corner;
+    for (int d = 0; d < 6; ++d) corner(d) = ((i >> d) & 1) ? 2.0 : -2.0;
+    cube.col(k++) = turn * corner;
+    for (int d = 0; d < 6; ++d) {
+      Eigen::Matrix<double, 6, 1> mid = corner;
+      mid(d) = 0.0;
+      cube.col(k++) = turn * mid;
+    }
+  }
+  for (int d = 0; d < 6; ++d)
+    for (double side : {-2.0, 2.0}) {
+      Eigen::Matrix<double, 6, 1> centre = Eigen::Matrix<double, 6, 1>::Zero();
+      centre(d) = side;
+      cube.col(k++) = turn * centre;
+    }
+  const HalfspaceHull h = convex_hull_merged(cube);
+  ASSERT_EQ(h.facet_count(), 12);
+  for (int f = 0; f < 12; ++f) {
+    const Eigen::Matrix<double, 6, 1> along = turn.transpose() * h.normals.col(f);
+    EXPECT_NEAR(along.cwiseAbs().maxCoeff(), 1.0, 1e-9);  // a face's normal, turned
+    EXPECT_NEAR(h.offsets(f), 2.0, 1e-9);
+  }
+  Eigen::MatrixXd box(3, 8);
+  for (int i = 0; i < 8; ++i)
+    for (int d = 0; d < 3; ++d) box(d, i) = ((i >> d) & 1) ? 1.0 : -1.0;
+  EXPECT_EQ(convex_hull_merged(box).facet_count(), 12);
+  EXPECT_NEAR(inner_distance(convex_hull_merged(cube), Eigen::VectorXd::Zero(6)), 2.0, 1e-9);
+}
+
 TEST(ConvexHull, EpsilonEqualsBruteForceFacetEnumerationOnRandomWrenchSets) {
   std::mt19937 rng(20261214);
   std::normal_distribution<double> normal;

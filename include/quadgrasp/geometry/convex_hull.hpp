@@ -50,6 +50,11 @@ inline constexpr double kHullFlatRelative = 1e-9;
 /// volume (Qhull's qh_getarea; cheap in 3-D, costly in 6-D).
 HalfspaceHull convex_hull(const Eigen::MatrixXd& points, bool with_volume = false);
 
+/// The same hull by Qhull's merged facets only (convex_hull's second attempt): below 5-D
+/// triangulated ("Qt"), from 5-D each merged facet once ("Qx"). Throws HullError where Qhull
+/// fails; the other cases as convex_hull.
+HalfspaceHull convex_hull_merged(const Eigen::MatrixXd& points, bool with_volume = false);
+
 /// Distance from `point` to the hull's boundary when strictly inside, else 0: the smallest
 /// offset - n . point over the facets (Ferrari & Canny's epsilon for the origin).
 double inner_distance(const HalfspaceHull& hull, const Eigen::VectorXd& point);
