@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "contact_setup.hpp"
 #include "quadgrasp/quality/curvature.hpp"
 
 namespace quadgrasp {
@@ -22,6 +23,9 @@ constexpr double kClosedFormAgreement = 0.02;
 // Cells within this fraction of the rubber's thickness of the first touch are where a
 // crushed pad presses rigidly.
 constexpr double kRigidTouch = 0.01;
+// Relative margin on the indentation's upper bound: far above the root finder's 2^-44 and the
+// bound's rounding, so the bound is never below the delta solved for.
+constexpr double kBoundMargin = 1e-6;
 // Relative slack on "inside the closed form's contact region" (its gap below delta).
 constexpr double kRegionSlack = 1e-9;
 // A cell whose compression is below this fraction of the indentation carries no pressure:
@@ -412,6 +416,20 @@ bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, cons
   return true;
 }
 
+// lies_on_patch's first two tests with delta's upper bound (pressure.hpp) in place of delta:
+// where they fail so, they fail with delta, and the closed form need not be solved (a
+// numerical solve where the pad clips its region).
+bool first_touch_disagrees(const GraspContact& contact, const detail::ContactSetup& setup,
+                           const Sampled& s, const PadPlane& plane, double stiffness,
+                           double force) {
+  const double bound =
+      indentation_upper_bound(setup.model, setup.hessian, setup.contact.pad, stiffness, force) *
+      (1.0 + kBoundMargin);
+  if (!(bound > 0.0)) return true;
+  const double fit_gap = (contact.position - plane.center).dot(plane.closing);
+  return std::abs(s.full_min_gap - fit_gap) > kClosedFormAgreement * bound;
+}
+
 // A plane's uniform pressure acts only where the plane's faces lie under the pad.
 void uniform_on_patch(RatedContact& r, const Surface& plane_surface, const PadPlane& plane,
                       const MeshContactContext& ctx, double behind, double ahead) {
@@ -495,10 +513,14 @@ RatedContact rate_contact_on_mesh(const GraspContact& contact, const PadFrame& p
     return rate_contact(contact, pad, gripper);  // nothing under the pad: the fit
   }
   // lies_on_patch keeps only a convex patch's closed form: for any other, the fit's own
-  // (numerical) pressure solve would be thrown away.
+  // (numerical) pressure solve would be thrown away; so too where its first test fails even
+  // with the indentation's upper bound.
   if (s != nullptr && is_graspable(s->type) && s->convex()) {
-    RatedContact fitted = rate_contact(contact, pad, gripper);
-    if (lies_on_patch(contact, fitted, *sampled, plane, pad, ctx)) return fitted;
+    const detail::ContactSetup setup = detail::contact_setup(contact, pad, gripper);
+    if (!first_touch_disagrees(contact, setup, *sampled, plane, stiffness, gripper.grip_force)) {
+      RatedContact fitted = detail::with_pressure(setup, gripper);
+      if (lies_on_patch(contact, fitted, *sampled, plane, pad, ctx)) return fitted;
+    }
   }
   return from_mesh(to_mesh_pressure(ctx.bvh->mesh(), plane, *sampled), contact, pad);
 }

@@ -142,13 +142,18 @@ ContactPressure parabolic_cylinder(const Eigen::Vector2d& kappa_in, const Eigen:
   return n;
 }
 
-ContactPressure winkler_pressure_only(PressureModel model, const Eigen::Matrix2d& hessian,
-                                      const PadRectangle& pad, double stiffness, double force) {
+void check_inputs(const Eigen::Matrix2d& hessian, const PadRectangle& pad, double stiffness,
+                  double force) {
   if (!(stiffness > 0.0) || !std::isfinite(stiffness) || !(force > 0.0) || !std::isfinite(force))
     throw std::invalid_argument("pad stiffness and grip force must be positive and finite");
   if (!(pad.u_max > pad.u_min) || !(pad.v_max > pad.v_min))
     throw std::invalid_argument("pad rectangle is empty");
   if (!hessian.allFinite()) throw std::invalid_argument("surface curvature is not finite");
+}
+
+ContactPressure winkler_pressure_only(PressureModel model, const Eigen::Matrix2d& hessian,
+                                      const PadRectangle& pad, double stiffness, double force) {
+  check_inputs(hessian, pad, stiffness, force);
   Eigen::Vector2d kappa;
   Eigen::Matrix2d dirs;
   principal_decomposition(hessian, kappa, dirs);
@@ -266,6 +271,18 @@ RegionSupport region_support(const Eigen::Matrix2d& gap, double delta, const Pad
       if (0.5 * x.dot(gap * x) <= limit) acc.add(x, i * (kRegionSupportGrid + 1) + j);
     }
   return acc.points;
+}
+
+double indentation_upper_bound(PressureModel model, const Eigen::Matrix2d& hessian,
+                               const PadRectangle& pad, double stiffness, double force) {
+  check_inputs(hessian, pad, stiffness, force);
+  const Eigen::Matrix2d z = model_gap_form(model, hessian);
+  // int over [u0, u1] x [v0, v1] of 1/2 (z00 u^2 + 2 z01 u v + z11 v^2).
+  const double u0 = pad.u_min, u1 = pad.u_max, v0 = pad.v_min, v1 = pad.v_max;
+  const double gap_integral = 0.5 * (z(0, 0) * (u1 * u1 * u1 - u0 * u0 * u0) / 3.0 * (v1 - v0) +
+                                     z(0, 1) * (u1 * u1 - u0 * u0) * (v1 * v1 - v0 * v0) / 2.0 +
+                                     z(1, 1) * (u1 - u0) * (v1 * v1 * v1 - v0 * v0 * v0) / 3.0);
+  return (force / stiffness + gap_integral) / pad.area();
 }
 
 ContactPressure winkler_pressure(PressureModel model, const Eigen::Matrix2d& hessian,

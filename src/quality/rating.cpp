@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "contact_setup.hpp"
 #include "quadgrasp/core/parallel.hpp"
 #include "quadgrasp/quality/curvature.hpp"
 #include "quadgrasp/quality/mesh_contact.hpp"
@@ -60,8 +61,10 @@ PressureModel pressure_model_for(SurfaceType type, const Eigen::Vector2d& curvat
   }
 }
 
-RatedContact rate_contact(const GraspContact& contact, const PadFrame& pad,
-                          const Gripper& gripper) {
+namespace detail {
+
+ContactSetup contact_setup(const GraspContact& contact, const PadFrame& pad,
+                           const Gripper& gripper) {
   if (contact.surface == nullptr) throw std::invalid_argument("grasp contact has no surface");
   check_finite(contact.position, "contact position");
   check_finite(contact.normal, "contact normal");
@@ -71,7 +74,8 @@ RatedContact rate_contact(const GraspContact& contact, const PadFrame& pad,
   if (!(gripper.pad_thickness > 0.0) || !(gripper.pad_modulus > 0.0) || !(gripper.grip_force > 0.0))
     throw std::invalid_argument("gripper pad thickness, modulus and grip force must be positive");
   const Surface& s = *contact.surface;
-  RatedContact r;
+  ContactSetup setup;
+  RatedContact& r = setup.contact;
   r.surface_id = s.id;
   r.surface_type = s.type;
   r.position = contact.position;
@@ -88,12 +92,25 @@ RatedContact rate_contact(const GraspContact& contact, const PadFrame& pad,
   const double hv = swapped ? pad.half_u : pad.half_v;
   const double ou = offset.dot(r.tangent_u), ov = offset.dot(r.tangent_v);
   r.pad = PadRectangle{ou - hu, ou + hu, ov - hv, ov + hv};
-  const PressureModel model = pressure_model_for(s.type, shape.curvatures);
-  r.pressure = winkler_pressure(model, shape.hessian, r.pad,
+  setup.model = pressure_model_for(s.type, shape.curvatures);
+  setup.hessian = shape.hessian;
+  return setup;
+}
+
+RatedContact with_pressure(ContactSetup setup, const Gripper& gripper) {
+  RatedContact& r = setup.contact;
+  r.pressure = winkler_pressure(setup.model, setup.hessian, r.pad,
                                 gripper.pad_modulus / gripper.pad_thickness, gripper.grip_force);
   r.center_of_pressure =
       r.position + r.pressure.center(0) * r.tangent_u + r.pressure.center(1) * r.tangent_v;
   return r;
+}
+
+}  // namespace detail
+
+RatedContact rate_contact(const GraspContact& contact, const PadFrame& pad,
+                          const Gripper& gripper) {
+  return detail::with_pressure(detail::contact_setup(contact, pad, gripper), gripper);
 }
 
 std::string to_string(HoldClass hold_class) {

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "quadgrasp/quality/pressure.hpp"
 
@@ -193,6 +194,49 @@ TEST(WinklerPressure, RotatedStripIsIntegratedNumerically) {
   const RegionMoments m = integrate_region(rotated(1 / 0.03, 0.0, 0.5), p.delta, square(0.01),
                                            RegionWeight::kWinkler, std::nullopt);
   EXPECT_LT(rel(k * m.weight, force), 1e-9);
+}
+
+// The bound (V + int z) / A is at least the solved indentation, and equals it where the whole
+// pad presses (there max(0, delta - z) = delta - z everywhere).
+TEST(IndentationUpperBound, BoundsTheIndentationAndIsExactWhereTheWholePadPresses) {
+  const double k = 1e6 / 0.003;
+  struct Case {
+    PressureModel model;
+    Eigen::Matrix2d h;
+    PadRectangle pad;
+    double force;
+  };
+  const std::vector<Case> partial = {
+      {PressureModel::kParaboloid, rotated(1 / 0.03, 1 / 0.03, 0), square(0.01), 20.0},
+      {PressureModel::kParaboloid, rotated(1 / 0.2, 1 / 0.1, 0.2), square(0.008), 5.0},
+      {PressureModel::kParaboloid,
+       rotated(1 / 0.03, 1 / 0.05, 0.4),
+       {-0.002, 0.018, -0.01, 0.01},
+       20.0},
+      {PressureModel::kHyperbolicParaboloid, rotated(1 / 0.03, -1 / 0.08, 0.3), square(0.01), 20.0},
+      {PressureModel::kParabolicCylinder, rotated(1 / 0.03, 0.0, 0.5), square(0.01), 20.0},
+      {PressureModel::kParabolicCylinder,
+       rotated(1 / 0.02, 0.0, 0.0),
+       {-0.004, 0.016, -0.01, 0.01},
+       20.0}};
+  for (const Case& c : partial) {
+    const ContactPressure p = winkler_pressure(c.model, c.h, c.pad, k, c.force);
+    const double bound = indentation_upper_bound(c.model, c.h, c.pad, k, c.force);
+    EXPECT_GE(bound, p.delta * (1 - 1e-12)) << to_string(c.model);
+    EXPECT_LT(p.area, c.pad.area() * (1 - 1e-3)) << "a case where part of the pad presses";
+  }
+  // A nearly flat sphere (R = 5 m) under 20 x 20 mm pressed by 200 N: all of the pad touches.
+  const Eigen::Matrix2d flat = rotated(1 / 5.0, 1 / 5.0, 0);
+  const ContactPressure whole =
+      winkler_pressure(PressureModel::kParaboloid, flat, square(0.01), k, 200.0);
+  ASSERT_NEAR(whole.area, square(0.01).area(), 1e-12);
+  EXPECT_NEAR(indentation_upper_bound(PressureModel::kParaboloid, flat, square(0.01), k, 200.0),
+              whole.delta, 1e-9 * whole.delta);
+  // Uniform: the bound is the indentation, force / (k A).
+  EXPECT_DOUBLE_EQ(indentation_upper_bound(PressureModel::kUniform, flat, square(0.01), k, 20.0),
+                   winkler_pressure(PressureModel::kUniform, flat, square(0.01), k, 20.0).delta);
+  EXPECT_THROW(indentation_upper_bound(PressureModel::kParaboloid, flat, square(0.01), k, 0.0),
+               std::invalid_argument);
 }
 
 TEST(WinklerPressure, ModelFromCurvatures) {

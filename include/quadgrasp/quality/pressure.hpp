@@ -118,6 +118,14 @@ struct ContactPressure {
 ContactPressure winkler_pressure(PressureModel model, const Eigen::Matrix2d& hessian,
                                  const PadRectangle& pad, double stiffness, double force);
 
+/// An upper bound (m) on winkler_pressure's indentation delta, without solving for it: with
+/// z the gap the model presses, the pressed volume int_pad max(0, delta - z) dA is at least
+/// int_pad (delta - z) dA = A delta - int_pad z dA, so the delta that presses force /
+/// stiffness is at most (force / stiffness + int_pad z dA) / A (A: the pad's area). Exact for
+/// the uniform model. The same input checks as winkler_pressure.
+double indentation_upper_bound(PressureModel model, const Eigen::Matrix2d& hessian,
+                               const PadRectangle& pad, double stiffness, double force);
+
 /// The support of the region {x in pad : 1/2 x^T gap x <= delta} (ties broken about
 /// `center`, the centre of pressure): its points on a
 /// (kRegionSupportGrid + 1)^2 grid (edges included) over the region's bounding box, so each is
