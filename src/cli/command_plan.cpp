@@ -116,6 +116,24 @@ std::string summary(const Plan& plan, int top, double total_s) {
   if (by_class.empty()) s << " none";
   for (const auto& [k, n] : by_class) s << " " << k << " " << n;
   s << "\n";
+  // Feasible grasps that hold nothing are listed all the same: say so, it is easy to miss.
+  double best_mass = 0.0;
+  bool any_closure = false, any_holding = false;
+  for (const PlannedGrasp& g : plan.grasps)
+    if (g.distinct() && g.rating) {
+      best_mass = std::max(best_mass, g.rating->max_mass_approach_down);
+      best_mass = std::max(best_mass, g.rating->max_mass);
+      any_closure = any_closure || g.rating->force_closure;
+      any_holding = any_holding || g.rating->hold_class != HoldClass::kNone;
+    }
+  if (plan.distinct_count() > 0 && !any_closure)
+    s << "quadgrasp: warning: no feasible grasp has force closure (every score is 0): none "
+         "resists a push in every direction\n";
+  else if (plan.distinct_count() > 0 && !any_holding)
+    s << "quadgrasp: warning: no feasible grasp holds the object's weight (hold class none for "
+         "each; the most any holds is "
+      << best_mass << " kg of " << plan.mass
+      << " kg): check --mass, the gripper's grip_force and friction\n";
   s << "quadgrasp: by kind:";
   for (const auto& [k, n] : by_kind) s << " " << k << " " << n;
   s << "\nquadgrasp: rejected:";

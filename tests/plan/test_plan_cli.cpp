@@ -2,6 +2,7 @@
 // the documented exit statuses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -85,6 +86,34 @@ TEST(PlanCli, TooNarrowAGripperFindsNoGrasp) {
   // Franka's 80 mm): warned, and only of a thinner part fitting.
   EXPECT_NE(r.err.find("only a thinner part of it"), std::string::npos) << r.err;
   EXPECT_EQ(base.err.find("thinner part"), std::string::npos) << base.err;
+}
+
+// Grasps that hold nothing are listed all the same, with a warning that says so and gives the
+// most any of them holds; none when some grasp holds the weight.
+TEST(PlanCli, WarnsWhenNoGraspHoldsTheWeight) {
+  const std::string dir = quadgrasp::testing::temp_dir("plan_heavy");
+  const auto heavy = run_cli("plan --mass 30 --top 50 --out " + dir + "/heavy.json");
+  ASSERT_EQ(heavy.exit_status, kExitOk) << heavy.err;
+  const nlohmann::json j =
+      nlohmann::json::parse(quadgrasp::testing::read_file(dir + "/heavy.json"));
+  double most = 0.0;
+  for (const auto& g : j["grasps"]) {
+    EXPECT_EQ(g["hold_class"], "none");
+    most = std::max({most, g["max_mass"].get<double>(), g["max_mass_approach_down"].get<double>()});
+  }
+  ASSERT_GT(most, 0.1);  // kg: they do hold something, far below 30 kg
+  const size_t at = heavy.err.find("warning: no feasible grasp holds the object's weight");
+  ASSERT_NE(at, std::string::npos) << heavy.err;
+  double said = 0.0, object = 0.0;
+  ASSERT_EQ(std::sscanf(heavy.err.c_str() + heavy.err.find("the most any holds is ", at),
+                        "the most any holds is %lf kg of %lf kg", &said, &object),
+            2);
+  EXPECT_NEAR(said, most, 1e-3 * most);  // printed to 4 digits
+  EXPECT_DOUBLE_EQ(object, 30.0);
+  const auto light = run_cli("plan --out " + dir + "/light.json");
+  ASSERT_EQ(light.exit_status, kExitOk);
+  EXPECT_EQ(light.err.find("holds the object's weight"), std::string::npos) << light.err;
+  EXPECT_EQ(light.err.find("force closure"), std::string::npos) << light.err;
 }
 
 TEST(PlanCli, DefaultJsonListsTheTopDistinctGraspsAndStaysSmall) {
