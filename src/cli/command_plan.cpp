@@ -126,14 +126,12 @@ std::string summary(const Plan& plan, int top, double total_s) {
       any_closure = any_closure || g.rating->force_closure;
       any_holding = any_holding || g.rating->hold_class != HoldClass::kNone;
     }
-  if (plan.distinct_count() > 0 && !any_closure)
-    s << "quadgrasp: warning: no feasible grasp has force closure (every score is 0): none "
-         "resists a push in every direction\n";
-  else if (plan.distinct_count() > 0 && !any_holding)
+  if (plan.distinct_count() > 0 && !any_holding)
     s << "quadgrasp: warning: no feasible grasp holds the object's weight (hold class none for "
          "each; the most any holds is "
-      << best_mass << " kg of " << plan.mass
-      << " kg): check --mass, the gripper's grip_force and friction\n";
+      << best_mass << " kg of " << plan.mass << " kg"
+      << (any_closure ? "" : ", and none has force closure: every score is 0")
+      << "): check --mass, the gripper's grip_force and friction\n";
   s << "quadgrasp: by kind:";
   for (const auto& [k, n] : by_kind) s << " " << k << " " << n;
   s << "\nquadgrasp: rejected:";

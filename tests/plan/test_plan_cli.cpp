@@ -113,7 +113,6 @@ TEST(PlanCli, WarnsWhenNoGraspHoldsTheWeight) {
   const auto light = run_cli("plan --out " + dir + "/light.json");
   ASSERT_EQ(light.exit_status, kExitOk);
   EXPECT_EQ(light.err.find("holds the object's weight"), std::string::npos) << light.err;
-  EXPECT_EQ(light.err.find("force closure"), std::string::npos) << light.err;
 }
 
 TEST(PlanCli, DefaultJsonListsTheTopDistinctGraspsAndStaysSmall) {
