@@ -1,5 +1,6 @@
 #include "quadgrasp/mesh/mesh.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace quadgrasp {
@@ -20,6 +21,21 @@ Eigen::Vector3d face_normal(const TriangleMesh& mesh, int f) {
 Eigen::Vector3d face_centroid(const TriangleMesh& mesh, int f) {
   const auto [a, b, c] = mesh.corners(f);
   return (a + b + c) / 3.0;
+}
+
+Eigen::Vector3d facing_normal(const TriangleMesh& mesh, const std::vector<int>& faces,
+                              const Eigen::Vector3d& normal, double max_angle,
+                              const Eigen::Vector3d& center, double radius) {
+  const double min_cosine = std::cos(max_angle);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int f : faces) {
+    if (f < 0 || f >= mesh.face_count()) continue;
+    if ((face_centroid(mesh, f) - center).squaredNorm() > radius * radius) continue;
+    const Eigen::Vector3d area = face_area_vector(mesh, f);
+    const double length = area.norm();
+    if (length > 0.0 && area.dot(normal) >= min_cosine * length) sum += area;
+  }
+  return sum.norm() > 0.0 ? Eigen::Vector3d(sum.normalized()) : normal;
 }
 
 BoundingBox bounding_box(const TriangleMesh& mesh) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <tuple>
 
@@ -55,6 +56,10 @@ bool better(const GraspRating& a, const GraspRating& b) {
   return a.score > b.score;
 }
 
+// rad: a plane patch's faces within this angle of its fitted normal are the ones a flat pad
+// lies on (facing_normal); those further off are edges and rims the patch took in (a rim's top
+// is at 90 degrees, a chamfer at 45; a scan's noise tilts its faces by a few degrees).
+constexpr double kFacingAngle = 10.0 * std::numbers::pi / 180.0;
 // rad: a closing axis this close to the planes' common normal is already aligned with it.
 constexpr double kAlignedAxis = 1e-9;
 
@@ -66,12 +71,24 @@ constexpr double kAlignedAxis = 1e-9;
 // along one edge each: a pad of side a tilted by theta leaves a gap a sin(theta) across it
 // (2.4 mm for 20 mm at 7 degrees, ten times the 0.2 mm the rubber compresses under the grip
 // force). Along the normal both pads lie flat on their faces. None when the seed is aligned.
-std::optional<Candidate> aligned_to_normals(const Candidate& seed) {
+// The normals are the planes' facing normals about the contacts (facing_normal, mesh.hpp,
+// over a pad's half-diagonal): a wall's plane that took in its rim's top leans by a degree or
+// so (a 3 mm rim on a 30 mm wall: 1.2 degrees), and across a thin wall two pads turned so touch
+// on opposite edges, their centres of pressure millimetres apart along the wall.
+std::optional<Candidate> aligned_to_normals(const Candidate& seed, const TriangleMesh& mesh,
+                                            const std::vector<Surface>& surfaces, double radius) {
   if (seed.kind != CandidateKind::kPlanePlane || seed.contacts.size() != 2) return std::nullopt;
   const Eigen::Vector3d x = seed.tcp.linear().col(0);
   const Contact& c0 = seed.contacts[0];  // the left (-x) pad's
   const Contact& c1 = seed.contacts[1];
-  const Eigen::Vector3d bisector = c1.normal - c0.normal;
+  auto facing_of = [&](const Contact& c) {
+    if (c.surface < 0 || static_cast<size_t>(c.surface) >= surfaces.size()) return c.normal;
+    const Surface& s = surfaces[static_cast<size_t>(c.surface)];
+    return s.type == SurfaceType::kPlane
+               ? facing_normal(mesh, s.faces, c.normal, kFacingAngle, c.position, radius)
+               : c.normal;
+  };
+  const Eigen::Vector3d bisector = facing_of(c1) - facing_of(c0);
   if (!(bisector.norm() > 0.0)) return std::nullopt;
   const Eigen::Vector3d x_new = bisector.normalized();
   if (!(x_new.dot(x) > 0.0) || (x_new - x).norm() < kAlignedAxis) return std::nullopt;
@@ -249,7 +266,8 @@ SearchTrial PostureSearch::screen_seed(const Candidate& paper_seed) const {
   // line being tilted against them where their centroids are not opposite.
   std::optional<Candidate> aligned;
   if (options_.enabled && paper_seed.rejection == Rejection::kNone)
-    aligned = aligned_to_normals(paper_seed);
+    aligned = aligned_to_normals(paper_seed, mesh_, surfaces_,
+                                 0.5 * std::hypot(gripper_.pad_width, gripper_.pad_height));
   SearchTrial trial;
   trial.seed = aligned ? std::move(*aligned) : paper_seed;
   const Candidate& seed = trial.seed;

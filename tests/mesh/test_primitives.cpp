@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "quadgrasp/mesh/mass.hpp"
+#include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
 
@@ -73,4 +75,42 @@ TEST(Primitives, FlattenedBottleIsClosedAndItsVolumeIsKnown) {
   const BoundingBox box = bounding_box(mesh);
   EXPECT_NEAR(box.size().y(), 2 * w, 1e-12);
   EXPECT_NEAR(box.size().z(), 0.07, 1e-12);
+}
+
+// A flat pad on a patch meets its own plane's faces: the +z face of a box, also when the
+// patch took in the +x side (at 90 degrees) and its fitted normal leans 20 degrees toward it;
+// only the faces about the centre count; none there, the given normal.
+TEST(FacingNormal, IsThePlanesOwnFacesNormalAboutTheCentre) {
+  const TriangleMesh box = make_box(Eigen::Vector3d(0.04, 0.03, 0.02), 4);
+  std::vector<int> top_and_side;
+  for (int f = 0; f < box.face_count(); ++f) {
+    const Eigen::Vector3d n = face_normal(box, f);
+    if (n.z() > 0.99 || n.x() > 0.99) top_and_side.push_back(f);
+  }
+  const double angle = 20.0 * std::numbers::pi / 180.0;
+  const Eigen::Vector3d leaning(std::sin(angle), 0.0, std::cos(angle));
+  const double ten_degrees = 10.0 * std::numbers::pi / 180.0;
+  const Eigen::Vector3d centre(0.0, 0.0, 0.01);
+  // Within 10 degrees of the leaning normal: neither face (the top is 20 off): the normal back.
+  EXPECT_EQ(facing_normal(box, top_and_side, leaning, ten_degrees, centre, 1.0), leaning);
+  // Within 30 degrees: the top's faces only, whatever the side's area.
+  const double thirty = 30.0 * std::numbers::pi / 180.0;
+  EXPECT_LT(
+      (facing_normal(box, top_and_side, leaning, thirty, centre, 1.0) - Eigen::Vector3d::UnitZ())
+          .norm(),
+      1e-15);
+  // Faces about a point far from the box: none, the given normal.
+  EXPECT_EQ(facing_normal(box, top_and_side, leaning, thirty, Eigen::Vector3d(1, 1, 1), 0.01),
+            leaning);
+  // Within 75 degrees (the side is 70 off): both, weighted by area (top 40 x 30 mm, side
+  // 30 x 20 mm).
+  const Eigen::Vector3d both =
+      facing_normal(box, top_and_side, leaning, 75.0 * std::numbers::pi / 180.0, centre, 1.0);
+  EXPECT_LT((both - Eigen::Vector3d(0.03 * 0.02, 0.0, 0.04 * 0.03).normalized()).norm(), 1e-12);
+  // Only the faces whose centroids lie within 5 mm of a point on the top: still the top's.
+  EXPECT_LT((facing_normal(box, top_and_side, leaning, 75.0 * std::numbers::pi / 180.0,
+                           Eigen::Vector3d(-0.01, 0.0, 0.01), 0.005) -
+             Eigen::Vector3d::UnitZ())
+                .norm(),
+            1e-15);
 }

@@ -7,12 +7,17 @@
 #include <numbers>
 
 #include "plan_object.hpp"
+#include "quadgrasp/candidates/generate.hpp"
+#include "quadgrasp/geometry/collision_model.hpp"
+#include "quadgrasp/geometry/mesh_bvh.hpp"
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/load.hpp"
 #include "quadgrasp/mesh/mass.hpp"
 #include "quadgrasp/mesh/primitives.hpp"
 #include "quadgrasp/mesh/topology.hpp"
 #include "quadgrasp/plan/plan.hpp"
+#include "quadgrasp/plan/search.hpp"
+#include "quadgrasp/segmentation/segment.hpp"
 
 using namespace quadgrasp;
 
@@ -160,6 +165,51 @@ TEST(PostureSearch, LyingRodIsTakenWithTheFingertipsAtTheClearance) {
       ++at_clearance;
   }
   EXPECT_GT(at_clearance, 0);
+}
+
+// A wall's plane patch that took in faces off its plane (a rim's top, a rounded edge) leans:
+// its fitted normal is tilted toward them, here by 1.2 degrees (a 3 mm rim on a 30 mm wall).
+// Two pads closing along that lean press a 3 mm wall on opposite edges, their centres of
+// pressure millimetres apart up the wall: outside the friction cones, no force closure. The
+// search closes along the normal of the patch's own faces under the pads (facing_normal).
+TEST(PostureSearch, ThinWallIsTakenAlongItsOwnFacesNormal) {
+  const double t = 0.003;
+  const Object wall = make_object(make_box(Eigen::Vector3d(0.12, t, 0.03), 8));
+  const Gripper franka = load_gripper("franka");
+  Segmentation segmentation = segment(wall.mesh, wall.topology, SegmentationOptions{});
+  const double lean = 1.2 * std::numbers::pi / 180.0;
+  int leaned = 0;
+  for (Surface& s : segmentation.surfaces) {
+    if (s.type != SurfaceType::kPlane || std::abs(s.plane().normal.y()) < 0.99) continue;
+    PlanePart& plane = std::get<PlanePart>(s.part);
+    // Turned about x, the two broad faces' normals toward each other's +z end.
+    plane.normal =
+        Eigen::AngleAxisd(plane.normal.y() > 0 ? lean : -lean, Eigen::Vector3d::UnitX()) *
+        plane.normal;
+    ++leaned;
+  }
+  ASSERT_EQ(leaned, 2);
+  const std::vector<Surface>& surfaces = segmentation.surfaces;
+  const MeshBvh bvh = build_mesh_bvh(wall.mesh);
+  const CollisionModel collision = build_collision_model(bvh);
+  CandidateOptions candidate_options;
+  candidate_options.pad_width = franka.pad_width;
+  candidate_options.pad_height = franka.pad_height;
+  candidate_options.friction = franka.friction;
+  const ScreeningOptions screening;
+  const PostureSearch search(wall.mesh, surfaces, collision, franka, screening,
+                             PostureSearchOptions{}, wall.mass.center_of_mass);
+  int across = 0;
+  for (const Candidate& seed : generate_candidates(bvh, surfaces, candidate_options)) {
+    if (seed.kind != CandidateKind::kPlanePlane || seed.rejection != Rejection::kNone) continue;
+    if (std::abs(seed.tcp.linear().col(0).y()) < 0.99) continue;  // not across the wall
+    ++across;
+    const SearchTrial trial = search.screen_seed(seed);
+    const Eigen::Vector3d closing = trial.seed.tcp.linear().col(0);
+    EXPECT_GT(std::abs(closing.y()), std::cos(1e-6)) << closing.transpose();
+    EXPECT_NEAR(trial.seed.width, t, 1e-5);  // between the leaning fits, along that line
+  }
+  EXPECT_GT(across, 0);
 }
 
 TEST(PostureSearch, SupportClearanceIsTheLowestGripperCorner) {

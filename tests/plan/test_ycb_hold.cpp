@@ -4,13 +4,16 @@
 // centre of mass (mustard bottle, hammer). Skipped when ../shared is absent.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "plan_object.hpp"
 #include "quadgrasp/gripper/load.hpp"
 #include "quadgrasp/mesh/load.hpp"
+#include "quadgrasp/mesh/mesh.hpp"
 #include "quadgrasp/plan/plan.hpp"
 #include "test_support.hpp"
 
@@ -18,11 +21,14 @@ using namespace quadgrasp;
 
 namespace {
 
-Plan plan_scan(const std::string& path, double mass) {
-  const quadgrasp::testing::Object o = quadgrasp::testing::make_object(load_mesh(path).mesh);
+Plan plan_object(const quadgrasp::testing::Object& o, double mass) {
   PlanOptions options;
   options.mass = mass;
   return plan_grasps(o.mesh, o.topology, o.mass, load_gripper("franka"), options);
+}
+
+Plan plan_scan(const std::string& path, double mass) {
+  return plan_object(quadgrasp::testing::make_object(load_mesh(path).mesh), mass);
 }
 
 // The first-ranked grasp's rating: feasible, holding the mass by the per-finger figures or by
@@ -47,18 +53,26 @@ TEST(YcbHold, SugarBoxIsTakenAlongItsFacesNormal) {
   const std::string path = quadgrasp::testing::shared_mesh("ycb/004_sugar_box/nontextured.stl");
   QUADGRASP_REQUIRE_SHARED(path);
   constexpr double kMass = 0.514;
-  const Plan plan = plan_scan(path, kMass);
+  const quadgrasp::testing::Object box = quadgrasp::testing::make_object(load_mesh(path).mesh);
+  const Plan plan = plan_object(box, kMass);
   expect_first_holds(plan, kMass);
   const PlannedGrasp& first = plan.grasps.front();
   ASSERT_EQ(first.candidate.kind, CandidateKind::kPlanePlane);
-  // The closing axis is the bisector of the two planes' normals (within 0.1 deg: the planes
-  // are fitted to the scan, 3 deg apart at most), so both pads lie flat on their faces.
+  // The closing axis is the bisector of the normals of the two planes' own faces under the
+  // pads (facing_normal over the pad's half-diagonal, faces within 10 deg of the fit: within
+  // 0.1 deg), so both pads lie flat on their faces.
   const std::vector<Surface>& s = plan.segmentation.surfaces;
-  const Eigen::Vector3d n0 = s[static_cast<size_t>(first.candidate.surfaces[0])].plane().normal;
-  const Eigen::Vector3d n1 = s[static_cast<size_t>(first.candidate.surfaces[1])].plane().normal;
-  const Eigen::Vector3d bisector = (n1 - n0).normalized();
+  const double radius = 0.5 * std::hypot(0.02, 0.018);  // the Franka's pads
+  std::array<Eigen::Vector3d, 2> n;
+  for (size_t i = 0; i < 2; ++i) {
+    const Surface& plane = s[static_cast<size_t>(first.candidate.surfaces[i])];
+    n[i] =
+        facing_normal(box.mesh, plane.faces, plane.plane().normal, 10.0 * std::numbers::pi / 180.0,
+                      first.candidate.contacts[i].position, radius);
+  }
+  const Eigen::Vector3d bisector = (n[1] - n[0]).normalized();
   const double along = std::abs(first.candidate.tcp.linear().col(0).dot(bisector));
-  EXPECT_GT(along, std::cos(0.1 * 3.14159265358979323846 / 180.0));
+  EXPECT_GT(along, std::cos(0.1 * std::numbers::pi / 180.0));
   // Each pad's contact covers most of the pad (the tilted pads touched an edge strip).
   for (const RatedContact& c : first.rating->contacts)
     EXPECT_GT(c.pressure.area, 0.5 * 0.02 * 0.018);

@@ -39,6 +39,16 @@ Eigen::Vector3d face_normal(const TriangleMesh& mesh, int f);
 /// Centroid of face f.
 Eigen::Vector3d face_centroid(const TriangleMesh& mesh, int f);
 
+/// The outward direction a flat pad pressed on the faces about `center` meets: the sum of the
+/// area vectors of those of `faces` whose normals lie within max_angle (rad) of the unit
+/// `normal` and whose centroids lie within `radius` (m) of `center`, normalised; `normal` where
+/// none do. A patch's least-squares plane also leans toward the faces it absorbed off its
+/// plane (a rim's top, a rounded edge) and averages a bulging face's tilt; this is the plane's
+/// own faces', where the pad is.
+Eigen::Vector3d facing_normal(const TriangleMesh& mesh, const std::vector<int>& faces,
+                              const Eigen::Vector3d& normal, double max_angle,
+                              const Eigen::Vector3d& center, double radius);
+
 /// Axis-aligned bounding box of the vertices referenced by faces.
 struct BoundingBox {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
