@@ -12,7 +12,7 @@ first-ranked grasp (kind, width, hold class, the mass it holds in every orientat
 approaching down) and the directions held out of those tested, per grasp rank.
 The shapes: solids of revolution (cone, sphere, capsule, bottle, wine glass, disk, lying rod
 and pencil, a bowl, a cup with a handle), prisms and boxes (hexagonal prism, cube, tall box,
-plate, 10 mm die, L-bracket, square pyramid) and a torus.
+plate, 10 mm die, L-bracket, square pyramid), a torus and a thin-walled tray.
 """
 import argparse
 import json
@@ -144,6 +144,31 @@ def bowl():
     return revolve([(0, 0), (30, 0)] + outside + [(72, 45)] + inside + [(0, 6)])
 
 
+def tray(w=120.0, d=80.0, h=30.0, t=3.0, cell=5.0):
+    """An open tray, walls and bottom t thick, each rectangle (outside, rim, inside) meshed on
+    its own cell grid, so that the grids do not meet along the rim's inner edge (T-junctions,
+    as exported meshes often have: the mesh is open there)."""
+    def quad(p0, p1, p2, p3):
+        p0, p1, p2, p3 = map(np.asarray, (p0, p1, p2, p3))
+        nu = max(1, int(np.ceil(np.linalg.norm(p1 - p0) / cell)))
+        nv = max(1, int(np.ceil(np.linalg.norm(p3 - p0) / cell)))
+        at = lambda i, j: p0 + (p1 - p0) * i / nu + (p3 - p0) * j / nv
+        return [t for i in range(nu) for j in range(nv)
+                for t in ([at(i, j), at(i + 1, j), at(i + 1, j + 1)],
+                          [at(i, j), at(i + 1, j + 1), at(i, j + 1)])]
+
+    o = [(0, 0), (w, 0), (w, d), (0, d)]
+    n = [(t, t), (w - t, t), (w - t, d - t), (t, d - t)]
+    tris = quad([0, 0, 0], [0, d, 0], [w, d, 0], [w, 0, 0])  # bottom
+    tris += quad([t, t, t], [w - t, t, t], [w - t, d - t, t], [t, d - t, t])  # the inside's floor
+    for i in range(4):
+        j = (i + 1) % 4
+        tris += quad([*o[i], 0], [*o[j], 0], [*o[j], h], [*o[i], h])  # outer wall
+        tris += quad([*o[i], h], [*o[j], h], [*n[j], h], [*n[i], h])  # rim
+        tris += quad([*n[i], h], [*n[j], h], [*n[j], t], [*n[i], t])  # inner wall
+    return tris
+
+
 # name: (triangles in mm, mass in kg or None for 1000 kg/m^3)
 SHAPES = {
     "cone": lambda: (revolve([(0, 0), (30, 0), (0, 80)]), None),
@@ -169,6 +194,7 @@ SHAPES = {
                                     (37, 160), (27, 112), (0, 100)]), None),
     "bowl": lambda: (bowl(), 0.3),
     "cup_with_handle": lambda: (cup_with_handle(), 0.3),
+    "tray": lambda: (tray(), 0.1),
 }
 
 
