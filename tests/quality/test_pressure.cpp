@@ -232,6 +232,14 @@ TEST(IndentationUpperBound, BoundsTheIndentationAndIsExactWhereTheWholePadPresse
   ASSERT_NEAR(whole.area, square(0.01).area(), 1e-12);
   EXPECT_NEAR(indentation_upper_bound(PressureModel::kParaboloid, flat, square(0.01), k, 200.0),
               whole.delta, 1e-9 * whole.delta);
+  // The same with a turned, unequal curvature (the form's cross term) on an off-centre pad.
+  const Eigen::Matrix2d turned = rotated(1 / 4.0, 1 / 9.0, 0.6);
+  const PadRectangle off{-0.004, 0.016, -0.012, 0.006};
+  const ContactPressure pressed =
+      winkler_pressure(PressureModel::kParaboloid, turned, off, k, 300.0);
+  ASSERT_NEAR(pressed.area, off.area(), 1e-12);
+  EXPECT_NEAR(indentation_upper_bound(PressureModel::kParaboloid, turned, off, k, 300.0),
+              pressed.delta, 1e-9 * pressed.delta);
   // Uniform: the bound is the indentation, force / (k A).
   EXPECT_DOUBLE_EQ(indentation_upper_bound(PressureModel::kUniform, flat, square(0.01), k, 20.0),
                    winkler_pressure(PressureModel::kUniform, flat, square(0.01), k, 20.0).delta);
