@@ -117,7 +117,7 @@ const char* merge_options(const Eigen::MatrixXd& points) {
 }
 
 // The checks both entry points make; true when the points span no full-dimensional hull.
-bool check_points(const Eigen::MatrixXd& points) {
+bool spans_no_hull(const Eigen::MatrixXd& points) {
   if (points.rows() < 2) throw std::invalid_argument("convex hull needs at least two dimensions");
   if (!points.allFinite()) throw std::invalid_argument("convex hull of non-finite points");
   return points.cols() <= points.rows() || is_flat(points);
@@ -128,7 +128,7 @@ bool check_points(const Eigen::MatrixXd& points) {
 HalfspaceHull convex_hull_merged(const Eigen::MatrixXd& points, bool with_volume) {
   HalfspaceHull hull;
   hull.dimension = static_cast<int>(points.rows());
-  if (check_points(points)) return hull;
+  if (spans_no_hull(points)) return hull;
   std::string message;
   if (run_qhull(points, merge_options(points), with_volume, hull, message)) return hull;
   throw HullError("qhull failed: " + message);
@@ -137,7 +137,7 @@ HalfspaceHull convex_hull_merged(const Eigen::MatrixXd& points, bool with_volume
 HalfspaceHull convex_hull(const Eigen::MatrixXd& points, bool with_volume) {
   HalfspaceHull hull;
   hull.dimension = static_cast<int>(points.rows());
-  if (check_points(points)) return hull;
+  if (spans_no_hull(points)) return hull;
   std::string message;
   if (run_qhull(points, kQhullOptions, with_volume, hull, message)) return hull;
   if (run_qhull(points, merge_options(points), with_volume, hull, message)) return hull;

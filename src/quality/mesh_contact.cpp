@@ -383,6 +383,16 @@ double model_gap(const RatedContact& r, const LocalShape& shape, const Eigen::Ve
   }
 }
 
+// The fit's gap under the pad's centre: where the fitted contact lies along the closing.
+double fit_gap_under(const GraspContact& contact, const PadPlane& plane) {
+  return (contact.position - plane.center).dot(plane.closing);
+}
+
+// How far the mesh's first touch lies from the fit's (m): lies_on_patch's first test.
+double first_touch_mismatch(const GraspContact& contact, const Sampled& s, const PadPlane& plane) {
+  return std::abs(s.full_min_gap - fit_gap_under(contact, plane));
+}
+
 // Whether the closed form's contact region lies wholly on the fitted patch: every sample in it
 // hits the patch's faces within the fit tolerance, and the pad first touches the mesh where
 // it touches the fit.
@@ -391,9 +401,9 @@ bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, cons
   const Surface& surface = *contact.surface;
   // The paper's closed forms are for a pad pressed on a convex patch at the fitted point.
   if (!surface.convex() || !(fitted.pressure.delta > 0.0)) return false;
-  const double fit_gap = (contact.position - plane.center).dot(plane.closing);
+  const double fit_gap = fit_gap_under(contact, plane);
   const double agreement = kClosedFormAgreement * fitted.pressure.delta;
-  if (std::abs(s.full_min_gap - fit_gap) > agreement) return false;
+  if (first_touch_mismatch(contact, s, plane) > agreement) return false;
   const LocalShape shape =
       surface_local_shape(surface, fitted.position, fitted.normal, pad.axis_u, pad.axis_v);
   const GapField& g = s.full;
@@ -416,7 +426,8 @@ bool lies_on_patch(const GraspContact& contact, const RatedContact& fitted, cons
   return true;
 }
 
-// lies_on_patch's first two tests with delta's upper bound (pressure.hpp) in place of delta:
+// lies_on_patch's first two tests (delta > 0, first_touch_mismatch) with delta's upper bound
+// (pressure.hpp) in place of delta:
 // where they fail so, they fail with delta, and the closed form need not be solved (a
 // numerical solve where the pad clips its region).
 bool first_touch_disagrees(const GraspContact& contact, const detail::ContactSetup& setup,
@@ -426,8 +437,7 @@ bool first_touch_disagrees(const GraspContact& contact, const detail::ContactSet
       indentation_upper_bound(setup.model, setup.hessian, setup.contact.pad, stiffness, force) *
       (1.0 + kBoundMargin);
   if (!(bound > 0.0)) return true;
-  const double fit_gap = (contact.position - plane.center).dot(plane.closing);
-  return std::abs(s.full_min_gap - fit_gap) > kClosedFormAgreement * bound;
+  return first_touch_mismatch(contact, s, plane) > kClosedFormAgreement * bound;
 }
 
 // A plane's uniform pressure acts only where the plane's faces lie under the pad.
